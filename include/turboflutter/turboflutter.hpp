@@ -1,0 +1,8 @@
+#pragma once
+/// \file turboflutter.hpp
+/// Everything in turboflutter: includes the umbrella header of every module.
+
+#include "turboflutter/core/error.hpp"
+#include "turboflutter/core/version.hpp"
+
+#include "turboflutter/cascade/linsub.hpp"
