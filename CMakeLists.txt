@@ -27,6 +27,9 @@ option(TURBOFLUTTER_BUILD_EXAMPLES "Build examples/cpp/*.cpp (and run them as ct
 option(TURBOFLUTTER_BUILD_BENCHMARKS "Build benchmarks/*.cpp" OFF)
 option(TURBOFLUTTER_WITH_SUITESPARSE "Use SuiteSparse (CHOLMOD/SPQR) when it is found" ON)
 option(TURBOFLUTTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in turboflutter's own targets" OFF)
+# Developer aid: build only some modules (src/<module>/, tests/cpp/<module>/, python/src/bind_<module>.cpp),
+# e.g. -DTURBOFLUTTER_MODULES="core;cascade".  Empty (the default): every module.  core is always built.
+set(TURBOFLUTTER_MODULES "" CACHE STRING "Modules to build (semicolon-separated); empty: all")
 
 list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 
@@ -75,11 +78,32 @@ function(turboflutter_target_warnings target)
     endif()
 endfunction()
 
+# True when <module> is selected by TURBOFLUTTER_MODULES.
+function(turboflutter_module_selected module out)
+    if(NOT TURBOFLUTTER_MODULES OR module STREQUAL "core" OR module IN_LIST TURBOFLUTTER_MODULES)
+        set(${out} ON PARENT_SCOPE)
+    else()
+        set(${out} OFF PARENT_SCOPE)
+    endif()
+endfunction()
+
 # ---------------------------------------------------------------------------
 # The library: every src/<module>/*.cpp, one target turboflutter::turboflutter.
 # ---------------------------------------------------------------------------
-file(GLOB TURBOFLUTTER_SOURCES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*/*.cpp")
-list(SORT TURBOFLUTTER_SOURCES)
+file(GLOB _tf_all_sources CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*/*.cpp")
+list(SORT _tf_all_sources)
+set(TURBOFLUTTER_SOURCES "")
+foreach(_src IN LISTS _tf_all_sources)
+    get_filename_component(_dir "${_src}" DIRECTORY)
+    get_filename_component(_module "${_dir}" NAME)
+    turboflutter_module_selected(${_module} _selected)
+    if(_selected)
+        list(APPEND TURBOFLUTTER_SOURCES "${_src}")
+    endif()
+endforeach()
+if(TURBOFLUTTER_MODULES)
+    message(STATUS "turboflutter: building only the modules core;${TURBOFLUTTER_MODULES}")
+endif()
 file(GLOB_RECURSE TURBOFLUTTER_HEADERS CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/include/turboflutter/*.hpp")
 
 add_library(turboflutter ${TURBOFLUTTER_SOURCES} ${TURBOFLUTTER_HEADERS})

@@ -1,0 +1,48 @@
+// turboflutter._core: the compiled extension.  One submodule _core.<module> per library module,
+// filled by `void bind_<module>(pybind11::module_& m)` (global namespace) in
+// python/src/bind_<module>.cpp.
+//
+// Adding a module: add python/src/bind_<module>.cpp.  CMake lists every bind file in the generated
+// turboflutter_bind_modules.inc, one line `TURBOFLUTTER_SUBMODULE(<module>)` each, which is all
+// that registers it here (set the submodule's docstring in bind_<module> with m.doc() = "...").
+#include <pybind11/pybind11.h>
+
+#include <turboflutter/core/error.hpp>
+#include <turboflutter/core/version.hpp>
+
+#include <exception>
+
+namespace py = pybind11;
+
+// Declarations of the bind functions.
+#define TURBOFLUTTER_SUBMODULE(name) void bind_##name(py::module_& m);
+#include "turboflutter_bind_modules.inc"
+#undef TURBOFLUTTER_SUBMODULE
+
+PYBIND11_MODULE(_core, m) {
+    m.doc() = "turboflutter compiled core (use the pure-Python API in turboflutter.*)";
+    m.attr("__version__") = turboflutter::version();
+    m.def("have_suitesparse", &turboflutter::have_suitesparse,
+          "True when the library was built with SuiteSparse (CHOLMOD/SPQR).");
+
+    // turboflutter::InvalidArgument (a std::invalid_argument) -> ValueError, message kept.
+    py::register_exception_translator([](std::exception_ptr p) {
+        try {
+            if (p) std::rethrow_exception(p);
+        } catch (const turboflutter::InvalidArgument& e) {
+            PyErr_SetString(PyExc_ValueError, e.what());
+        }
+    });
+
+    py::list modules;
+    // One submodule per bind file: _core.<name>, filled by bind_<name>.
+#define TURBOFLUTTER_SUBMODULE(name)                  \
+    {                                                 \
+        py::module_ sub = m.def_submodule(#name);     \
+        bind_##name(sub);                             \
+        modules.append(#name);                        \
+    }
+#include "turboflutter_bind_modules.inc"
+#undef TURBOFLUTTER_SUBMODULE
+    m.attr("__modules__") = modules;
+}

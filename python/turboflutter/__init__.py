@@ -1,0 +1,33 @@
+"""turboflutter: linearized flutter analysis of turbomachine blade rows.
+
+Cascade aerodynamics (Smith's theory as in Whitehead's LINSUB), the energy method, rotor
+formulations and p-k flutter, with a compiled C++17 core.  Angles are in degrees in this Python
+API.
+
+Examples
+--------
+>>> import turboflutter as tf
+>>> r = tf.linsub(gap_chord=0.75, stagger_deg=55.0, mach=0.18, reduced_frequency=0.244,
+...               ibpa_deg=72.0)
+>>> r.coefficients.shape
+(5, 5)
+"""
+
+from ._core import __version__, have_suitesparse
+from .cascade import (
+    CascadeResult,
+    aero_matrix,
+    linsub,
+    linsub_grid,
+    resonance_ibpa_deg,
+)
+
+__all__ = [
+    "__version__",
+    "have_suitesparse",
+    "CascadeResult",
+    "aero_matrix",
+    "linsub",
+    "linsub_grid",
+    "resonance_ibpa_deg",
+]
