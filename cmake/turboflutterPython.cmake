@@ -43,25 +43,11 @@ target_link_libraries(_core PRIVATE turboflutter::turboflutter)
 target_include_directories(_core PRIVATE "${PROJECT_SOURCE_DIR}/python/src" "${_tf_generated}")
 turboflutter_target_warnings(_core)
 
-# Temporary, until the cascade solver is in src/cascade/: bind_cascade.cpp binds nothing when the
-# library does not define the functions it calls (so `import turboflutter` keeps working).
-set(_tf_cascade_solver_found OFF)
-file(GLOB _tf_cascade_sources "${PROJECT_SOURCE_DIR}/src/cascade/*.cpp")
-set(_tf_cascade_defs "")
-foreach(_src IN LISTS _tf_cascade_sources)
-    file(STRINGS "${_src}" _lines REGEX "linsub_grid\\(|aero_matrix\\(|resonance_ibpa\\(|parse_kernel\\(")
-    string(APPEND _tf_cascade_defs "${_lines}")
-endforeach()
-if(_tf_cascade_defs MATCHES "linsub_grid\\(" AND _tf_cascade_defs MATCHES "aero_matrix\\("
-   AND _tf_cascade_defs MATCHES "resonance_ibpa\\(" AND _tf_cascade_defs MATCHES "parse_kernel\\(")
-    set(_tf_cascade_solver_found ON)
-else()
-    message(WARNING "src/cascade/*.cpp does not define the cascade solver yet: "
-                    "turboflutter._core.cascade is built empty")
+# Temporary, until the cascade solver is in src/cascade/: bind_cascade.cpp binds nothing without it
+# (so that `import turboflutter` keeps working).
+if(NOT TURBOFLUTTER_HAVE_CASCADE_SOLVER)
     target_compile_definitions(_core PRIVATE TURBOFLUTTER_NO_CASCADE_SOLVER=1)
 endif()
-# Re-run the check when src/cascade changes.
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${_tf_cascade_sources})
 
 if(SKBUILD)
     install(TARGETS _core LIBRARY DESTINATION turboflutter COMPONENT python)

@@ -1,0 +1,74 @@
+"""Type stubs for the compiled extension turboflutter._core (radians; see turboflutter.cascade)."""
+
+from enum import Enum
+from types import ModuleType
+from typing import List, Tuple
+
+import numpy as np
+import numpy.typing as npt
+
+__version__: str
+__modules__: List[str]
+
+def have_suitesparse() -> bool: ...
+
+class _CascadeModule(ModuleType):
+    """turboflutter._core.cascade (bound from include/turboflutter/cascade/linsub.hpp)."""
+
+    available: bool
+
+    class Kernel(Enum):
+        auto = 0
+        smith = 1
+        whitehead = 2
+
+    class CascadeParams:
+        gap_chord: float
+        stagger: float
+        mach: float
+        reduced_frequency: float
+        ibpa: float
+        n_points: int
+        pitch_axis: float
+        kernel: "_CascadeModule.Kernel"
+        def __init__(self) -> None: ...
+        def validate(self) -> None: ...
+
+    class CascadeResult:
+        @property
+        def coefficients(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def waves_propagate(self) -> bool: ...
+        @property
+        def resonance_ibpa_lower(self) -> float: ...
+        @property
+        def resonance_ibpa_upper(self) -> float: ...
+        @property
+        def n_points(self) -> int: ...
+        @property
+        def kernel_used(self) -> "_CascadeModule.Kernel": ...
+        @property
+        def series_terms(self) -> int: ...
+        @property
+        def truncation_error(self) -> float: ...
+
+    @staticmethod
+    def parse_kernel(name: str) -> "_CascadeModule.Kernel": ...
+    @staticmethod
+    def kernel_name(kernel: "_CascadeModule.Kernel") -> str: ...
+    @staticmethod
+    def default_n_points(reduced_frequency: float) -> int: ...
+    @staticmethod
+    def wrap_ibpa(sigma: float) -> float: ...
+    @staticmethod
+    def resonance_ibpa(gap_chord: float, stagger: float, mach: float, reduced_frequency: float) -> Tuple[float, float]: ...
+    @staticmethod
+    def linsub(params: "_CascadeModule.CascadeParams") -> "_CascadeModule.CascadeResult": ...
+    @staticmethod
+    def aero_matrix(params: "_CascadeModule.CascadeParams") -> npt.NDArray[np.complex128]: ...
+    @staticmethod
+    def linsub_grid(
+        base: "_CascadeModule.CascadeParams", ibpa: List[float], reduced_frequency: List[float], threads: int = 1
+    ) -> npt.NDArray[np.complex128]: ...
+
+cascade: _CascadeModule
