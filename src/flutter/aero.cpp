@@ -1,0 +1,63 @@
+#include "turboflutter/flutter/aero.hpp"
+
+#include "turboflutter/core/error.hpp"
+
+#include <cmath>
+
+namespace turboflutter::flutter {
+
+using turboflutter::detail::require;
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+const cdouble kI(0.0, 1.0);
+}  // namespace
+
+cdouble theodorsen_function(double k) {
+    require(std::isfinite(k) && k > 0, "k", "finite and > 0 (semi-chord reduced frequency)", k);
+    const cdouble h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
+    const cdouble h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
+    return h1 / (h1 + kI * h0);
+}
+
+Eigen::Matrix2cd theodorsen_coefficients(double lambda, double pitch_axis) {
+    require(std::isfinite(lambda) && lambda > 0, "reduced_frequency", "finite and > 0", lambda);
+    require(std::isfinite(pitch_axis), "pitch_axis", "finite", pitch_axis);
+    const cdouble c = theodorsen_function(0.5 * lambda);
+    // LINSUB block about the leading edge (isolated flat plate, M = 0)
+    const cdouble c00 = -kPi * c - kI * kPi * lambda / 4.0;
+    const cdouble c01 = -kPi * c * (1.0 + 3.0 * kI * lambda / 4.0) - kI * kPi * lambda / 4.0 + kPi * lambda * lambda / 8.0;
+    const cdouble c10 = -kPi * c / 4.0 - kI * kPi * lambda / 8.0;
+    const cdouble c11 = -(kPi / 4.0) * (c * (1.0 + 3.0 * kI * lambda / 4.0) + 3.0 * kI * lambda / 4.0 -
+                                        9.0 * lambda * lambda / 32.0);
+    // non-dimensional force matrix on (h/c, alpha) and transfer to the axis at x_p:
+    // h_LE = h_P - x_p c alpha, m_P = m_LE - x_p c f  =>  Qp = T^T Q_LE T, T = [[1, -x_p], [0, 1]]
+    Eigen::Matrix2cd q;
+    q << kI * lambda * c00, c01, kI * lambda * c10, c11;
+    Eigen::Matrix2cd t;
+    t << 1.0, -pitch_axis, 0.0, 1.0;
+    const Eigen::Matrix2cd qp = t.transpose() * q * t;
+    Eigen::Matrix2cd out;
+    out << qp(0, 0) / (kI * lambda), qp(0, 1), qp(1, 0) / (kI * lambda), qp(1, 1);
+    return out;
+}
+
+AeroProvider theodorsen_aero() {
+    return [](const Strip& strip, int, double lambda, double) {
+        return theodorsen_coefficients(lambda, strip.pitch_axis);
+    };
+}
+
+AeroProvider no_aero() {
+    return [](const Strip&, int, double, double) -> Eigen::Matrix2cd { return Eigen::Matrix2cd::Zero(); };
+}
+
+Eigen::Matrix2cd strip_force_matrix(const Strip& strip, const Eigen::Matrix2cd& cb, double lambda) {
+    const double q = strip.density * strip.velocity * strip.velocity;
+    const double c = strip.chord;
+    Eigen::Matrix2cd out;
+    out << q * kI * lambda * cb(0, 0), q * c * cb(0, 1), q * kI * lambda * c * cb(1, 0), q * c * c * cb(1, 1);
+    return out;
+}
+
+}  // namespace turboflutter::flutter

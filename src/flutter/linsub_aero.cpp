@@ -1,0 +1,32 @@
+#include "turboflutter/cascade/linsub.hpp"
+#include "turboflutter/core/error.hpp"
+#include "turboflutter/flutter/aero.hpp"
+
+namespace turboflutter::flutter {
+
+void LinsubAeroOptions::validate() const {
+    turboflutter::detail::require(n_points == 0 || n_points >= 2, "n_points", "0 (default) or >= 2",
+                                  n_points);
+    (void)cascade::parse_kernel(kernel);
+}
+
+AeroProvider linsub_aero(const LinsubAeroOptions& options) {
+    options.validate();
+    const cascade::Kernel kernel = cascade::parse_kernel(options.kernel);
+    const int n_points = options.n_points;
+    return [kernel, n_points](const Strip& strip, int, double lambda, double sigma) -> Eigen::Matrix2cd {
+        cascade::CascadeParams p;
+        p.gap_chord = strip.gap_chord;
+        p.stagger = strip.stagger;
+        p.mach = strip.mach;
+        p.reduced_frequency = lambda;
+        p.ibpa = sigma;
+        p.n_points = n_points;
+        p.pitch_axis = strip.pitch_axis;
+        p.kernel = kernel;
+        const cascade::CascadeResult r = cascade::linsub(p);
+        return r.coefficients.topLeftCorner<2, 2>();
+    };
+}
+
+}  // namespace turboflutter::flutter

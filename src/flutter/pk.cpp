@@ -1,0 +1,283 @@
+#include "turboflutter/flutter/pk.hpp"
+
+#include "turboflutter/core/error.hpp"
+#include "turboflutter/flutter/tracking.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <exception>
+#include <mutex>
+#include <numeric>
+#include <sstream>
+#include <thread>
+
+namespace turboflutter::flutter {
+
+using turboflutter::detail::require;
+using turboflutter::detail::to_string_prec;
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+Eigen::VectorXcd normalise(const Eigen::VectorXcd& v) {
+    Eigen::Index imax = 0;
+    v.cwiseAbs().maxCoeff(&imax);
+    const double a = std::abs(v(imax));
+    if (!(a > 0)) return v;
+    Eigen::VectorXcd out = v * (std::conj(v(imax)) / a);
+    return out / out.norm();
+}
+
+}  // namespace
+
+void PkOptions::validate() const {
+    require(std::isfinite(tol) && tol > 0 && tol < 1, "tol", "in (0, 1)", tol);
+    require(max_iter >= 1, "max_iter", ">= 1", max_iter);
+    require(threads >= 1, "threads", ">= 1", threads);
+}
+
+Eigen::MatrixXcd PkResult::eigenvalues() const {
+    Eigen::MatrixXcd e(static_cast<Eigen::Index>(ibpa.size()), n_modes);
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        for (int k = 0; k < n_modes; ++k) e(static_cast<Eigen::Index>(i), k) = root(static_cast<int>(i), k).eigenvalue;
+    return e;
+}
+
+void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero_force, double omega,
+                  Eigen::VectorXcd& eigenvalues, Eigen::MatrixXcd& eigenvectors) {
+    const Eigen::Index p = structure.mass.rows();
+    Eigen::MatrixXd k_ae = structure.stiffness;
+    Eigen::MatrixXd c_ae = structure.damping_or_zero();
+    if (aero_force.size() != 0) {
+        k_ae -= aero_force.real();
+        c_ae -= aero_force.imag() / omega;
+    }
+    Eigen::LLT<Eigen::MatrixXd> llt(structure.mass);
+    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * p, 2 * p);
+    a.topRightCorner(p, p).setIdentity();
+    a.bottomLeftCorner(p, p) = -llt.solve(k_ae);
+    a.bottomRightCorner(p, p) = -llt.solve(c_ae);
+    Eigen::EigenSolver<Eigen::MatrixXd> es(a, true);
+    if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalue solver of the state matrix failed");
+    eigenvalues = es.eigenvalues();
+    eigenvectors.resize(p, 2 * p);
+    for (Eigen::Index j = 0; j < 2 * p; ++j) eigenvectors.col(j) = normalise(es.eigenvectors().col(j).head(p));
+}
+
+void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenvalues,
+                      Eigen::MatrixXcd& eigenvectors) {
+    structure.validate();
+    const int p = structure.n_modes();
+    Eigen::VectorXcd ev;
+    Eigen::MatrixXcd vec;
+    frozen_roots(structure, Eigen::MatrixXcd(), 1.0, ev, vec);
+    std::vector<int> idx;
+    for (int j = 0; j < ev.size(); ++j)
+        if (ev(j).imag() > 1e-12 * std::abs(ev(j))) idx.push_back(j);
+    if (static_cast<int>(idx.size()) < p)
+        throw InvalidArgument("structure must have P = " + std::to_string(p) +
+                              " oscillatory (under-damped) modes with the aerodynamics off, found " +
+                              std::to_string(idx.size()) + " (check that stiffness is positive definite)");
+    std::stable_sort(idx.begin(), idx.end(), [&](int a, int b) { return ev(a).imag() < ev(b).imag(); });
+    eigenvalues.resize(p);
+    eigenvectors.resize(p, p);
+    for (int k = 0; k < p; ++k) {
+        eigenvalues(k) = ev(idx[static_cast<size_t>(k)]);
+        eigenvectors.col(k) = vec.col(idx[static_cast<size_t>(k)]);
+    }
+}
+
+Eigen::MatrixXcd generalized_aero_force(const BladeModel& model, double omega, double ibpa, const AeroProvider& aero) {
+    const Eigen::Index p = model.n_modes();
+    Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(p, p);
+    for (int m = 0; m < model.n_strips(); ++m) {
+        const Strip& s = model.strips[static_cast<size_t>(m)];
+        const double lambda = omega * s.chord / s.velocity;
+        const Eigen::Matrix2cd cb = aero(s, m, lambda, ibpa);
+        if (!cb.allFinite())
+            throw std::runtime_error("aerodynamic provider returned non-finite coefficients for strip " +
+                                     std::to_string(m) + " at lambda = " + to_string_prec(lambda));
+        const Eigen::Matrix2cd q = strip_force_matrix(s, cb, lambda);
+        const Eigen::MatrixXcd u = s.mode_shape.cast<cdouble>();
+        a.noalias() += s.span * (u.transpose() * q * u);
+    }
+    return a;
+}
+
+PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
+               const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero) {
+    const int p = model.n_modes();
+    if (branch < 0 || branch >= p || s0.size() != p || v0.rows() != p || v0.cols() != p)
+        throw InvalidArgument("pk_root: branch must be in [0, P) and the structural roots must have P entries");
+    const std::complex<double> start = s0(branch);
+    PkRoot root;
+    const int n_strips = model.n_strips();
+    auto lambdas = [&](double w) {
+        Eigen::VectorXd l(n_strips);
+        for (int m = 0; m < n_strips; ++m)
+            l(m) = w * model.strips[static_cast<size_t>(m)].chord / model.strips[static_cast<size_t>(m)].velocity;
+        return l;
+    };
+    double omega = start.imag();
+    if (!(omega > 0) || !std::isfinite(omega)) {
+        root.message = "starting root is not oscillatory (Im s = " + to_string_prec(omega) + ")";
+        return root;
+    }
+    double w_old = NAN, r_old = NAN;
+    Eigen::VectorXcd ev;
+    Eigen::MatrixXcd vec;
+    for (int it = 1; it <= options.max_iter; ++it) {
+        try {
+            const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, aero);
+            frozen_roots(model.structure, a, omega, ev, vec);
+        } catch (const std::exception& e) {
+            root.iterations = it;
+            root.converged = false;
+            root.message = std::string("aerodynamics/eigen-solve failed at iteration ") + std::to_string(it) +
+                           " (w = " + to_string_prec(omega) + " rad/s): " + e.what();
+            return root;
+        }
+        std::vector<int> osc;
+        for (int j = 0; j < ev.size(); ++j)
+            if (ev(j).imag() > 1e-12 * std::abs(ev(j))) osc.push_back(j);
+        std::stable_sort(osc.begin(), osc.end(), [&](int a, int b) { return ev(a).imag() < ev(b).imag(); });
+        int best = -1;
+        if (static_cast<int>(osc.size()) != p) {
+            best = -1;  // a root became non-oscillatory: no consistent branch labelling
+        } else if (options.selection == RootSelection::Frequency) {
+            best = osc[static_cast<size_t>(branch)];
+        } else {
+            Eigen::MatrixXcd cand(p, p);
+            for (int k = 0; k < p; ++k) cand.col(k) = vec.col(osc[static_cast<size_t>(k)]);
+            best = osc[static_cast<size_t>(assign_max(mac_matrix(v0, cand))[static_cast<size_t>(branch)])];
+        }
+        root.iterations = it;
+        if (best < 0) {
+            root.converged = false;
+            root.message = "only " + std::to_string(osc.size()) + " of P = " + std::to_string(p) +
+                           " roots are oscillatory (Im s > 0) at iteration " + std::to_string(it) + " (w = " +
+                           to_string_prec(omega) + " rad/s)";
+            return root;
+        }
+        const std::complex<double> s = ev(best);
+        const double g = s.imag();
+        const double r = g - omega;
+        root.eigenvalue = s;
+        root.damping_ratio = -s.real() / std::abs(s);
+        root.frequency_hz = g / (2.0 * kPi);
+        root.reduced_frequency = lambdas(omega);
+        root.eigenvector = vec.col(best);
+        root.residual = std::abs(r) / omega;
+        if (std::abs(r) <= options.tol * omega) {
+            root.converged = true;
+            root.message.clear();
+            return root;
+        }
+        double w_next = g;  // fixed point of eq. 6.12
+        if (options.secant && it >= 2 && r != r_old) {
+            const double w_sec = omega - r * (omega - w_old) / (r - r_old);
+            if (std::isfinite(w_sec) && w_sec > 0.5 * omega && w_sec < 2.0 * omega) w_next = w_sec;
+        }
+        w_old = omega;
+        r_old = r;
+        omega = w_next;
+    }
+    root.converged = false;
+    root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +
+                   " eigen-solves (relative frequency residual " + to_string_prec(root.residual) + ", tol " +
+                   to_string_prec(options.tol) + ")";
+    return root;
+}
+
+PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
+            const AeroProvider& aero_in) {
+    model.validate();
+    options.validate();
+    require(!ibpa.empty(), "ibpa.size", ">= 1", 0.0);
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        require(std::isfinite(ibpa[i]), "ibpa[" + std::to_string(i) + "]", "finite (radians)", ibpa[i]);
+    const AeroProvider aero = aero_in ? aero_in : linsub_aero();
+    Eigen::VectorXcd s0;
+    Eigen::MatrixXcd v0;
+    structural_roots(model.structure, s0, v0);
+
+    PkResult res;
+    res.ibpa = ibpa;
+    res.n_modes = model.n_modes();
+    res.n_strips = model.n_strips();
+    const int p = res.n_modes;
+    const size_t n_tasks = ibpa.size() * static_cast<size_t>(p);
+    res.roots.resize(n_tasks);
+
+    std::atomic<size_t> next{0};
+    std::exception_ptr error;
+    std::mutex error_mutex;
+    auto worker = [&]() {
+        for (;;) {
+            const size_t t = next.fetch_add(1);
+            if (t >= n_tasks) return;
+            const size_t i = t / static_cast<size_t>(p);
+            const int k = static_cast<int>(t % static_cast<size_t>(p));
+            try {
+                PkRoot r = pk_root(model, ibpa[i], k, s0, v0, options, aero);
+                r.start_mode = k;
+                res.roots[t] = std::move(r);
+            } catch (...) {
+                std::lock_guard<std::mutex> lock(error_mutex);
+                if (!error) error = std::current_exception();
+            }
+        }
+    };
+    const int nt = static_cast<int>(std::min<size_t>(static_cast<size_t>(options.threads), n_tasks));
+    if (nt <= 1) {
+        worker();
+    } else {
+        std::vector<std::thread> pool;
+        for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
+        for (auto& th : pool) th.join();
+    }
+    if (error) std::rethrow_exception(error);
+
+    if (options.track) track_ibpa(res, v0);
+
+    // flag branches that converged onto the same root
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        for (int a = 0; a < p; ++a)
+            for (int b = a + 1; b < p; ++b) {
+                PkRoot& ra = res.root(static_cast<int>(i), a);
+                PkRoot& rb = res.root(static_cast<int>(i), b);
+                if (ra.converged && rb.converged &&
+                    std::abs(ra.eigenvalue - rb.eigenvalue) <= 1e-6 * std::abs(ra.eigenvalue)) {
+                    const std::string note = "branches started from structural modes " +
+                                             std::to_string(ra.start_mode) + " and " + std::to_string(rb.start_mode) +
+                                             " converged to the same root";
+                    ra.message = note;
+                    rb.message = note;
+                }
+            }
+
+    res.converged = true;
+    std::ostringstream msg;
+    int n_bad = 0;
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        for (int k = 0; k < p; ++k) {
+            const PkRoot& r = res.root(static_cast<int>(i), k);
+            res.iterations = std::max(res.iterations, r.iterations);
+            if (std::isfinite(r.residual)) res.residual = std::max(res.residual, r.residual);
+            if (!r.converged) {
+                res.converged = false;
+                if (n_bad < 5)
+                    msg << (n_bad ? "; " : "") << "ibpa[" << i << "] mode " << k << ": " << r.message;
+                ++n_bad;
+            }
+        }
+    if (n_bad > 5) msg << "; ... (" << n_bad << " roots not converged)";
+    res.message = msg.str();
+    return res;
+}
+
+}  // namespace turboflutter::flutter
