@@ -16,25 +16,29 @@ case "${BUILD}" in /*) ;; *) BUILD="${ROOT}/${BUILD}" ;; esac
 tf_system_deps
 tf_python_env "${BUILD}/venv"
 
+status=0
 tf_log "C++ build (${BUILD}/cmake)"
 cmake -S . -B "${BUILD}/cmake" -G Ninja -DCMAKE_BUILD_TYPE=Release \
     -DTURBOFLUTTER_BUILD_TESTS=ON -DTURBOFLUTTER_BUILD_EXAMPLES=ON -DTURBOFLUTTER_BUILD_BENCHMARKS=ON \
     -DTURBOFLUTTER_BUILD_PYTHON=OFF
-cmake --build "${BUILD}/cmake" -j "${JOBS}"
+# A build failure fails the run, but whatever did build is still tested below.
+cmake --build "${BUILD}/cmake" -j "${JOBS}" -- -k 0 || { status=1; tf_log "C++ BUILD FAILED"; }
 
-status=0
 tf_log "ctest (Catch2 tests, C++ examples, cmake consumer)"
 ctest --test-dir "${BUILD}/cmake" --output-on-failure || status=1
 
-tf_pip_install "${BUILD}/pip"
-
-tf_log "pytest tests/python (installed package)"
-rc=0
-MPLBACKEND=Agg "${PY}" -m pytest tests/python -p no:cacheprovider || rc=$?
-if [ "${rc}" -eq 5 ]; then
-    echo "error: pytest collected no tests" >&2
+if tf_pip_install "${BUILD}/pip"; then
+    tf_log "pytest tests/python (installed package)"
+    rc=0
+    MPLBACKEND=Agg "${PY}" -m pytest tests/python -p no:cacheprovider || rc=$?
+    if [ "${rc}" -eq 5 ]; then
+        echo "error: pytest collected no tests" >&2
+    fi
+    [ "${rc}" -eq 0 ] || status=1
+else
+    status=1
+    tf_log "pip install FAILED: Python tests not run"
 fi
-[ "${rc}" -eq 0 ] || status=1
 
 if [ "${status}" -eq 0 ]; then tf_log "all tests passed"; else tf_log "FAILED (see above)"; fi
 exit "${status}"
