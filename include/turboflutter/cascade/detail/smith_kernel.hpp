@@ -1,0 +1,103 @@
+#pragma once
+/// \file smith_kernel.hpp
+/// Smith's compressible cascade kernel (internal), summed to machine precision.
+///
+/// The kernel K(z), z = (x' - x)/c, is the upwash at x' on blade 0 induced by a row of bound
+/// vortices of unit circulation (blade m's vortex exp(i m sigma)) at chordwise position x on every
+/// blade, together with their shed wakes: v_y(x') = (1/c) int K((x'-x)/c) gamma(x) dx.
+/// Smith's wave representation is a sum over circumferential harmonics r of acoustic waves
+/// (upstream for z < 0, downstream for z > 0) plus the shed-vorticity wave in closed form (z > 0).
+///
+/// Summation: a window of harmonics around the acoustic centre is summed exactly; the tail is
+/// expanded in inverse powers of the circumferential wavenumber (the expansion is exact to machine
+/// precision beyond the window) and summed analytically (Hurwitz-zeta/Lerch representation) where
+/// the exponential decay is slow, or exactly term by term where it is fast.  The logarithmic
+/// singularity D(z) log|z| of the kernel is returned separately, computed independently from the
+/// branch-cut integral of the wave terms, so that the collocation can integrate it exactly.
+
+#include <Eigen/Core>
+#include <complex>
+#include <vector>
+
+namespace turboflutter::cascade::detail {
+
+using cdouble = std::complex<double>;
+
+/// Counters of one kernel evaluation.
+struct KernelStats {
+    long terms = 0;                 ///< exact series terms evaluated (window + direct tail)
+    double truncation_error = 0.0;  ///< estimated relative truncation error of the entries
+};
+
+class SmithKernel {
+public:
+    /// Angles in radians; sigma is used as given (wrap before).  Throws InvalidArgument at an
+    /// exact acoustic resonance (a harmonic with a vanishing axial wavenumber discriminant) and
+    /// for M = 0 with sigma = 0 (where the r = 0 harmonic is singular).
+    SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma);
+
+    /// One wave term: amp * exp(kappa z) (amplitude already divided by s/c).
+    struct Term {
+        cdouble amp;
+        cdouble kappa;
+    };
+    /// Term of wave `wave` (1 upstream, 2 downstream) at circumferential wavenumber beta (per chord)
+    /// with the discriminant root q = i sqrt(E) given explicitly.
+    Term term(cdouble beta, cdouble q, int wave) const;
+    /// The physical (causal) root q for a real wavenumber: E >= 0 -> i sqrt(E); E < 0 ->
+    /// -sign(W) sqrt(-E) (the wave carries energy away from the row).
+    cdouble q_physical(double beta) const;
+    /// beta_r = (sigma - 2 pi r) / (s/c).
+    double beta_r(long r) const;
+
+    /// Kernel matrix K[m,l] = K(xp[m] - x[l]) and log-coefficient matrix D[m,l] = D(xp[m] - x[l]).
+    /// No z may be 0.
+    void fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+              Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const;
+
+    /// Kernel at one point (same algorithm as fill).
+    cdouble value(double z) const;
+    /// Coefficient D(z) of log|z| in K(z), as an analytic function of z (branch-cut integral).
+    cdouble log_coefficient(double z) const;
+    /// D(z) from the Borel sum of the asymptotic tail coefficients (independent route; only
+    /// well conditioned for moderate lambda |z| / B^2).
+    cdouble log_coefficient_series(double z) const;
+    /// Coefficient of 1/z (= sqrt(1 - M^2) / (2 pi)).
+    double cauchy_coefficient() const;
+    /// Plain partial sum over |r - r_c| <= n_half of the series (for brute-force checks).
+    cdouble partial_sum(double z, long n_half) const;
+
+private:
+    struct Lattice {
+        int g = 1;          // side: rho = beta - beta_c has sign g
+        double a = 0.0;     // offset: |rho_j| = (2 pi / s) (j + a), j >= 0
+        long r0 = 0;        // harmonic index of j = 0 (r = r0 - g j)
+        int window = 1;     // j < window summed exactly
+        double a_tail = 1;  // a + window
+        int n_asym = 0;     // asymptotic order
+        double asym_error = 0.0;
+        // per wave (index 0: wave 1, 1: wave 2)
+        cdouble kappa_lin[2];
+        std::vector<cdouble> P[2];  // P[(n)*(n_asym+1) + p]
+        std::vector<cdouble> c[2];  // regular power series in z of the Hurwitz tail
+        std::vector<cdouble> d[2];  // log power series
+        double t_h = 1.0;           // |t| below which the Hurwitz series is used
+        double hurwitz_error = 0.0;
+    };
+    void setup_lattice(Lattice& L, int g) const;
+    cdouble wake(double z) const;
+    cdouble tail_hurwitz(const Lattice& L, int wave, double z) const;
+    void add_separable(double beta, int wave, const Eigen::Ref<const Eigen::VectorXd>& xp,
+                       const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::MatrixXi& mask,
+                       int mask_value, Eigen::MatrixXcd& K) const;
+    void fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                  Eigen::MatrixXcd& D, double& err) const;
+
+    double s_, theta_, mach_, lambda_, sigma_;
+    double sin_, cos_, B_, mx2_, beta_c_, delta_, r_sing_;
+    cdouble kappa0_;
+    double wake_factor_;
+    Lattice lat_[2];  // g = +1, g = -1
+};
+
+}  // namespace turboflutter::cascade::detail

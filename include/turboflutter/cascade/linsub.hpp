@@ -1,0 +1,101 @@
+#pragma once
+/// \file linsub.hpp
+/// Smith's linearized subsonic flat-plate cascade theory, as in Whitehead's LINSUB.
+///
+/// Conventions (those of LINSUB and the AGARD manual):
+/// - time factor exp(+i w t); reduced frequency lambda = w c / U on the full chord;
+/// - inter-blade phase angle sigma: blade m leads blade 0 by m*sigma; the leading edge of
+///   blade m is displaced by m*s along the circumferential axis (eta);
+/// - plunge h normal to the chord (+y), pitch alpha positive anticlockwise (trailing edge
+///   towards +y, i.e. nose down) about `pitch_axis`; lift f along +y; moment anticlockwise
+///   about the same axis;
+/// - all lengths in chords, velocities in U, pressures in rho U^2.
+///
+/// The coefficient matrix (rows / columns, LINSUB order):
+/// - columns: 0 plunge velocity h_dot, 1 pitch alpha, 2 incoming vorticity wave (upwash
+///   -w exp(-i lambda x/c)), 3 incoming pressure wave travelling upstream, 4 incoming
+///   pressure wave travelling downstream (unit pressure at the leading edge of blade 0);
+/// - rows: 0 lift f/(rho U c .), 1 moment m/(rho U c^2 .) (the pitch column carries one
+///   more U), 2 shed vorticity (wake sheet strength eps0 exp(-i lambda x/c) referred to the
+///   leading edge), 3 outgoing pressure wave travelling upstream, 4 outgoing pressure wave
+///   travelling downstream (both at the leading edge of blade 0).
+/// Rows and columns 3-4 are exactly zero where the r = 0 acoustic waves are cut off.
+
+#include <Eigen/Core>
+#include <complex>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace turboflutter::cascade {
+
+using cdouble = std::complex<double>;
+using Coeff5 = Eigen::Matrix<cdouble, 5, 5>;
+
+/// Which kernel function evaluates the induced upwash.
+enum class Kernel {
+    Auto,       ///< Smith's series, except at M = 0 and sigma = 0 where Whitehead's closed form is used
+    Smith,      ///< Smith's compressible wave series (any 0 <= M < 1; singular at M = 0, sigma = 0)
+    Whitehead,  ///< Whitehead's incompressible closed form (M = 0 only)
+};
+
+/// Parse "auto" | "smith" | "whitehead"; throws InvalidArgument otherwise.
+Kernel parse_kernel(const std::string& name);
+/// Lower-case name of a kernel.
+std::string kernel_name(Kernel k);
+
+/// Default number of collocation points: gives <= 1e-8 relative error for lambda <= 2
+/// and <= 1e-6 up to lambda = 5.
+int default_n_points(double reduced_frequency);
+
+/// Inputs of one cascade solve.  Angles in radians.
+struct CascadeParams {
+    double gap_chord = 1.0;          ///< s/c, > 0
+    double stagger = 0.0;            ///< theta [rad], |theta| < pi/2
+    double mach = 0.0;               ///< 0 <= M < 1
+    double reduced_frequency = 0.0;  ///< lambda = w c / U >= 0
+    double ibpa = 0.0;               ///< sigma [rad], any finite value, wrapped to (-pi, pi]
+    int n_points = 0;                ///< collocation points (>= 2); 0 selects default_n_points()
+    double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE (finite)
+    Kernel kernel = Kernel::Auto;
+
+    /// Throws InvalidArgument naming the parameter and the allowed range.
+    /// Also rejects lambda = sigma = 0 (actuator-disc limit) and an exact acoustic resonance.
+    void validate() const;
+};
+
+/// Result of one cascade solve.
+struct CascadeResult {
+    Coeff5 coefficients = Coeff5::Zero();  ///< LINSUB matrix (see file comment)
+    bool waves_propagate = false;          ///< r = 0 acoustic waves propagate (between the resonances)
+    double resonance_ibpa_lower = 0.0;     ///< lower r = 0 resonance IBPA [rad] (eq. 3.36)
+    double resonance_ibpa_upper = 0.0;     ///< upper r = 0 resonance IBPA [rad] (eq. 3.36)
+    int n_points = 0;                      ///< collocation points used
+    Kernel kernel_used = Kernel::Smith;    ///< kernel actually used
+    long series_terms = 0;                 ///< kernel series terms evaluated (all matrix entries)
+    double truncation_error = 0.0;         ///< estimated relative truncation error of the kernel entries
+};
+
+/// Wrap an angle to (-pi, pi].
+double wrap_ibpa(double sigma);
+
+/// The two r = 0 acoustic-resonance IBPAs (eq. 3.36), lower first [rad].  At lambda = 0 or
+/// M = 0 both are 0.
+std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
+                                         double reduced_frequency);
+
+/// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix.
+CascadeResult linsub(const CascadeParams& params);
+
+/// Conventional aerodynamic matrix H_am of eq. 4.14 about `params.pitch_axis`:
+/// [[C_L_y, C_L_theta], [C_M_y, C_M_theta]] with theta pitch-up positive (clockwise) about the
+/// axis, y plunge displacement in chords, lift per rho U^2 c / 2, moment per rho U^2 c^2 / 2.
+Eigen::Matrix2cd aero_matrix(const CascadeParams& params);
+
+/// Solve over an IBPA x reduced-frequency grid with `threads` worker threads.
+/// Returns ibpa.size() * reduced_frequency.size() matrices, index i_ibpa * n_lambda + i_lambda.
+/// The result does not depend on the thread count.
+std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<double>& ibpa,
+                                const std::vector<double>& reduced_frequency, int threads = 1);
+
+}  // namespace turboflutter::cascade

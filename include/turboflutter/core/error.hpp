@@ -1,0 +1,43 @@
+#pragma once
+/// \file error.hpp
+/// Input validation helpers shared by every module.
+///
+/// Every public function of turboflutter validates its inputs and throws
+/// turboflutter::InvalidArgument (derived from std::invalid_argument, which the
+/// Python bindings translate to ValueError) with a message that names the
+/// parameter and the allowed range.  No function returns NaN for bad input.
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace turboflutter {
+
+/// Thrown for any invalid input; the message names the parameter and the allowed range.
+class InvalidArgument : public std::invalid_argument {
+public:
+    explicit InvalidArgument(const std::string& what) : std::invalid_argument(what) {}
+};
+
+namespace detail {
+
+template <class T>
+std::string to_string_prec(const T& v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+}
+
+/// Throw InvalidArgument("<name> must be <range>, got <value>") unless ok.
+inline void require(bool ok, const std::string& name, const std::string& range, double value) {
+    if (!ok) throw InvalidArgument(name + " must be " + range + ", got " + to_string_prec(value));
+}
+
+inline void require_finite(double value, const std::string& name) {
+    require(std::isfinite(value), name, "finite", value);
+}
+
+}  // namespace detail
+}  // namespace turboflutter

@@ -1,0 +1,284 @@
+#include "turboflutter/cascade/linsub.hpp"
+
+#include <Eigen/LU>
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "turboflutter/cascade/detail/collocation.hpp"
+#include "turboflutter/cascade/detail/smith_kernel.hpp"
+#include "turboflutter/cascade/detail/whitehead_kernel.hpp"
+#include "turboflutter/core/error.hpp"
+
+namespace turboflutter::cascade {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr cdouble kI(0.0, 1.0);
+using turboflutter::detail::require;
+using turboflutter::detail::require_finite;
+}  // namespace
+
+Kernel parse_kernel(const std::string& name) {
+    if (name == "auto") return Kernel::Auto;
+    if (name == "smith") return Kernel::Smith;
+    if (name == "whitehead") return Kernel::Whitehead;
+    throw InvalidArgument("kernel must be one of 'auto', 'smith', 'whitehead', got '" + name + "'");
+}
+
+std::string kernel_name(Kernel k) {
+    switch (k) {
+        case Kernel::Auto: return "auto";
+        case Kernel::Smith: return "smith";
+        case Kernel::Whitehead: return "whitehead";
+    }
+    return "auto";
+}
+
+int default_n_points(double reduced_frequency) {
+    if (!(reduced_frequency <= 2.0)) return 40;
+    return 24;
+}
+
+double wrap_ibpa(double sigma) {
+    double w = std::remainder(sigma, 2.0 * kPi);  // [-pi, pi]
+    if (w <= -kPi) w += 2.0 * kPi;
+    return w;
+}
+
+std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
+                                         double reduced_frequency) {
+    const double me = mach * std::sin(stagger);
+    const double mx = mach * std::cos(stagger);
+    const double f = mach * reduced_frequency * gap_chord / (1.0 - mach * mach);
+    const double root = std::sqrt(1.0 - mx * mx);
+    return {(me - root) * f, (me + root) * f};
+}
+
+void CascadeParams::validate() const {
+    require_finite(gap_chord, "gap_chord");
+    require(gap_chord > 0.0, "gap_chord", "> 0", gap_chord);
+    require(gap_chord <= 1e4, "gap_chord", "<= 1e4 (use a larger value only as an isolated airfoil)",
+            gap_chord);
+    require_finite(stagger, "stagger");
+    require(std::abs(stagger) < 0.5 * kPi, "stagger", "in (-90, 90) deg", stagger);
+    require_finite(mach, "mach");
+    require(mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
+    require_finite(reduced_frequency, "reduced_frequency");
+    require(reduced_frequency >= 0.0, "reduced_frequency", ">= 0", reduced_frequency);
+    require(reduced_frequency <= 100.0, "reduced_frequency", "<= 100", reduced_frequency);
+    require_finite(ibpa, "ibpa");
+    require_finite(pitch_axis, "pitch_axis");
+    if (n_points != 0) require(n_points >= 2 && n_points <= 1024, "n_points", "in [2, 1024] (or 0 for the default)", n_points);
+    const double sw = wrap_ibpa(ibpa);
+    if (reduced_frequency == 0.0 && sw == 0.0)
+        throw InvalidArgument(
+            "reduced_frequency and ibpa: lambda = 0 with sigma = 0 is the actuator-disc limit, "
+            "outside the flat-plate cascade theory; use reduced_frequency > 0 or ibpa != 0");
+    if (kernel == Kernel::Whitehead && mach != 0.0)
+        throw InvalidArgument("kernel: 'whitehead' is the incompressible kernel and needs mach = 0, got mach = " +
+                              turboflutter::detail::to_string_prec(mach));
+    if (kernel == Kernel::Smith && mach == 0.0 && sw == 0.0)
+        throw InvalidArgument(
+            "kernel: Smith's series is singular at mach = 0 with ibpa = 0; use kernel 'auto' or 'whitehead'");
+    // exact resonance of the r = 0 harmonic (other harmonics are checked by the kernel)
+    if (mach > 0.0 && reduced_frequency > 0.0) {
+        const double beta = sw / gap_chord;
+        const double N = reduced_frequency * reduced_frequency + 2.0 * reduced_frequency * beta * std::sin(stagger) + beta * beta;
+        const double E = beta * beta - mach * mach * N;
+        if (std::abs(E) <= 1e-14 * (beta * beta + mach * mach * std::abs(N))) {
+            const auto res = resonance_ibpa(gap_chord, stagger, mach, reduced_frequency);
+            throw InvalidArgument("ibpa: exactly at an acoustic resonance (resonance IBPAs " +
+                                  turboflutter::detail::to_string_prec(res.first * 180.0 / kPi) + " and " +
+                                  turboflutter::detail::to_string_prec(res.second * 180.0 / kPi) +
+                                  " deg); the coefficients are finite on either side");
+        }
+    }
+}
+
+namespace {
+
+struct KernelMatrices {
+    Eigen::MatrixXcd K, D;
+    long terms = 0;
+    double err = 0.0;
+    Kernel used = Kernel::Smith;
+};
+
+KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detail::Collocation& col) {
+    KernelMatrices km;
+    Kernel k = p.kernel;
+    if (k == Kernel::Auto) k = p.mach == 0.0 ? Kernel::Whitehead : Kernel::Smith;
+    km.used = k;
+    const int n = col.n_points;
+    if (k == Kernel::Smith) {
+        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma);
+        detail::KernelStats st;
+        sk.fill(col.xp, col.x, km.K, km.D, st);
+        km.terms = st.terms;
+        km.err = st.truncation_error;
+    } else {
+        detail::WhiteheadInputs in{p.gap_chord, p.stagger, p.reduced_frequency, sigma};
+        std::vector<double> z(static_cast<std::size_t>(n) * n);
+        for (int l = 0; l < n; ++l)
+            for (int m = 0; m < n; ++m) z[static_cast<std::size_t>(l) * n + m] = col.xp[m] - col.x[l];
+        std::vector<cdouble> out(z.size());
+        detail::whitehead_kernel(z.data(), static_cast<int>(z.size()), in, out.data());
+        km.K.resize(n, n);
+        km.D.resize(n, n);
+        for (int l = 0; l < n; ++l)
+            for (int m = 0; m < n; ++m) {
+                const std::size_t i = static_cast<std::size_t>(l) * n + m;
+                km.K(m, l) = out[i];
+                km.D(m, l) = detail::whitehead_log_coefficient(z[i], in);
+            }
+        km.terms = 0;
+        km.err = 1e-13;
+    }
+    return km;
+}
+
+}  // namespace
+
+CascadeResult linsub(const CascadeParams& params) {
+    params.validate();
+    CascadeParams p = params;
+    const double sigma = wrap_ibpa(p.ibpa);
+    const int n = p.n_points == 0 ? default_n_points(p.reduced_frequency) : p.n_points;
+    const auto colp = detail::collocation(n);
+    const detail::Collocation& col = *colp;
+    const double lam = p.reduced_frequency;
+    const double th = p.stagger, s = p.gap_chord, M = p.mach;
+
+    KernelMatrices km = kernel_matrices(p, sigma, col);
+    Eigen::MatrixXcd A = km.K + km.D.cwiseProduct(col.log_correction.cast<cdouble>());
+
+    CascadeResult res;
+    res.n_points = n;
+    res.kernel_used = km.used;
+    res.series_terms = km.terms;
+    res.truncation_error = km.err;
+    const auto r = resonance_ibpa(s, th, M, lam);
+    res.resonance_ibpa_lower = r.first;
+    res.resonance_ibpa_upper = r.second;
+
+    // r = 0 acoustic waves
+    const double beta0 = sigma / s;
+    const double N0 = lam * lam + 2.0 * lam * beta0 * std::sin(th) + beta0 * beta0;
+    const double E0 = beta0 * beta0 - M * M * N0;
+    res.waves_propagate = M > 0.0 && E0 < 0.0;
+    cdouble alpha[2], cfac[2], kx[2], omega[2];
+    if (res.waves_propagate) {
+        const double W = lam + beta0 * std::sin(th);
+        const cdouble q = cdouble(W > 0.0 ? -std::sqrt(-E0) : std::sqrt(-E0), 0.0);
+        const double mx2 = M * M * std::cos(th) * std::cos(th);
+        for (int j = 0; j < 2; ++j) {
+            const double sw = j == 0 ? -1.0 : 1.0;  // 0: upstream wave, 1: downstream wave
+            alpha[j] = (M * M * std::cos(th) * W + sw * q) / (1.0 - mx2);
+            cfac[j] = (sw * (beta0 + lam * std::sin(th)) - beta0 * lam * std::cos(th) / q) / (2.0 * N0);
+            kx[j] = alpha[j] * std::cos(th) + beta0 * std::sin(th);
+            omega[j] = lam + kx[j];
+        }
+    }
+    const int ncol = res.waves_propagate ? 5 : 3;
+    Eigen::MatrixXcd U = Eigen::MatrixXcd::Zero(n, ncol);
+    for (int m = 0; m < n; ++m) {
+        const double xm = col.xp[m];
+        U(m, 0) = 1.0;
+        U(m, 1) = 1.0 + kI * lam * xm;
+        U(m, 2) = -std::exp(-kI * lam * xm);
+        if (res.waves_propagate)
+            for (int j = 0; j < 2; ++j)
+                U(m, 3 + j) = (beta0 * std::cos(th) - alpha[j] * std::sin(th)) / omega[j] * std::exp(kI * kx[j] * xm);
+    }
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
+    const Eigen::MatrixXcd G = lu.solve(U);
+    Coeff5 C = Coeff5::Zero();
+    for (int c = 0; c < ncol; ++c) {
+        cdouble lift = 0.0, mom = 0.0, shed = 0.0, up = 0.0, down = 0.0;
+        for (int l = 0; l < n; ++l) {
+            const cdouble g = G(l, c);
+            const double xl = col.x[l];
+            lift -= g;
+            mom -= xl * g;
+            shed -= kI * lam * std::exp(kI * lam * xl) * g;
+            if (res.waves_propagate) {
+                up += std::exp(-kI * kx[0] * xl) * g;
+                down += std::exp(-kI * kx[1] * xl) * g;
+            }
+        }
+        C(0, c) = lift;
+        C(1, c) = mom;
+        C(2, c) = shed;
+        if (res.waves_propagate) {
+            C(3, c) = -omega[0] * cfac[0] / s * up;
+            C(4, c) = -omega[1] * cfac[1] / s * down;
+        }
+    }
+    // pitch and moment about pitch_axis: alpha about x_p means h_LE = -x_p alpha
+    const double xa = p.pitch_axis;
+    if (xa != 0.0) {
+        C.col(1) -= kI * lam * xa * C.col(0);
+        C.row(1) -= xa * C.row(0);
+    }
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j)
+            if (!std::isfinite(C(i, j).real()) || !std::isfinite(C(i, j).imag()))
+                throw std::runtime_error("linsub: non-finite coefficient (internal error); please report the inputs");
+    res.coefficients = C;
+    return res;
+}
+
+Eigen::Matrix2cd aero_matrix(const CascadeParams& params) {
+    CascadeParams p = params;
+    p.pitch_axis = 0.0;
+    const CascadeResult r = linsub(p);
+    const double x = params.pitch_axis;
+    Eigen::Matrix2cd T1, D, T2;
+    T1 << 1.0, 0.0, x, -1.0;
+    D << kI * p.reduced_frequency, 0.0, 0.0, 1.0;
+    T2 << 1.0, x, 0.0, -1.0;
+    return 2.0 * T1 * r.coefficients.topLeftCorner<2, 2>() * D * T2;
+}
+
+std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<double>& ibpa,
+                                const std::vector<double>& reduced_frequency, int threads) {
+    require(threads >= 1 && threads <= 256, "threads", "in [1, 256]", threads);
+    const std::size_t ni = ibpa.size(), nl = reduced_frequency.size();
+    // validate everything first so that errors are raised before any work
+    for (std::size_t i = 0; i < ni; ++i)
+        for (std::size_t j = 0; j < nl; ++j) {
+            CascadeParams p = base;
+            p.ibpa = ibpa[i];
+            p.reduced_frequency = reduced_frequency[j];
+            p.validate();
+        }
+    std::vector<Coeff5> out(ni * nl);
+    const std::size_t total = ni * nl;
+    const int nt = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(total, 1)));
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(nt));
+    auto work = [&](int t) {
+        try {
+            for (std::size_t k = static_cast<std::size_t>(t); k < total; k += static_cast<std::size_t>(nt)) {
+                CascadeParams p = base;
+                p.ibpa = ibpa[k / nl];
+                p.reduced_frequency = reduced_frequency[k % nl];
+                out[k] = linsub(p).coefficients;
+            }
+        } catch (...) {
+            errors[static_cast<std::size_t>(t)] = std::current_exception();
+        }
+    };
+    if (nt <= 1) {
+        work(0);
+    } else {
+        std::vector<std::thread> pool;
+        for (int t = 0; t < nt; ++t) pool.emplace_back(work, t);
+        for (auto& th : pool) th.join();
+    }
+    for (auto& e : errors)
+        if (e) std::rethrow_exception(e);
+    return out;
+}
+
+}  // namespace turboflutter::cascade
