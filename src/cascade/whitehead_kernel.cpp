@@ -423,14 +423,52 @@ cd segment_integral(cd u0, cd c, double p, double q) {
     return total;
 }
 
+/// Same quantity as segment_integral(u0, c, p, q) when the factor e^{i lambda t} is
+/// negligible (< e^{-41}/(1+h)^2) beyond the height Y = (41 + 2 log(1+h))/lambda < h cos(theta):
+/// the segment t0 -> t0 + zeta is replaced by the path t0 -> t0 + iY -> t0 + iY + Re(zeta) ->
+/// t0 + zeta (no pole lies between the two paths: A's poles are on the lines Im t = n h
+/// cos(theta)), and only its first, non-oscillating leg is kept:
+///   (1/zeta) i int_0^Y e^{-lambda y} A((t0 + i y) d/h) dy,  d = e^{+/- i theta}.
+cd vertical_integral(double t0, cd d, cd zeta, double p, double q, const Params& P, double Y) {
+    const double h = P.h;
+    auto dist = [&](double y1, double y2) {
+        // poles of A at t = n zeta
+        double best = kInf;
+        for (int n = -3; n <= 3; ++n) {
+            const cd pn = double(n) * zeta;
+            const double dx = pn.real() - t0;
+            const double yi = pn.imag();
+            const double dy = yi < y1 ? y1 - yi : (yi > y2 ? yi - y2 : 0.0);
+            best = std::min(best, std::sqrt(dx * dx + dy * dy));
+        }
+        return best;
+    };
+    std::vector<Panel> panels;
+    panels.reserve(32);
+    make_panels(0.0, Y, P.lambda + kTwoPi / h, dist, panels);
+    const cd dh = d / h;
+    auto f = [&](double y) { return std::exp(-P.lambda * y) * afun(cd(t0, y) * dh, p, q); };
+    cd total = 0.0;
+    for (const Panel& pn : panels) total += integrate_panel(pn, f);
+    return cd(0.0, 1.0) * total / zeta;
+}
+
 cd upstream_integral(double t0, const Params& P) {
     const cd u0 = t0 * P.eth / P.h;
     const cd v0 = std::conj(u0);
     const double lh = P.lambda * P.h;
     const cd cA = -lh * std::conj(P.eth);  // i lambda zeta_A, zeta_A = i h e^{-i theta}
     const cd cB = -lh * P.eth;             // i lambda zeta_B, zeta_B = i h e^{+i theta}
-    const cd NA = segment_integral(u0, cA, P.pA, P.qA);
-    const cd NB = segment_integral(v0, cB, P.pB, P.qB);
+    const double Y = (41.0 + 2.0 * std::log1p(P.h)) / P.lambda;
+    cd NA, NB;
+    if (P.lambda * Y + 10.0 <= lh * P.ct) {
+        const cd zA(P.h * P.st, P.h * P.ct), zB(-P.h * P.st, P.h * P.ct);
+        NA = vertical_integral(t0, P.eth, zA, P.pA, P.qA, P, Y);
+        NB = vertical_integral(t0, std::conj(P.eth), zB, P.pB, P.qB, P, Y);
+    } else {
+        NA = segment_integral(u0, cA, P.pA, P.qA);
+        NB = segment_integral(v0, cB, P.pB, P.qB);
+    }
     const cd dA = cexpm1(cA + cd(0.0, P.sigma));
     const cd dB = cexpm1(cB - cd(0.0, P.sigma));
     const cd phase = std::exp(cd(0.0, P.lambda * t0));

@@ -337,6 +337,25 @@ TEST_CASE("whitehead_kernel vs brute-force quadrature of eq. 3.15", "[cascade][w
     }
 }
 
+TEST_CASE("whitehead_kernel vs brute force where lambda h cos(theta) is large",
+          "[cascade][whitehead]") {
+    // lambda h cos(theta) ~ 49 and 78: the factor exp(i lambda t) decays by that many e-folds
+    // along one period of the row in the complex plane, so the upstream contour is shortened.
+    // h = 5: the straight contour segment is cut; h = 8: only its first (vertical) leg is kept.
+    for (double h : {5.0, 8.0}) {
+        const WhiteheadInputs in{h, 0.2, 10.0, kPi};
+        const double L = 13.3 * h;  // exp(-pi L cos(theta)/h) ~ 1e-18
+        const double zs[] = {-0.4, 0.02, 0.85};
+        std::vector<cd> got(std::size(zs));
+        whitehead_kernel(zs, int(std::size(zs)), in, got.data());
+        for (std::size_t i = 0; i < std::size(zs); ++i) {
+            const cd ref = kernel_from_wake(zs[i], in, wake_brute(zs[i], in, L));
+            INFO("h=" << h << " z=" << zs[i] << " got=" << got[i] << " ref=" << ref);
+            CHECK(rel(got[i], ref, std::abs(whitehead_v(zs[i], in))) < 1e-13);
+        }
+    }
+}
+
 TEST_CASE("brute-force wake reference is converged (sanity of the test's own reference)",
           "[cascade][whitehead]") {
     const WhiteheadInputs in{0.5, deg(80), 2.0, kPi};
