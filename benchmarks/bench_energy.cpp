@@ -85,8 +85,19 @@ int main(int argc, char** argv) {
         Eigen::ArrayXd xi;
         const auto t = time_ms(reps, [&] { xi = te::damping_vs_ibpa(p, ibpa, c.mode, 1); });
         checksum += xi.sum();
-        std::printf("360-point damping curve, %s: min %.3f ms, median %.3f ms (%.1f us per IBPA; n_points %d)\n",
-                    c.name, t.first, t.second, 1e3 * t.first / 360.0, tc::default_n_points(c.lambda));
+        // the same 360 cascade solves alone: the energy layer's own cost is the difference
+        const auto ts = time_ms(reps, [&] {
+            for (Eigen::Index i = 0; i < ibpa.size(); ++i) {
+                tc::CascadeParams q = p;
+                q.ibpa = ibpa(i);
+                checksum += 1e-300 * tc::linsub(q).coefficients(0, 0).real();
+            }
+        });
+        std::printf("360-point damping curve, %s:\n"
+                    "  curve min %.3f ms, median %.3f ms (%.1f us per IBPA; n_points %d) -> target <= 10 ms: %s\n"
+                    "  the 360 cascade::linsub solves alone: min %.3f ms, median %.3f ms\n",
+                    c.name, t.first, t.second, 1e3 * t.first / 360.0, tc::default_n_points(c.lambda),
+                    t.first <= 10.0 ? "met" : "NOT met", ts.first, ts.second);
     }
 
     // The energy formulas alone (closed form and time integration) on 360 given matrices.
