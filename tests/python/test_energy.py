@@ -13,7 +13,10 @@ Expected values come from independent sources:
   C_w = pi Im(q^H H q).
 """
 
+import json
 import math
+import os
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -25,6 +28,7 @@ HAVE_CASCADE = bool(getattr(tf._core.energy, "have_cascade", False))
 needs_cascade = pytest.mark.skipif(not HAVE_CASCADE, reason="the cascade solver is not in this build yet")
 
 EULER = 0.57721566490153286061
+REF = Path(os.environ.get("TURBOFLUTTER_REFERENCE_DIR", Path(__file__).resolve().parents[2].parent / "shared" / "reference"))
 
 
 # --------------------------------------------------------------------------- independent references
@@ -200,18 +204,38 @@ def test_invalid_input_given_coefficients():
 SC1 = dict(gap_chord=0.75, stagger_deg=55.0, mach=0.18, reduced_frequency=0.244)
 
 
+def test_top_level_api():
+    # the acceptance checks call tf.aerodynamic_damping / tf.work_per_cycle
+    assert tf.aerodynamic_damping is energy.aerodynamic_damping
+    assert tf.work_per_cycle is energy.work_per_cycle
+
+
+@needs_cascade
+def test_sc1_sigma0_damping_from_printed_linsub_matrix():
+    """The original program's printed SC1 matrix (about the leading edge, 5 digits) as given coefficients."""
+    with open(REF / "linsub_reference.json") as f:
+        ref = json.load(f)["sc1_sigma0"]
+    c = np.array([[complex(z["re"], z["im"]) for z in row] for row in ref["coefficients"]])
+    lam = ref["reduced_frequency"]
+    for mode, x in (("pitch", 0.0), ("pitch", 0.5), ("plunge", 0.5)):
+        expected = energy.damping_from_coefficients(c, lam, mode, pitch_axis=x, coefficient_axis=0.0)
+        got = tf.aerodynamic_damping(ref["gap_chord"], ref["stagger_deg"], ref["mach"], lam, ref["ibpa_deg"],
+                                     mode=mode, pitch_axis=x)
+        assert got == pytest.approx(expected, abs=3e-4)
+
+
 @needs_cascade
 @pytest.mark.parametrize("lam", [0.1, 0.5, 1.0, 2.0])
 def test_isolated_limit_plunge_vs_theodorsen(lam):
     xi = tf.aerodynamic_damping(1000.0, 0.0, 0.0, lam, 180.0, mode="plunge")
-    assert xi == pytest.approx(xi_plunge_theodorsen(lam), rel=2e-4)
+    assert xi == pytest.approx(xi_plunge_theodorsen(lam), rel=2e-5)
 
 
 @needs_cascade
 @pytest.mark.parametrize("x", [0.0, 0.5])
 def test_isolated_limit_pitch_vs_theodorsen(x):
     xi = tf.aerodynamic_damping(1000.0, 0.0, 0.0, 0.5, 180.0, mode="pitch", pitch_axis=x)
-    assert xi == pytest.approx(xi_pitch_theodorsen(0.5, x), rel=2e-4, abs=1e-5)
+    assert xi == pytest.approx(xi_pitch_theodorsen(0.5, x), rel=2e-5, abs=1e-6)
 
 
 @needs_cascade

@@ -80,7 +80,7 @@ TEST_CASE("isolated-plate limit: plunge damping vs Theodorsen", "[energy][cascad
     for (double lambda : {0.1, 0.5, 1.0, 2.0}) {
         INFO("lambda = " << lambda);
         const double xi = te::aerodynamic_damping(isolated(lambda, 0.5), te::Mode::Plunge);
-        CHECK(xi == Approx(theodorsen_plunge_damping(lambda)).epsilon(2e-4));
+        CHECK(xi == Approx(theodorsen_plunge_damping(lambda)).epsilon(2e-5));
     }
 }
 
@@ -88,7 +88,7 @@ TEST_CASE("isolated-plate limit: pitch damping vs Theodorsen", "[energy][cascade
     for (double x : {0.0, 0.25, 0.5, 0.75}) {
         INFO("x = " << x);
         const double xi = te::aerodynamic_damping(isolated(0.5, x), te::Mode::Pitch);
-        CHECK(xi == Approx(theodorsen_pitch_damping(0.5, x)).epsilon(2e-4).margin(1e-5));
+        CHECK(xi == Approx(theodorsen_pitch_damping(0.5, x)).epsilon(2e-5).margin(1e-6));
     }
 }
 
