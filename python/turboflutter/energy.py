@@ -136,8 +136,8 @@ def _n_points(value) -> int:
 
 
 def _threads(value) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) or int(value) < 1:
-        raise ValueError(f"threads must be an integer >= 1, got {value!r}")
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) or not 1 <= int(value) <= 256:
+        raise ValueError(f"threads must be an integer in [1, 256], got {value!r}")
     return int(value)
 
 
@@ -227,7 +227,7 @@ def aerodynamic_damping(
     kernel : {"auto", "smith", "whitehead"}, optional
         Kernel of the cascade solver (see :func:`turboflutter.linsub`).
     threads : int, optional
-        Worker threads (>= 1) for arrays of points; the result does not depend on it.
+        Worker threads (1 to 256) for arrays of points; the result does not depend on it.
 
     Returns
     -------

@@ -17,7 +17,9 @@ namespace {
 
 using detail::require;
 
-void check_threads(int threads) { require(threads >= 1, "threads", ">= 1", static_cast<double>(threads)); }
+void check_threads(int threads) {
+    require(threads >= 1 && threads <= 256, "threads", "in [1, 256]", static_cast<double>(threads));
+}
 
 /// Run body(i) for i in [0, n) on up to `threads` threads (contiguous chunks); rethrows the first
 /// exception.

@@ -46,7 +46,7 @@ struct CascadeSweep {
     cascade::CascadeParams at(Eigen::Index i) const;
 };
 
-/// Pure-mode damping at every point of the sweep, evaluated on `threads` >= 1 worker threads
+/// Pure-mode damping at every point of the sweep, evaluated on `threads` in [1, 256] worker threads
 /// (the result does not depend on the thread count).
 Eigen::ArrayXd aerodynamic_damping(const CascadeSweep& sweep, Mode mode, int threads = 1);
 
