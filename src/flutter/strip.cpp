@@ -13,7 +13,9 @@ using turboflutter::detail::require;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-std::string field(int index, const char* name) { return "strips[" + std::to_string(index) + "]." + name; }
+std::string field(int index, const char* name) {
+    return index < 0 ? std::string("strip.") + name : "strips[" + std::to_string(index) + "]." + name;
+}
 }  // namespace
 
 void Strip::validate(int index, int n_modes) const {

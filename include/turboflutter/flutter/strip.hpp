@@ -38,7 +38,8 @@ struct Strip {
     double incidence = std::numeric_limits<double>::quiet_NaN();
 
     /// Throws InvalidArgument "strips[<index>].<field> must be <range>, got <value>" for the
-    /// first invalid field; `n_modes` < 0 skips the mode-shape column check.
+    /// first invalid field ("strip.<field>" when index < 0); `n_modes` < 0 skips the mode-shape
+    /// column check.
     void validate(int index = 0, int n_modes = -1) const;
 };
 

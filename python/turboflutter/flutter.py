@@ -1,0 +1,662 @@
+"""p-k flutter eigenvalues of turbomachine blade rows (chapter 6 of the theory).
+
+A blade is described in ``P`` modal coordinates ``q`` by its modal mass, stiffness and (optional)
+damping matrices and by ``M`` aerodynamic strips.  Each strip carries a ``(2, P)`` mode-shape
+block ``U_m``: row 0 plunge ``h`` [m] normal to the chord, row 1 pitch ``alpha`` [rad] positive
+anticlockwise (trailing edge towards +y, as in LINSUB) about the strip's pitch axis.  The
+generalized aerodynamic force is ``sum_m span_m U_m^T Q_m U_m`` with
+
+``Q_m = rho V^2 [[i lambda C00, c C01], [i lambda c C10, c^2 C11]]``
+
+built from the LINSUB coefficients ``C`` (time factor ``exp(+i w t)``, lambda = w c / V).
+Eigenvalues ``s`` have ``Im s > 0``; a root is stable when ``Re s < 0``; the damping ratio is
+``-Re s / |s|``.  Angles are in degrees in this module (``*_deg``).
+
+Examples
+--------
+>>> import numpy as np
+>>> import turboflutter.flutter as fl
+>>> s = fl.Strip(chord=0.1, span=1.0, gap_chord=1e4, stagger_deg=0.0, mach=0.0, velocity=30.0,
+...              density=1.2, mode_shape=np.eye(2), pitch_axis=0.4)
+>>> m = fl.BladeModel(mass=np.diag([1.0, 0.002]), stiffness=np.diag([4e3, 30.0]), strips=[s])
+>>> r = fl.pk(m, ibpa_deg=[180.0], aero="theodorsen")
+>>> bool(r.converged.all())
+True
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, List, Optional, Sequence, Union
+
+import numpy as np
+
+from ._core import flutter as _c
+
+__all__ = [
+    "Strip",
+    "BladeModel",
+    "StructuralTable",
+    "RotorBlade",
+    "PkResult",
+    "Crossing",
+    "BoundaryResult",
+    "pk",
+    "rotor_strips",
+    "flutter_boundary",
+    "structural_roots",
+    "generalized_aero_force",
+    "modal_structure",
+    "modal_mass",
+    "flat_plate_section",
+    "cantilever_bending_shape",
+    "cantilever_torsion_shape",
+    "theodorsen_function",
+    "theodorsen_coefficients",
+    "gap_chord_from_radius",
+    "mac",
+    "mac_matrix",
+    "track_sweep",
+]
+
+
+def _deg2rad(x):
+    return np.deg2rad(np.asarray(x, dtype=float))
+
+
+class Strip:
+    """One spanwise station of a blade.
+
+    Parameters
+    ----------
+    chord : float
+        Chord ``c`` [m], > 0.
+    span : float
+        Strip width ``Delta r`` [m], > 0.
+    stagger_deg : float
+        Stagger [deg] passed to LINSUB, ``|stagger| < 90``.
+    mach : float
+        Relative Mach number, ``0 <= M < 1``.
+    velocity : float
+        Relative velocity ``V`` [m/s], > 0.
+    density : float
+        Density [kg/m^3], > 0.
+    mode_shape : array_like, shape (2, P)
+        Row 0 plunge ``h`` [m] normal to the chord, row 1 pitch ``alpha`` [rad] anticlockwise about
+        the pitch axis, per unit modal coordinate.
+    gap_chord : float, optional
+        Gap-to-chord ratio ``s/c``; alternatively give ``radius`` and ``n_blades``
+        (``s = 2 pi r / N``).
+    pitch_axis : float
+        Pitch and moment axis, chord fraction from the leading edge (default 0.5).
+    radius : float, optional
+        Station radius [m] (informational unless used for ``gap_chord``).
+    n_blades : int, optional
+        Number of blades (with ``radius``, gives ``gap_chord``).
+
+    Raises
+    ------
+    ValueError
+        Naming the field and its allowed range (``strip.<field>``; inside a BladeModel the message
+        names ``strips[<index>].<field>``).
+    """
+
+    def __init__(self, chord, span, stagger_deg, mach, velocity, density, mode_shape, gap_chord=None,
+                 pitch_axis=0.5, radius=None, n_blades=None):
+        c = _c.Strip()
+        c.chord = float(chord)
+        c.span = float(span)
+        if gap_chord is None:
+            if radius is None or n_blades is None:
+                raise ValueError("strip.gap_chord must be given, or radius and n_blades (s = 2 pi r / N)")
+            gap_chord = _c.gap_chord_from_radius(float(radius), int(n_blades), float(chord))
+        c.gap_chord = float(gap_chord)
+        c.stagger = float(np.deg2rad(stagger_deg))
+        c.mach = float(mach)
+        c.velocity = float(velocity)
+        c.density = float(density)
+        c.pitch_axis = float(pitch_axis)
+        u = np.atleast_2d(np.asarray(mode_shape, dtype=float))
+        if u.ndim != 2 or u.shape[0] != 2:
+            raise ValueError(f"strip.mode_shape must have shape (2, P), got {np.shape(mode_shape)}")
+        c.mode_shape = u
+        c.radius = 0.0 if radius is None else float(radius)
+        c.validate(-1, -1)
+        self._c = c
+
+    @classmethod
+    def _from_core(cls, c) -> "Strip":
+        s = cls.__new__(cls)
+        s._c = c
+        return s
+
+    chord = property(lambda self: self._c.chord, doc="chord [m]")
+    span = property(lambda self: self._c.span, doc="strip width [m]")
+    gap_chord = property(lambda self: self._c.gap_chord, doc="gap-to-chord ratio")
+    stagger_deg = property(lambda self: float(np.rad2deg(self._c.stagger)), doc="stagger [deg]")
+    mach = property(lambda self: self._c.mach, doc="relative Mach number")
+    velocity = property(lambda self: self._c.velocity, doc="relative velocity [m/s]")
+    density = property(lambda self: self._c.density, doc="density [kg/m^3]")
+    pitch_axis = property(lambda self: self._c.pitch_axis, doc="pitch axis (chord fraction)")
+    mode_shape = property(lambda self: np.array(self._c.mode_shape), doc="(2, P) mode-shape block")
+    radius = property(lambda self: self._c.radius, doc="radius [m] (0 = unknown)")
+    incidence_deg = property(lambda self: float(np.rad2deg(self._c.incidence)),
+                             doc="steady angle of attack of eq. 6.6 [deg] (NaN = unknown)")
+
+    def __repr__(self) -> str:
+        return (f"Strip(chord={self.chord:g}, span={self.span:g}, gap_chord={self.gap_chord:g}, "
+                f"stagger_deg={self.stagger_deg:g}, mach={self.mach:g}, velocity={self.velocity:g}, "
+                f"density={self.density:g}, pitch_axis={self.pitch_axis:g}, P={self._c.mode_shape.shape[1]})")
+
+
+class BladeModel:
+    """A blade: modal structural matrices plus aerodynamic strips.
+
+    Parameters
+    ----------
+    mass, stiffness : array_like, shape (P, P)
+        Modal mass (symmetric positive definite) and stiffness (symmetric) matrices.
+    strips : sequence of Strip
+        At least one strip; each ``mode_shape`` must be ``(2, P)``.
+    damping : array_like, shape (P, P), optional
+        Structural damping matrix (any real matrix; None = undamped).
+
+    Raises
+    ------
+    ValueError
+        For mismatched shapes, a non-symmetric or non-positive-definite mass, or an invalid strip
+        (the message names ``strips[<index>].<field>``).
+    """
+
+    def __init__(self, mass, stiffness, strips: Sequence[Strip], damping=None):
+        m = np.atleast_2d(np.asarray(mass, dtype=float))
+        k = np.atleast_2d(np.asarray(stiffness, dtype=float))
+        d = np.zeros((0, 0)) if damping is None else np.atleast_2d(np.asarray(damping, dtype=float))
+        core_strips = []
+        for i, s in enumerate(strips):
+            if not isinstance(s, Strip):
+                raise ValueError(f"strips[{i}] must be a turboflutter.flutter.Strip, got {type(s).__name__}")
+            core_strips.append(s._c)
+        self._c = _build_blade(m, k, d, core_strips)
+
+    @classmethod
+    def _from_core(cls, c) -> "BladeModel":
+        b = cls.__new__(cls)
+        b._c = c
+        return b
+
+    mass = property(lambda self: np.array(self._c.structure.mass))
+    stiffness = property(lambda self: np.array(self._c.structure.stiffness))
+    damping = property(lambda self: (np.array(self._c.structure.damping) if self._c.structure.damping.size
+                                     else np.zeros_like(self.mass)))
+    strips = property(lambda self: [Strip._from_core(s) for s in self._c.strips])
+    n_modes = property(lambda self: self._c.n_modes)
+    n_strips = property(lambda self: self._c.n_strips)
+
+    def __repr__(self) -> str:
+        return f"BladeModel(P={self.n_modes}, M={self.n_strips})"
+
+
+def _build_blade(m, k, d, core_strips):
+    # the StructuralModel constructor validates M, K, C; BladeModel validates the strips
+    s = _c.StructuralModel(m, k, d)
+    return _c.BladeModel(s, core_strips)
+
+
+class StructuralTable:
+    """Structural matrices tabulated against rotational speed (a Campbell diagram).
+
+    Interpolated entry by entry with a natural cubic spline in ``rpm**2`` (exact for
+    ``K = K0 + Omega^2 K1``); no extrapolation.
+
+    Parameters
+    ----------
+    rpm : array_like, shape (n,)
+        Strictly increasing speeds [rev/min], >= 0.
+    mass, stiffness : array_like, shape (n, P, P) or (P, P)
+        Matrices at each speed (a single (P, P) matrix is used at every speed).
+    damping : array_like, shape (n, P, P) or (P, P), optional
+    """
+
+    def __init__(self, rpm, mass, stiffness, damping=None):
+        rpm = np.atleast_1d(np.asarray(rpm, dtype=float))
+        n = rpm.size
+
+        def per_speed(a, name):
+            a = np.asarray(a, dtype=float)
+            if a.ndim == 2:
+                return [a] * n
+            if a.ndim != 3 or a.shape[0] != n:
+                raise ValueError(f"{name} must have shape (P, P) or ({n}, P, P), got {a.shape}")
+            return list(a)
+
+        ms, ks = per_speed(mass, "mass"), per_speed(stiffness, "stiffness")
+        ds = per_speed(damping, "damping") if damping is not None else [np.zeros((0, 0))] * n
+        models = [_c.StructuralModel(m, k, d) for m, k, d in zip(ms, ks, ds)]
+        self._c = _c.StructuralTable(list(rpm), models)
+
+    @property
+    def rpm(self) -> np.ndarray:
+        return np.array(self._c.rpm)
+
+    def at(self, rpm: float):
+        """Interpolated ``(mass, stiffness, damping)`` at ``rpm`` (damping None if not tabulated)."""
+        s = self._c.at(float(rpm))
+        return (np.array(s.mass), np.array(s.stiffness), np.array(s.damping) if s.damping.size else None)
+
+
+def _rotor_params(radius, span, chord, stagger_deg, n_blades, inflow_mach, temperature, density, rpm,
+                  mode_shapes, flow_angle_deg=0.0, pitch_axis=0.5, gamma=1.4, gas_constant=287.0):
+    p = _c.RotorStripsParams()
+    p.radius = list(np.atleast_1d(np.asarray(radius, dtype=float)))
+    p.span = list(np.atleast_1d(np.asarray(span, dtype=float)))
+    p.chord = list(np.atleast_1d(np.asarray(chord, dtype=float)))
+    p.stagger = list(np.atleast_1d(_deg2rad(stagger_deg)))
+    p.n_blades = int(n_blades)
+    p.inflow_mach = float(inflow_mach)
+    p.flow_angle = float(np.deg2rad(flow_angle_deg))
+    p.temperature = float(temperature)
+    p.density = float(density)
+    p.rpm = float(rpm)
+    p.pitch_axis = float(pitch_axis)
+    p.gamma = float(gamma)
+    p.gas_constant = float(gas_constant)
+    u = np.asarray(mode_shapes, dtype=float)
+    if u.ndim != 3 or u.shape[1] != 2:
+        raise ValueError(f"mode_shapes must have shape (M, 2, P), got {u.shape}")
+    p.mode_shapes = [np.array(b) for b in u]
+    p.validate()
+    return p
+
+
+def rotor_strips(radius, span, chord, stagger_deg, n_blades, inflow_mach, temperature, density, rpm,
+                 mode_shapes, flow_angle_deg=0.0, pitch_axis=0.5, gamma=1.4,
+                 gas_constant=287.0) -> List[Strip]:
+    """Strips of a rotor blade row at an operating point (eq. 6.3-6.6).
+
+    ``a = sqrt(gamma R T)``, ``V_in = M1 a``,
+    ``V_m = sqrt(V_in^2 + (Omega z_m)^2 - 2 V_in Omega z_m sin(beta_1))``, ``M_m = V_m / a``,
+    ``s_m = 2 pi z_m / N``; the steady angle of attack of eq. 6.6 is stored as ``incidence_deg``
+    (the flat-plate theory uses the blade stagger and does not use it).
+
+    Parameters
+    ----------
+    radius, span : array_like, shape (M,)
+        Station radii and strip widths [m].
+    chord, stagger_deg : float or array_like, shape (M,)
+        Chords [m] and blade staggers [deg].
+    n_blades : int
+        Blade count N.
+    inflow_mach : float
+        Absolute (axial for ``flow_angle_deg = 0``) inflow Mach number.
+    temperature, density : float
+        Static temperature [K] and density [kg/m^3].
+    rpm : float
+        Rotational speed [rev/min].
+    mode_shapes : array_like, shape (M, 2, P)
+        Mode-shape blocks per station.
+    flow_angle_deg : float
+        Absolute inflow angle beta_1 [deg], positive in the direction of rotation.
+    pitch_axis, gamma, gas_constant : float
+        Pitch axis (chord fraction), ratio of specific heats, gas constant [J/(kg K)].
+
+    Returns
+    -------
+    list of Strip
+
+    Raises
+    ------
+    ValueError
+        For invalid input or a station with ``M_m >= 1`` (the message names the station).
+    """
+    p = _rotor_params(radius, span, chord, stagger_deg, n_blades, inflow_mach, temperature, density, rpm,
+                      mode_shapes, flow_angle_deg, pitch_axis, gamma, gas_constant)
+    return [Strip._from_core(s) for s in _c.rotor_strips(p)]
+
+
+class RotorBlade:
+    """A rotor blade whose strips and structure follow the operating point (for rpm sweeps).
+
+    Parameters are those of :func:`rotor_strips` (the nominal operating point) plus ``structure``,
+    a :class:`StructuralTable` (the matrices at the operating rpm are interpolated from it).
+    """
+
+    def __init__(self, structure: StructuralTable, **rotor_kwargs):
+        if not isinstance(structure, StructuralTable):
+            raise ValueError("structure must be a turboflutter.flutter.StructuralTable")
+        self._c = _c.RotorBlade(_rotor_params(**rotor_kwargs), structure._c)
+
+    def model(self, rpm: Optional[float] = None) -> BladeModel:
+        """BladeModel at the nominal operating point, or at ``rpm`` if given."""
+        c = self._c
+        if rpm is not None:
+            c = _c.RotorBlade(self._c.strips, self._c.structure)
+            p = c.strips
+            p.rpm = float(rpm)
+            c.strips = p
+        return BladeModel._from_core(c.model())
+
+
+@dataclass
+class PkResult:
+    """p-k roots over ``n_ibpa`` IBPAs and ``P`` modes.
+
+    Attributes
+    ----------
+    ibpa_deg : ndarray, shape (n_ibpa,)
+        IBPAs in the order requested.
+    eigenvalues : ndarray of complex, shape (n_ibpa, P)
+        ``s`` [1/s], ``Im s > 0`` (NaN where a root failed; see ``converged``/``messages``).
+    damping_ratio, frequency_hz : ndarray, shape (n_ibpa, P)
+        ``-Re s / |s|`` and ``Im s / (2 pi)``.
+    reduced_frequency : ndarray, shape (n_ibpa, P, M)
+        Per-strip ``lambda_m = w c_m / V_m`` at each root.
+    eigenvectors : ndarray of complex, shape (n_ibpa, P, P)
+        ``eigenvectors[i, k]`` is the modal vector of root ``k`` (unit norm, largest entry real).
+    converged, iterations, residual : ndarray, shape (n_ibpa, P)
+        Per-root status, eigen-solves and relative frequency residual.
+    start_mode : ndarray of int, shape (n_ibpa, P)
+        Structural mode each root's branch started from (columns are MAC-tracked modes).
+    messages : list of list of str
+        Per-root messages (empty when converged).
+    all_converged : bool
+    message : str
+        Summary of the non-converged roots.
+    """
+
+    ibpa_deg: np.ndarray
+    eigenvalues: np.ndarray
+    damping_ratio: np.ndarray
+    frequency_hz: np.ndarray
+    reduced_frequency: np.ndarray
+    eigenvectors: np.ndarray
+    converged: np.ndarray
+    iterations: np.ndarray
+    residual: np.ndarray
+    start_mode: np.ndarray
+    messages: list
+    all_converged: bool
+    message: str
+
+    @classmethod
+    def _from_dict(cls, d) -> "PkResult":
+        return cls(ibpa_deg=np.rad2deg(np.asarray(d["ibpa"], dtype=float)), eigenvalues=d["eigenvalues"],
+                   damping_ratio=d["damping_ratio"], frequency_hz=d["frequency_hz"],
+                   reduced_frequency=d["reduced_frequency"], eigenvectors=d["eigenvectors"],
+                   converged=d["converged_roots"], iterations=d["iterations_roots"], residual=d["residuals"],
+                   start_mode=d["start_mode"], messages=d["messages"], all_converged=bool(d["converged"]),
+                   message=d["message"])
+
+
+AeroSpec = Union[None, str, Callable[[int, float, float], np.ndarray]]
+
+
+def _aero_arg(aero: AeroSpec):
+    if aero is None or isinstance(aero, str):
+        return aero
+    if not callable(aero):
+        raise ValueError("aero must be None, 'linsub', 'theodorsen', 'none' or a callable")
+
+    def rad_wrapper(index, lam, sigma):  # the user's callable sees degrees
+        return np.asarray(aero(index, lam, float(np.rad2deg(sigma))), dtype=complex)
+
+    return rad_wrapper
+
+
+def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threads: int = 1,
+       secant: bool = True, track: bool = True, selection: str = "frequency", aero: AeroSpec = None,
+       n_points: int = 0, kernel: str = "auto") -> PkResult:
+    """p-k flutter eigenvalues for every requested IBPA and mode (eq. 6.7-6.12).
+
+    For each IBPA and mode the frequency ``w`` is iterated (each strip at its own
+    ``lambda_m = w c_m / V_m``) until ``|Im s - w| <= tol w``.
+
+    Parameters
+    ----------
+    model : BladeModel
+    ibpa_deg : float or array_like
+        Inter-blade phase angles [deg] (blade m leads blade 0 by m sigma).
+    tol : float
+        Relative frequency tolerance, in (0, 1).
+    max_iter : int
+        Eigen-solves per root, >= 1.
+    threads : int
+        Worker threads over (IBPA, mode) pairs (a Python ``aero`` callable serialises on the GIL).
+    secant : bool
+        Secant acceleration of the fixed-point iteration.
+    track : bool
+        Relabel modes along the sorted IBPAs by MAC with a one-to-one assignment.
+    selection : {'frequency', 'mac'}
+        How each branch picks its root of the state matrix: k-th by frequency (NASTRAN PK) or by
+        one-to-one MAC with the structural modes.
+    aero : None, 'linsub', 'theodorsen', 'none' or callable
+        Aerodynamic provider: the cascade solver (default), the isolated flat plate, no
+        aerodynamics, or ``f(strip_index, reduced_frequency, ibpa_deg) -> (2, 2) complex`` LINSUB
+        block about the strip's pitch axis.
+    n_points, kernel
+        Cascade-solver options (collocation points, 0 = default; 'auto' | 'smith' | 'whitehead').
+
+    Returns
+    -------
+    PkResult
+
+    Raises
+    ------
+    ValueError
+        For invalid input.  A root that does not converge is reported in ``converged`` and
+        ``messages``, never silently.
+    """
+    if not isinstance(model, BladeModel):
+        raise ValueError("model must be a turboflutter.flutter.BladeModel")
+    ib = np.atleast_1d(_deg2rad(ibpa_deg)).ravel()
+    d = _c.pk(model._c, list(ib), tol=float(tol), max_iter=int(max_iter), threads=int(threads),
+              secant=bool(secant), track=bool(track), selection=selection, aero=_aero_arg(aero),
+              n_points=int(n_points), kernel=kernel)
+    return PkResult._from_dict(d)
+
+
+@dataclass
+class Crossing:
+    """A zero crossing of ``Re s`` (flutter onset when ``direction == +1``)."""
+
+    parameter: float
+    ibpa_deg: float
+    mode: int
+    eigenvalue: complex
+    frequency_hz: float
+    direction: int
+    bracket: tuple
+    iterations: int
+    converged: bool
+    message: str
+
+
+@dataclass
+class BoundaryResult:
+    """Sweep result: tracked p-k results and every zero crossing of ``Re s``.
+
+    Attributes
+    ----------
+    parameter : ndarray
+        Swept values.
+    sweep : list of PkResult
+        One per value (modes tracked along the sweep by MAC).
+    crossings : list of Crossing
+        Sorted by parameter.
+    critical_parameter : float
+        Lowest value at which a root becomes unstable (NaN if none).
+    converged : bool
+    message : str
+    """
+
+    parameter: np.ndarray
+    sweep: List[PkResult]
+    crossings: List[Crossing]
+    critical_parameter: float
+    converged: bool
+    message: str
+
+    def real_part(self) -> np.ndarray:
+        """``Re s`` as an array of shape (n_values, n_ibpa, P)."""
+        return np.array([r.eigenvalues.real for r in self.sweep])
+
+
+def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, tol: float = 1e-8,
+                     max_iter: int = 50, xtol: float = 1e-6, max_refine: int = 60, threads: int = 1,
+                     selection: str = "frequency", aero: AeroSpec = None, n_points: int = 0,
+                     kernel: str = "auto") -> BoundaryResult:
+    """Locate every zero crossing of ``Re s`` over a swept parameter.
+
+    p-k is solved at every value for every IBPA; modes are tracked along the sweep by MAC; each
+    sign change of ``Re s`` is bracketed and refined (Illinois regula falsi, bisection fallback)
+    until the bracket is ``<= xtol`` times its initial width.
+
+    Parameters
+    ----------
+    model : BladeModel, RotorBlade or callable
+        What is rebuilt at each value: a BladeModel with ``parameter`` 'velocity_scale' (V and M
+        scaled together) or 'density_scale'; a RotorBlade with 'rpm', 'inflow_mach' or 'density';
+        or ``f(value) -> BladeModel`` (``parameter`` ignored).
+    values : array_like
+        Strictly monotone sweep values (>= 2).
+    ibpa_deg : float or array_like
+        IBPAs [deg].
+    parameter : str, optional
+        See ``model``.
+    tol, max_iter, selection, aero, n_points, kernel
+        As in :func:`pk`.
+    xtol : float
+        Relative bracket tolerance, in (0, 1).
+    max_refine : int
+        p-k solves per crossing.
+    threads : int
+        Worker threads over sweep values and crossings.
+
+    Returns
+    -------
+    BoundaryResult
+    """
+    if isinstance(model, (BladeModel, RotorBlade)):
+        if parameter is None:
+            raise ValueError("parameter must be given for a BladeModel ('velocity_scale', 'density_scale') "
+                             "or a RotorBlade ('rpm', 'inflow_mach', 'density')")
+        core_model = model._c
+    elif callable(model):
+        user = model
+
+        def core_model(value):
+            b = user(value)
+            if not isinstance(b, BladeModel):
+                raise ValueError("the model callable must return a turboflutter.flutter.BladeModel")
+            return b._c
+
+        parameter = parameter or "callback"
+    else:
+        raise ValueError("model must be a BladeModel, a RotorBlade or a callable(value) -> BladeModel")
+    vals = np.atleast_1d(np.asarray(values, dtype=float)).ravel()
+    ib = np.atleast_1d(_deg2rad(ibpa_deg)).ravel()
+    d = _c.flutter_boundary(core_model, parameter, list(vals), list(ib), tol=float(tol), max_iter=int(max_iter),
+                            secant=True, selection=selection, xtol=float(xtol), max_refine=int(max_refine),
+                            threads=int(threads), aero=_aero_arg(aero), n_points=int(n_points), kernel=kernel)
+    crossings = [Crossing(parameter=c["parameter"], ibpa_deg=float(np.rad2deg(c["ibpa"])), mode=c["mode"],
+                          eigenvalue=c["eigenvalue"], frequency_hz=c["frequency_hz"], direction=c["direction"],
+                          bracket=(c["bracket_low"], c["bracket_high"]), iterations=c["iterations"],
+                          converged=c["converged"], message=c["message"]) for c in d["crossings"]]
+    return BoundaryResult(parameter=np.asarray(d["parameter"]), sweep=[PkResult._from_dict(s) for s in d["sweep"]],
+                          crossings=crossings, critical_parameter=float(d["critical_parameter"]),
+                          converged=bool(d["converged"]), message=d["message"])
+
+
+def structural_roots(mass, stiffness, damping=None):
+    """Aerodynamics-off roots ``(eigenvalues (P,), modal vectors (P, P) as columns)`` by frequency."""
+    d = np.zeros((0, 0)) if damping is None else damping
+    return _c.structural_roots(_c.StructuralModel(np.atleast_2d(mass), np.atleast_2d(stiffness), np.atleast_2d(d)))
+
+
+def generalized_aero_force(model: BladeModel, omega: float, ibpa_deg: float, aero: AeroSpec = None,
+                           n_points: int = 0, kernel: str = "auto") -> np.ndarray:
+    """``A(w) = sum_m span_m U_m^T Q_m U_m`` (P, P) at angular frequency ``omega`` [rad/s]."""
+    return _c.generalized_aero_force(model._c, float(omega), float(np.deg2rad(ibpa_deg)), aero=_aero_arg(aero),
+                                     n_points=n_points, kernel=kernel)
+
+
+def modal_structure(modal_mass, frequency_hz, damping_ratio=None):
+    """Diagonal ``(mass, stiffness, damping)`` from modal masses, frequencies [Hz] and ratios."""
+    z = np.zeros(0) if damping_ratio is None else np.atleast_1d(np.asarray(damping_ratio, dtype=float))
+    s = _c.modal_structure(np.atleast_1d(np.asarray(modal_mass, dtype=float)),
+                           np.atleast_1d(np.asarray(frequency_hz, dtype=float)), z)
+    return np.array(s.mass), np.array(s.stiffness), (np.array(s.damping) if s.damping.size else None)
+
+
+def flat_plate_section(material_density, thickness, chord, pitch_axis):
+    """``(m', S', I')`` of a thin uniform plate about the pitch axis (see :func:`modal_mass`)."""
+    s = _c.flat_plate_section(material_density, thickness, chord, pitch_axis)
+    return s.mass_per_length, s.static_moment, s.inertia
+
+
+def modal_mass(strips: Sequence[Strip], sections) -> np.ndarray:
+    """``sum_m span_m U_m^T [[m', S'], [S', I']]_m U_m``; ``sections`` is a sequence of ``(m', S', I')``."""
+    secs = [_c.SectionInertia(*map(float, s)) for s in sections]
+    return np.array(_c.modal_mass([s._c for s in strips], secs))
+
+
+def cantilever_bending_shape(xi):
+    """First bending mode of a uniform clamped-free beam at ``xi in [0, 1]``, 1 at the tip."""
+    return _c.cantilever_bending_shape(np.asarray(xi, dtype=float))
+
+
+def cantilever_torsion_shape(xi):
+    """First torsion mode of a uniform clamped-free shaft, ``sin(pi xi / 2)``."""
+    return _c.cantilever_torsion_shape(np.asarray(xi, dtype=float))
+
+
+def theodorsen_function(k: float) -> complex:
+    """Theodorsen's ``C(k) = H1(k) / (H1(k) + i H0(k))`` (Hankel, second kind), ``k = lambda / 2``."""
+    return _c.theodorsen_function(float(k))
+
+
+def theodorsen_coefficients(reduced_frequency: float, pitch_axis: float) -> np.ndarray:
+    """LINSUB 2x2 block of the isolated incompressible flat plate about ``pitch_axis``."""
+    return np.array(_c.theodorsen_coefficients(float(reduced_frequency), float(pitch_axis)))
+
+
+def gap_chord_from_radius(radius: float, n_blades: int, chord: float) -> float:
+    """``s / c = 2 pi r / (N c)``."""
+    return _c.gap_chord_from_radius(float(radius), int(n_blades), float(chord))
+
+
+def mac(a, b) -> float:
+    """Modal assurance criterion ``|a^H b|^2 / ((a^H a)(b^H b))``."""
+    return _c.mac(np.asarray(a, dtype=complex), np.asarray(b, dtype=complex))
+
+
+def mac_matrix(reference, candidates) -> np.ndarray:
+    """MAC between the columns of ``reference`` and of ``candidates``."""
+    return np.array(_c.mac_matrix(np.asarray(reference, dtype=complex), np.asarray(candidates, dtype=complex)))
+
+
+def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
+    """Relabel a sequence of PkResults (same IBPAs and P) so that mode k follows its eigenvector.
+
+    For every IBPA, mode k at point j+1 is the root that best matches mode k at point j
+    (one-to-one MAC assignment).  Returns new PkResult objects; the inputs are not modified.
+    """
+    out = []
+    prev = None
+    for r in results:
+        n, p = r.eigenvalues.shape
+        perm = np.tile(np.arange(p), (n, 1))
+        if prev is not None:
+            for i in range(n):
+                score = mac_matrix(prev.eigenvectors[i].T, r.eigenvectors[i].T)
+                perm[i] = _c.assign_max(np.nan_to_num(score))
+        take = lambda a: np.take_along_axis(a, perm.reshape(perm.shape + (1,) * (a.ndim - 2)), axis=1)  # noqa: E731
+        new = PkResult(ibpa_deg=r.ibpa_deg, eigenvalues=take(r.eigenvalues), damping_ratio=take(r.damping_ratio),
+                       frequency_hz=take(r.frequency_hz), reduced_frequency=take(r.reduced_frequency),
+                       eigenvectors=take(r.eigenvectors), converged=take(r.converged), iterations=take(r.iterations),
+                       residual=take(r.residual), start_mode=take(r.start_mode),
+                       messages=[[r.messages[i][perm[i, k]] for k in range(p)] for i in range(n)],
+                       all_converged=r.all_converged, message=r.message)
+        out.append(new)
+        prev = new
+    return out
