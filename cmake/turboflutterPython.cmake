@@ -43,12 +43,6 @@ target_link_libraries(_core PRIVATE turboflutter::turboflutter)
 target_include_directories(_core PRIVATE "${PROJECT_SOURCE_DIR}/python/src" "${_tf_generated}")
 turboflutter_target_warnings(_core)
 
-# Temporary, until the cascade solver is in src/cascade/: bind_cascade.cpp binds nothing without it
-# (so that `import turboflutter` keeps working).
-if(NOT TURBOFLUTTER_HAVE_CASCADE_SOLVER)
-    target_compile_definitions(_core PRIVATE TURBOFLUTTER_NO_CASCADE_SOLVER=1)
-endif()
-
 if(SKBUILD)
     install(TARGETS _core LIBRARY DESTINATION turboflutter COMPONENT python)
 else()

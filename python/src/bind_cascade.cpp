@@ -14,14 +14,6 @@
 
 namespace py = pybind11;
 
-#ifdef TURBOFLUTTER_NO_CASCADE_SOLVER
-// Temporary: the library does not contain the cascade solver yet (see cmake/turboflutterPython.cmake).
-void bind_cascade(py::module_& m) {
-    m.doc() = "Linearized subsonic flat-plate cascade (LINSUB): not in this build yet.";
-    m.attr("available") = false;
-}
-#else
-
 namespace {
 
 namespace tc = turboflutter::cascade;
@@ -45,7 +37,6 @@ py::array_t<std::complex<double>> grid_to_array(const std::vector<tc::Coeff5>& m
 
 void bind_cascade(py::module_& m) {
     m.doc() = "Linearized subsonic flat-plate cascade (LINSUB), radians; see turboflutter.cascade.";
-    m.attr("available") = true;
 
     py::enum_<tc::Kernel>(m, "Kernel", "Kernel function evaluating the induced upwash.")
         .value("auto", tc::Kernel::Auto, "Smith's series, Whitehead's closed form at M = 0, sigma = 0")
@@ -113,5 +104,3 @@ void bind_cascade(py::module_& m) {
         "Solve over an IBPA x reduced-frequency grid: complex array (n_ibpa, n_lambda, 5, 5). "
         "Releases the GIL.");
 }
-
-#endif  // TURBOFLUTTER_NO_CASCADE_SOLVER

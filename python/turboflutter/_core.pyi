@@ -15,8 +15,6 @@ def have_suitesparse() -> bool: ...
 class _CascadeModule(ModuleType):
     """turboflutter._core.cascade (bound from include/turboflutter/cascade/linsub.hpp)."""
 
-    available: bool
-
     class Kernel(Enum):
         auto = 0
         smith = 1

@@ -50,11 +50,6 @@ _c = _core.cascade
 KERNELS = ("auto", "smith", "whitehead")
 
 # --------------------------------------------------------------------------- input checking
-def _require_solver() -> None:
-    if not getattr(_c, "available", False):  # temporary, until the solver is in the library
-        raise RuntimeError("this build of turboflutter does not contain the cascade solver")
-
-
 def _real(name: str, value) -> float:
     """``value`` as a finite float, else ValueError naming ``name``."""
     if isinstance(value, (bool, np.bool_)):
@@ -117,7 +112,6 @@ def _wrap_deg(sigma_deg: float) -> float:
 
 
 def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel):
-    _require_solver()
     s, th, m = _flow(gap_chord, stagger_deg, mach)
     p = _c.CascadeParams()
     p.gap_chord = s
@@ -134,7 +128,7 @@ def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points,
 def _reraise_with_degrees(err: ValueError, gap_chord, stagger_deg, mach, reduced_frequency):
     """Add the resonance IBPAs in degrees to a resonance error of the core."""
     msg = str(err)
-    if "resonan" in msg.lower():
+    if "resonan" in msg.lower() and "deg" not in msg:
         try:
             lo, hi = resonance_ibpa_deg(gap_chord, stagger_deg, mach, reduced_frequency)
             msg = f"{msg} (ibpa_deg at an acoustic resonance; resonance IBPAs {lo:.10g} and {hi:.10g} degrees)"
@@ -299,7 +293,7 @@ def linsub_grid(
     kernel : {"auto", "smith", "whitehead"}, optional
         As in :func:`linsub`.
     threads : int or None, optional
-        Number of worker threads (>= 1); None uses every available core.
+        Number of worker threads (1 to 256); None uses every available core (at most 64).
 
     Returns
     -------
@@ -330,7 +324,7 @@ def linsub_grid(
     sig, sig_shape = _real_array("ibpa_deg", ibpa_deg)
     sig_rad = [math.radians(_wrap_deg(float(x))) for x in sig]
     if threads is None:
-        nthreads = os.cpu_count() or 1
+        nthreads = max(1, min(os.cpu_count() or 1, 64))
     else:
         if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, numbers.Integral):
             raise ValueError(f"threads must be None or an integer >= 1, got {threads!r}")
@@ -411,7 +405,6 @@ def resonance_ibpa_deg(gap_chord: float, stagger_deg: float, mach: float, reduce
     ValueError
         For an input out of range, NaN, infinite or of the wrong type.
     """
-    _require_solver()
     s, th, m = _flow(gap_chord, stagger_deg, mach)
     lam = _frequency(reduced_frequency)
     lo, hi = _c.resonance_ibpa(s, math.radians(th), m, lam)
