@@ -21,7 +21,13 @@
 ///   likewise for the B half with zeta_B = i h e^{i theta}, multiplier e^{-i sigma}.
 ///   |e^{c s}| = e^{-lambda h cos(theta) s}, so the segment is cut where the integrand is
 ///   below 1e-17 of its size.  The poles nearest to the segment (u = 0 and u = i) are at
-///   distance |t0| cos(theta)/h in s, resolved by graded Gauss-Legendre panels.
+///   distance |t0| cos(theta)/h in s, resolved by graded Gauss-Legendre panels.  When
+///   lambda h cos(theta) is large the segment is replaced by the equivalent path
+///   t0 -> t0 + iY -> t0 + iY + Re(zeta) -> t0 + zeta of which only the first, vertical and
+///   non-oscillating leg matters (e^{i lambda t} < e^{-41}/(1+h)^2 beyond it).
+/// * sigma enters only through pA, pB and the multipliers; sigma = 0 needs no special case
+///   beyond pA = pB = 2 pi (the denominators expm1(c_A), expm1(c_B) stay non-zero for
+///   lambda > 0; lambda = 0 needs no integral: K = V).
 /// * real-axis part t0 -> z: e^{i lambda t} V(t) - 1/(2 pi t) is smooth at t = 0 and is
 ///   integrated with Gauss-Legendre panels; PV int dt/(2 pi t) = log(|z|/|t0|)/(2 pi).
 
