@@ -501,6 +501,15 @@ TEST_CASE("whitehead_kernel near z = 0: 1/(2 pi z) + D log|z| + smooth", "[casca
             prev_slope = std::abs(slope);
         }
         (void)prev_slope;
+        // R converges (linearly) to a finite limit from each side: successive differences over
+        // a decade shrink tenfold.  A wrong log coefficient would leave a log|z| divergence
+        // (differences constant over each decade) that the symmetric checks above cannot see.
+        for (double sgn : {1.0, -1.0}) {
+            const cd d1 = R(sgn * 1e-4) - R(sgn * 1e-5), d2 = R(sgn * 1e-5) - R(sgn * 1e-6);
+            INFO("h=" << in.gap_chord << " side=" << sgn << " d1=" << d1 << " d2=" << d2);
+            CHECK(std::abs(d2) > 0.07 * std::abs(d1));
+            CHECK(std::abs(d2) < 0.13 * std::abs(d1));
+        }
         // one-sided limits agree with a quadratic through points on both sides
         const cd r1 = R(1e-4), r2 = R(2e-4), m1 = R(-1e-4), m2 = R(-2e-4);
         const cd from_right = 2.0 * r1 - r2, from_left = 2.0 * m1 - m2;  // linear extrapolation to 0
