@@ -479,6 +479,27 @@ TEST_CASE("behaviour at sigma -> 0: V jumps by V(-inf), K is continuous for lamb
     }
 }
 
+TEST_CASE("K(sigma) - K(0) for small sigma: the slow upstream mode", "[cascade][whitehead]") {
+    // For 0 < |sigma| << 1 the row's field upstream contains the slowly decaying mode
+    // c e^{alpha z}, c = -e^{+/- i theta}/(2h), alpha = |sigma| e^{+/- i theta}/h (sign of sigma).
+    // Its kernel is c e^{alpha z} alpha/(i lambda + alpha), versus 0 for the constant c it
+    // becomes at sigma = 0; hence K(sigma) - K(0) -> -|sigma| e^{+/- 2 i theta}/(2 i lambda h^2)
+    // when |sigma| << lambda h << 1/h-scale effects (lambda small).
+    for (double h : {0.2, 1.0, 3.0}) {
+        for (double th : {0.6, -1.2}) {
+            for (double s : {1e-6, -1e-6}) {
+                const double lam = 1e-3;
+                const cd pred = -std::abs(s) * std::exp(cd(0, 2 * th * (s > 0 ? 1 : -1))) / (cd(0, 2 * lam) * h * h);
+                for (double z : {-0.8, -0.1, 0.2, 0.9}) {
+                    const cd d = whitehead_kernel(z, {h, th, lam, s}) - whitehead_kernel(z, {h, th, lam, 0.0});
+                    INFO("h=" << h << " th=" << th << " sigma=" << s << " z=" << z << " dK=" << d << " pred=" << pred);
+                    CHECK(std::abs(d - pred) < 0.02 * std::abs(pred));
+                }
+            }
+        }
+    }
+}
+
 TEST_CASE("whitehead_kernel near z = 0: 1/(2 pi z) + D log|z| + smooth", "[cascade][whitehead]") {
     const WhiteheadInputs ins[] = {{1.0, 0.5, 1.0, 1.0}, {0.2, deg(89), 8.0, 0.0},
                                    {1000.0, deg(-40), 3.0, -1e-6}, {0.5, 0.0, 0.3, kPi}};
