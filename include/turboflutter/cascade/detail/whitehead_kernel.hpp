@@ -23,8 +23,11 @@
 /// V(z) -> V^{sigma=0}(z) - e^{+i theta}/(2h) (resp. - e^{-i theta}/(2h)), because for
 /// small |sigma| the row's field decays upstream only like exp(-|sigma| |z| cos(theta)/h).
 /// The kernel K below is unaffected by adding a constant to V (the constant's wake
-/// cancels it exactly), so for lambda > 0 K is continuous in sigma at 0 (K(sigma) - K(0) =
-/// O(sigma)); at lambda = 0, K = V keeps the jump.
+/// cancels it exactly), so for lambda > 0 K is continuous in sigma at 0: the slow mode
+/// -e^{+/- i theta}/(2h) exp(|sigma| e^{+/- i theta} z/h) (sign of sigma) gives
+/// K(sigma) - K(0) ~ -|sigma| e^{+/- 2 i theta}/(2 i lambda h^2) for small lambda, i.e. the
+/// approach is linear in sigma but slow when lambda h^2 is small.  At lambda = 0, K = V
+/// keeps the jump (the limits sigma -> 0 and lambda -> 0 do not commute).
 ///
 /// The wake integral of eq. 3.15 is computed without truncating the upstream range: the
 /// two halves of V are each quasi-periodic along their row of poles (period i h e^{-/+ i
