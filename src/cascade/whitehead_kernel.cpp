@@ -325,18 +325,30 @@ int choose_order(double a, double d, double omega) {
     const double delta = d / a;
     const double rho_p = std::isinf(delta) ? kInf : delta + std::sqrt(1.0 + delta * delta);
     const double kappa = omega * a;
-    const double log_tol = std::log(1e-17);
+    constexpr double log_tol = -39.143946580898778;  // log(1e-17)
     if (rho_p < 1.6) return 0;
+    const double rho_cap = 0.8 * rho_p;
+    double log_cap = 0.0;
+    bool have_log_cap = false;
     for (int n : kOrders) {
-        double rho = 0.8 * rho_p;
+        double rho = rho_cap, log_rho;
         if (kappa > 0.0) {
             if (kappa >= 2.0 * n) continue;
             const double r_osc = (2.0 * n + std::sqrt(4.0 * n * n - kappa * kappa)) / kappa;
             rho = std::min(rho, r_osc);
         }
         if (!(rho > 1.0)) continue;
-        double log_err = -2.0 * n * std::log(rho);
-        if (kappa > 0.0) log_err += 0.5 * kappa * (rho - 1.0 / rho);
+        if (rho == rho_cap) {
+            if (!have_log_cap) {
+                log_cap = std::log(rho_cap);
+                have_log_cap = true;
+            }
+            log_rho = log_cap;
+        } else {
+            log_rho = std::log(rho);
+        }
+        double log_err = -2.0 * n * log_rho;
+        if (kappa > 0.0 && std::isfinite(rho)) log_err += 0.5 * kappa * (rho - 1.0 / rho);
         if (log_err <= log_tol) return n;
     }
     return 0;
@@ -352,19 +364,30 @@ struct Panel {
 template <class Dist>
 void make_panels(double a, double b, double omega, const Dist& dist, std::vector<Panel>& out) {
     if (!(b > a)) return;
-    std::vector<std::pair<double, double>> stack;
-    stack.emplace_back(a, b);
-    // process left to right: keep the stack so that the leftmost piece is on top
-    while (!stack.empty()) {
-        auto [lo, hi] = stack.back();
-        stack.pop_back();
+    auto order_for = [&](double lo, double hi) {
         const double half = 0.5 * (hi - lo);
         int n = choose_order(half, dist(lo, hi), omega);
         if (n == 0 && half < 1e-14 * std::max(1.0, std::abs(lo))) n = kMaxOrder;  // safety
+        return n;
+    };
+    const int n0 = order_for(a, b);
+    if (n0 > 0) {  // the common case in a batch: one panel between neighbouring points
+        out.push_back({a, b, n0});
+        return;
+    }
+    std::vector<std::pair<double, double>> stack;
+    const double m0 = 0.5 * (a + b);
+    stack.emplace_back(m0, b);
+    stack.emplace_back(a, m0);
+    // left to right: the leftmost piece is on top of the stack
+    while (!stack.empty()) {
+        auto [lo, hi] = stack.back();
+        stack.pop_back();
+        const int n = order_for(lo, hi);
         if (n > 0) {
             out.push_back({lo, hi, n});
         } else {
-            const double mid = lo + half;
+            const double mid = 0.5 * (lo + hi);
             stack.emplace_back(mid, hi);
             stack.emplace_back(lo, mid);
         }
