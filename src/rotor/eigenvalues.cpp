@@ -11,25 +11,10 @@ namespace {
 using Eigen::Index;
 using cdouble = std::complex<double>;
 
-// Real structural matrices: square, equal sizes, finite (damping may be empty).
-void check_structure(const Eigen::Ref<const Eigen::MatrixXd>& mass, const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
-                     const Eigen::Ref<const Eigen::MatrixXd>& damping, const std::string& suffix) {
-    const std::string prefix = "mass" + suffix;
-    detail::require_square(mass, prefix);
-    const Index n = mass.rows();
-    const std::string what = "a square " + std::to_string(n) + " x " + std::to_string(n) + " matrix";
-    detail::require_shape(stiffness, n, n, "stiffness" + suffix, what + " like " + prefix);
-    if (damping.size() > 0)
-        detail::require_shape(damping, n, n, "damping" + suffix, what + " like " + prefix + " (or empty)");
-    detail::require_finite(mass, prefix);
-    detail::require_finite(stiffness, "stiffness" + suffix);
-    if (damping.size() > 0) detail::require_finite(damping, "damping" + suffix);
-}
-
 // Per-blade check of a tuned rotor's blade matrices and stacked aerodynamic coefficients; returns N.
 int check_tuned(const Eigen::Ref<const Eigen::MatrixXd>& mass_blade, const Eigen::Ref<const Eigen::MatrixXd>& stiffness_blade,
                 const Eigen::Ref<const Eigen::MatrixXcd>& aero, const Eigen::Ref<const Eigen::MatrixXd>& damping_blade) {
-    check_structure(mass_blade, stiffness_blade, damping_blade, "_blade");
+    detail::check_structure(mass_blade, stiffness_blade, damping_blade, "_blade");
     const Index g = mass_blade.rows();
     if (aero.cols() != g || aero.rows() < g || aero.rows() % g != 0)
         throw InvalidArgument("aero_coefficients must be stacked G x G blocks ((N*G) x G with G = " + std::to_string(g) +
@@ -60,7 +45,7 @@ FrozenResult frozen_eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& mass,
                                 const Eigen::Ref<const Eigen::MatrixXcd>& aero_stiffness,
                                 const Eigen::Ref<const Eigen::MatrixXd>& damping, const FrozenOptions& options) {
     options.validate();
-    check_structure(mass, stiffness, damping, "");
+    detail::check_structure(mass, stiffness, damping, "");
     const Index n = mass.rows();
     detail::require_shape(aero_stiffness, n, n, "aero_stiffness",
                           "a square " + std::to_string(n) + " x " + std::to_string(n) + " matrix like mass");

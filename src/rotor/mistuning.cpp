@@ -45,14 +45,6 @@ void require_pattern(const Eigen::Ref<const Eigen::VectorXd>& eps) {
                                   turboflutter::detail::to_string_prec(eps(m)) + " at blade " + std::to_string(m));
 }
 
-// Block-diagonal whole-rotor matrix with block m = factor_m * blade.
-Eigen::MatrixXd scaled_blocks(const Eigen::MatrixXd& blade, const Eigen::VectorXd& factor) {
-    const Index g = blade.rows(), n = factor.size();
-    Eigen::MatrixXd out = Eigen::MatrixXd::Zero(n * g, n * g);
-    for (Index m = 0; m < n; ++m) out.block(m * g, m * g, g, g) = factor(m) * blade;
-    return out;
-}
-
 }  // namespace
 
 MistuningKind parse_mistuning_kind(const std::string& name) {
@@ -130,13 +122,10 @@ CentroidPrediction predict_centroid(const Eigen::Ref<const Eigen::MatrixXd>& mas
                                     const Eigen::Ref<const Eigen::MatrixXd>& stiffness_blade,
                                     const Eigen::Ref<const Eigen::MatrixXcd>& aero_self, double mean_mistuning,
                                     MistuningKind kind) {
-    detail::require_square(mass_blade, "mass_blade");
+    detail::check_structure(mass_blade, stiffness_blade, Eigen::MatrixXd(), "_blade");
     const Index g = mass_blade.rows();
-    const std::string what = "a square " + std::to_string(g) + " x " + std::to_string(g) + " matrix like mass_blade";
-    detail::require_shape(stiffness_blade, g, g, "stiffness_blade", what);
-    detail::require_shape(aero_self, g, g, "aero_self", what);
-    detail::require_finite(mass_blade, "mass_blade");
-    detail::require_finite(stiffness_blade, "stiffness_blade");
+    detail::require_shape(aero_self, g, g, "aero_self",
+                          "a square " + std::to_string(g) + " x " + std::to_string(g) + " matrix like mass_blade");
     detail::require_finite(aero_self, "aero_self");
     if (!(std::isfinite(mean_mistuning) && mean_mistuning > -1.0))
         throw InvalidArgument("mean_mistuning must be finite and > -1, got " +
@@ -165,14 +154,8 @@ CentroidPrediction predict_centroid(const Eigen::Ref<const Eigen::MatrixXd>& mas
 }
 
 void MonteCarloParams::validate() const {
-    detail::require_square(mass_blade, "mass_blade");
+    detail::check_structure(mass_blade, stiffness_blade, damping_blade, "_blade");
     const Index g = mass_blade.rows();
-    const std::string what = "a square " + std::to_string(g) + " x " + std::to_string(g) + " matrix like mass_blade";
-    detail::require_shape(stiffness_blade, g, g, "stiffness_blade", what);
-    if (damping_blade.size() > 0) detail::require_shape(damping_blade, g, g, "damping_blade", what + " (or empty)");
-    detail::require_finite(mass_blade, "mass_blade");
-    detail::require_finite(stiffness_blade, "stiffness_blade");
-    if (damping_blade.size() > 0) detail::require_finite(damping_blade, "damping_blade");
     detail::require_spd(mass_blade, "mass_blade");
     detail::require_n_blades(n_blades);
     const Index n = Index(n_blades) * g;
@@ -196,15 +179,17 @@ MonteCarloResult monte_carlo(const MonteCarloParams& p) {
     out.max_real.resize(p.n_samples);
     out.least_stable.resize(p.n_samples);
     out.mistuning.resize(p.n_samples, p.n_blades);
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(p.n_blades);
-    const Eigen::MatrixXd C = p.damping_blade.size() > 0 ? scaled_blocks(p.damping_blade, ones) : Eigen::MatrixXd();
+    const Eigen::MatrixXd C =
+        p.damping_blade.size() > 0 ? block_diagonal(p.damping_blade, p.n_blades) : Eigen::MatrixXd();
+    const Eigen::MatrixXd M_tuned = block_diagonal(p.mass_blade, p.n_blades);
+    const Eigen::MatrixXd K_tuned = block_diagonal(p.stiffness_blade, p.n_blades);
 
-    // One rotor: least stable root for the factors (1 + eps_m) of the mistuned property.
+    // One rotor: least stable root with the property of blade m scaled by (1 + eps_m).
     auto least_stable = [&](const Eigen::VectorXd& eps, bool& converged) {
-        const Eigen::VectorXd mass_factor = p.kind == MistuningKind::Mass ? Eigen::VectorXd(ones + eps) : ones;
-        const Eigen::VectorXd stiff_factor = p.kind == MistuningKind::Stiffness ? Eigen::VectorXd(ones + eps) : ones;
-        const Eigen::MatrixXd M = scaled_blocks(p.mass_blade, mass_factor);
-        const Eigen::MatrixXcd F = scaled_blocks(p.stiffness_blade, stiff_factor).cast<cdouble>() - p.aero_stiffness;
+        const bool mass = p.kind == MistuningKind::Mass;
+        const Eigen::MatrixXd M = mass ? block_diagonal(mistune(p.mass_blade, eps)) : M_tuned;
+        const Eigen::MatrixXd K = mass ? K_tuned : block_diagonal(mistune(p.stiffness_blade, eps));
+        const Eigen::MatrixXcd F = K.cast<cdouble>() - p.aero_stiffness;
         const detail::QuadraticRoots r = detail::quadratic_roots(M, C, F, false, "mass_blade");
         converged = r.converged;
         Index best = 0;

@@ -60,4 +60,19 @@ inline int dofs_from_rows(Eigen::Index rows, int n_blades, const std::string& na
     return static_cast<int>(rows / n_blades);
 }
 
+/// Real structural matrices mass<suffix>, stiffness<suffix>, damping<suffix>: square, equal sizes,
+/// finite (damping may be empty).
+inline void check_structure(const Eigen::Ref<const Eigen::MatrixXd>& mass, const Eigen::Ref<const Eigen::MatrixXd>& stiffness,
+                            const Eigen::Ref<const Eigen::MatrixXd>& damping, const std::string& suffix) {
+    const std::string prefix = "mass" + suffix;
+    require_square(mass, prefix);
+    const Eigen::Index n = mass.rows();
+    const std::string what = "a square " + std::to_string(n) + " x " + std::to_string(n) + " matrix";
+    require_shape(stiffness, n, n, "stiffness" + suffix, what + " like " + prefix);
+    if (damping.size() > 0) require_shape(damping, n, n, "damping" + suffix, what + " like " + prefix + " (or empty)");
+    require_finite(mass, prefix);
+    require_finite(stiffness, "stiffness" + suffix);
+    if (damping.size() > 0) require_finite(damping, "damping" + suffix);
+}
+
 }  // namespace turboflutter::rotor::detail
