@@ -29,7 +29,10 @@
 ///   beyond pA = pB = 2 pi (the denominators expm1(c_A), expm1(c_B) stay non-zero for
 ///   lambda > 0; lambda = 0 needs no integral: K = V).
 /// * real-axis part t0 -> z: e^{i lambda t} V(t) - 1/(2 pi t) is smooth at t = 0 and is
-///   integrated with Gauss-Legendre panels; PV int dt/(2 pi t) = log(|z|/|t0|)/(2 pi).
+///   integrated with Gauss-Legendre panels from point to point (small batches), or, for
+///   large batches, interpolated on Chebyshev panels graded towards the complex poles and
+///   integrated exactly (antiderivative of the interpolant, evaluated at every point);
+///   PV int dt/(2 pi t) = log(|z|/|t0|)/(2 pi).
 
 #include "turboflutter/cascade/detail/whitehead_kernel.hpp"
 
@@ -316,12 +319,18 @@ const GLRule& gl_rule(int n) {
     return rules[n];
 }
 
-/// Smallest tabulated Gauss-Legendre order whose estimated relative error on a panel of
-/// half-length a is below ~1e-17, for an integrand with a pole at distance d from the panel
-/// and exponential growth rate omega off the real axis; 0 if none suffices (bisect).
-/// Error model: exp(omega a (rho - 1/rho)/2) rho^{-2n} on the Bernstein ellipse rho, with
-/// rho at most 0.8 of the ellipse through the worst-placed pole at distance d.
-int choose_order(double a, double d, double omega) {
+constexpr std::array<int, 9> kChebOrders = {4, 6, 8, 12, 16, 24, 32, 48, 64};
+constexpr int kChebMax = 64;
+constexpr int kChebBatch = 8;  // batches at least this large use Chebyshev panels
+
+/// Smallest tabulated order whose estimated relative error on a panel of half-length a is
+/// below ~1e-17, for an integrand with a pole at distance d from the panel and exponential
+/// growth rate omega off the real axis; 0 if none suffices (bisect).
+/// Error model on the Bernstein ellipse rho (at most 0.8 of the ellipse through the
+/// worst-placed pole at distance d): exp(omega a (rho - 1/rho)/2) rho^{-2n} for the n-point
+/// Gauss-Legendre rule (interp = false), and the same with rho^{-n} 4/(rho - 1) for the
+/// n-point Chebyshev interpolant and its antiderivative (interp = true).
+int choose_order(double a, double d, double omega, bool interp = false) {
     const double delta = d / a;
     const double rho_p = std::isinf(delta) ? kInf : delta + std::sqrt(1.0 + delta * delta);
     const double kappa = omega * a;
@@ -330,11 +339,15 @@ int choose_order(double a, double d, double omega) {
     const double rho_cap = 0.8 * rho_p;
     double log_cap = 0.0;
     bool have_log_cap = false;
-    for (int n : kOrders) {
+    const int* orders = interp ? kChebOrders.data() : kOrders.data();
+    const int n_orders = interp ? int(kChebOrders.size()) : int(kOrders.size());
+    for (int io = 0; io < n_orders; ++io) {
+        const int n = orders[io];
+        const double m = interp ? double(n) : 2.0 * n;  // exponent of rho^{-1}
         double rho = rho_cap, log_rho;
         if (kappa > 0.0) {
-            if (kappa >= 2.0 * n) continue;
-            const double r_osc = (2.0 * n + std::sqrt(4.0 * n * n - kappa * kappa)) / kappa;
+            if (kappa >= m) continue;
+            const double r_osc = (m + std::sqrt(m * m - kappa * kappa)) / kappa;
             rho = std::min(rho, r_osc);
         }
         if (!(rho > 1.0)) continue;
@@ -347,8 +360,11 @@ int choose_order(double a, double d, double omega) {
         } else {
             log_rho = std::log(rho);
         }
-        double log_err = -2.0 * n * log_rho;
-        if (kappa > 0.0 && std::isfinite(rho)) log_err += 0.5 * kappa * (rho - 1.0 / rho);
+        double log_err = -m * log_rho;
+        if (std::isfinite(rho)) {
+            if (kappa > 0.0) log_err += 0.5 * kappa * (rho - 1.0 / rho);
+            if (interp) log_err += std::log(4.0 / (rho - 1.0));
+        }
         if (log_err <= log_tol) return n;
     }
     return 0;
@@ -362,12 +378,14 @@ struct Panel {
 /// Split [a, b] into panels accepted by choose_order; dist(a, b) is the distance from the
 /// real segment [a, b] to the nearest singularity of the integrand.
 template <class Dist>
-void make_panels(double a, double b, double omega, const Dist& dist, std::vector<Panel>& out) {
+void make_panels(double a, double b, double omega, const Dist& dist, std::vector<Panel>& out,
+                 bool interp = false) {
     if (!(b > a)) return;
     auto order_for = [&](double lo, double hi) {
         const double half = 0.5 * (hi - lo);
-        int n = choose_order(half, dist(lo, hi), omega);
-        if (n == 0 && half < 1e-14 * std::max(1.0, std::abs(lo))) n = kMaxOrder;  // safety
+        int n = choose_order(half, dist(lo, hi), omega, interp);
+        if (n == 0 && half < 1e-14 * std::max(1.0, std::abs(lo)))
+            n = interp ? kChebMax : kMaxOrder;  // safety
         return n;
     };
     const int n0 = order_for(a, b);
@@ -410,6 +428,81 @@ cd integrate_panel(const Panel& p, const F& f) {
     for (int i = 0; i < p.n; ++i) s += r.w[i] * f(c + hw * r.x[i]);
     return hw * s;
 }
+
+/// Chebyshev points of the first kind and the matrix cos(pi k (j + 1/2)/n).
+struct ChebRule {
+    int n = 0;
+    std::vector<double> x, cosm;  // cosm[k n + j]
+};
+
+const ChebRule& cheb_rule(int n) {
+    static const std::vector<ChebRule> rules = [] {
+        std::vector<ChebRule> v(kChebMax + 1);
+        for (int m : kChebOrders) {
+            ChebRule& r = v[m];
+            r.n = m;
+            r.x.resize(m);
+            r.cosm.resize(std::size_t(m) * m);
+            for (int j = 0; j < m; ++j) r.x[j] = std::cos(kPi * (j + 0.5) / m);
+            for (int k = 0; k < m; ++k)
+                for (int j = 0; j < m; ++j) r.cosm[std::size_t(k) * m + j] = std::cos(kPi * k * (j + 0.5) / m);
+        }
+        return v;
+    }();
+    return rules[n];
+}
+
+/// Antiderivative of the Chebyshev interpolant of f on a panel [a, b], vanishing at a:
+/// F(t) = sum_{k=0}^{n} C_k T_k(x), x = (2t - a - b)/(b - a), scaled by the half-length.
+struct ChebAntiderivative {
+    double a = 0, b = 0;
+    std::vector<cd> C;
+
+    template <class F>
+    void build(const Panel& p, const F& f) {
+        const ChebRule& r = cheb_rule(p.n);
+        const int n = p.n;
+#ifdef WHITEHEAD_STATS
+        g_stat_evals += n;
+        ++g_stat_panels;
+#endif
+        a = p.a;
+        b = p.b;
+        const double c = 0.5 * (a + b), hw = 0.5 * (b - a);
+        std::vector<cd> fv(n), ck(n + 2, 0.0);
+        for (int j = 0; j < n; ++j) fv[j] = f(c + hw * r.x[j]);
+        for (int k = 0; k < n; ++k) {
+            cd s = 0.0;
+            const double* row = &r.cosm[std::size_t(k) * n];
+            for (int j = 0; j < n; ++j) s += row[j] * fv[j];
+            ck[k] = (2.0 / n) * s;  // p = ck[0]/2 + sum_{k>=1} ck[k] T_k
+        }
+        C.assign(n + 1, 0.0);
+        cd alt = 0.0;  // sum_{k>=1} C_k (-1)^k
+        for (int k = 1; k <= n; ++k) {
+            C[k] = hw * (ck[k - 1] - ck[k + 1]) / (2.0 * k);
+            alt += (k % 2 ? -1.0 : 1.0) * C[k];
+        }
+        C[0] = -alt;
+    }
+    /// F at t in [a, b] (Clenshaw)
+    cd operator()(double t) const {
+        const double x = std::clamp((2.0 * t - a - b) / (b - a), -1.0, 1.0);
+        cd b1 = 0.0, b2 = 0.0;
+        for (int k = int(C.size()) - 1; k >= 1; --k) {
+            const cd b0 = C[k] + 2.0 * x * b1 - b2;
+            b2 = b1;
+            b1 = b0;
+        }
+        return C[0] + x * b1 - b2;
+    }
+    /// F(b): the integral over the panel
+    cd total() const {
+        cd s = 0.0;
+        for (const cd& v : C) s += v;
+        return s;
+    }
+};
 
 // ---------------------------------------------------------------------------------------
 // Upstream part of the wake integral: int_{-inf}^{t0} e^{i lambda t} V(t) dt, t0 < 0.
@@ -591,21 +684,53 @@ void whitehead_kernel(const double* z, int n, const WhiteheadInputs& in, std::co
     const double omega = P.lambda + kTwoPi / P.h;
     auto dist = [&](double x1, double x2) { return pole_distance(x1, x2, P); };
     auto g = [&](double t) { return g_reg(t, P); };
+    const cd il(0.0, P.lambda);
+    auto finish = [&](int idx, const cd& real_axis) {
+        const double zk = z[idx];
+        const cd I = upstream + real_axis + std::log(std::abs(zk) / std::abs(t0)) / kTwoPi;
+        out[idx] = vals[idx] - il * std::exp(-il * zk) * I;
+    };
     std::vector<Panel> panels;
     cd cumulative = 0.0;
-    double prev = t0;
-    const cd il(0.0, P.lambda);
-    for (int k = 0; k < n; ++k) {
-        const int idx = order[k];
-        const double zk = z[idx];
-        if (zk > prev) {
-            panels.clear();
-            make_panels(prev, zk, omega, dist, panels);
-            for (const Panel& pn : panels) cumulative += integrate_panel(pn, g);
-            prev = zk;
+    // Chebyshev panels independent of the points (cost: their nodes) or Gauss-Legendre panels
+    // from point to point (about half those nodes plus ~3 per point): take the cheaper.
+    bool use_cheb = false;
+    if (n >= kChebBatch) {
+        make_panels(t0, z[order[n - 1]], omega, dist, panels, true);
+        long nodes = 0;
+        for (const Panel& pn : panels) nodes += pn.n;
+        use_cheb = nodes <= 6L * n;
+        if (!use_cheb) panels.clear();
+    }
+    if (!use_cheb) {
+        // few points: Gauss-Legendre panels from one point to the next
+        double prev = t0;
+        for (int k = 0; k < n; ++k) {
+            const int idx = order[k];
+            const double zk = z[idx];
+            if (zk > prev) {
+                panels.clear();
+                make_panels(prev, zk, omega, dist, panels);
+                for (const Panel& pn : panels) cumulative += integrate_panel(pn, g);
+                prev = zk;
+            }
+            finish(idx, cumulative);
         }
-        const cd I = upstream + cumulative + std::log(std::abs(zk) / std::abs(t0)) / kTwoPi;
-        out[idx] = vals[idx] - il * std::exp(-il * zk) * I;
+        return;
+    }
+    // many points: panels independent of the points; on each, the antiderivative of the
+    // Chebyshev interpolant of the integrand is evaluated at the points it contains
+    ChebAntiderivative F;
+    int k = 0;
+    while (k < n && z[order[k]] <= t0) finish(order[k++], 0.0);
+    for (std::size_t ip = 0; ip < panels.size(); ++ip) {
+        F.build(panels[ip], g);
+        const bool last = ip + 1 == panels.size();
+        while (k < n && (z[order[k]] <= panels[ip].b || last)) {
+            finish(order[k], cumulative + F(z[order[k]]));
+            ++k;
+        }
+        cumulative += F.total();
     }
 }
 

@@ -203,6 +203,18 @@ cd kernel_isolated(double z, double lambda) {
     return to_cd(1 / (2 * kPiL * z) - il / (2 * kPiL) * std::exp(-il * LD(z)) * I);
 }
 
+/// K at the points zs, evaluated inside a batch padded with 400 more points in [-1, 1] (large
+/// batches integrate with Chebyshev panels independent of the points; small batches with
+/// Gauss-Legendre panels from point to point; both paths are checked).
+std::vector<cd> kernel_big_batch(const std::vector<double>& zs, const WhiteheadInputs& in) {
+    std::vector<double> all = zs;
+    for (int i = 0; i < 400; ++i) all.push_back(-0.99873 + 1.99 * (i + 0.5) / 400.0);
+    std::vector<cd> out(all.size());
+    whitehead_kernel(all.data(), int(all.size()), in, out.data());
+    out.resize(zs.size());
+    return out;
+}
+
 double rel(cd a, cd b, double scale = 0.0) {
     return std::abs(a - b) / std::max(std::abs(b), scale);
 }
@@ -322,17 +334,20 @@ TEST_CASE("whitehead_kernel vs brute-force quadrature of eq. 3.15", "[cascade][w
         {{0.5, deg(80), 2.0, kPi}, 40.0},      {{1.2, 0.4, 1.0, 0.0}, 10.0},
         {{0.8, -0.5, 0.05, -1.5}, 25.0},
     };
-    const double zs[] = {-1.0, -0.6, -0.05, -1e-3, 1e-3, 0.05, 0.3, 0.77, 1.0};
+    const std::vector<double> zs = {-1.0, -0.6, -0.05, -1e-3, 1e-3, 0.05, 0.3, 0.77, 1.0};
     for (const Case& c : cases) {
-        std::vector<cd> got(std::size(zs));
-        whitehead_kernel(zs, int(std::size(zs)), c.in, got.data());
-        for (std::size_t i = 0; i < std::size(zs); ++i) {
+        std::vector<cd> got(zs.size());
+        whitehead_kernel(zs.data(), int(zs.size()), c.in, got.data());
+        const std::vector<cd> big = kernel_big_batch(zs, c.in);
+        for (std::size_t i = 0; i < zs.size(); ++i) {
             const double z = zs[i];
             const cd ref = kernel_from_wake(z, c.in, wake_brute(z, c.in, c.L));
             const double scale = std::abs(whitehead_v(z, c.in));
             INFO("h=" << c.in.gap_chord << " th=" << c.in.stagger << " lam=" << c.in.reduced_frequency
-                      << " sigma=" << c.in.ibpa << " z=" << z << " got=" << got[i] << " ref=" << ref);
+                      << " sigma=" << c.in.ibpa << " z=" << z << " got=" << got[i] << " big=" << big[i]
+                      << " ref=" << ref);
             CHECK(rel(got[i], ref, scale) < 1e-13);
+            CHECK(rel(big[i], ref, scale) < 1e-13);
         }
     }
 }
@@ -345,13 +360,15 @@ TEST_CASE("whitehead_kernel vs brute force where lambda h cos(theta) is large",
     for (double h : {5.0, 8.0}) {
         const WhiteheadInputs in{h, 0.2, 10.0, kPi};
         const double L = 13.3 * h;  // exp(-pi L cos(theta)/h) ~ 1e-18
-        const double zs[] = {-0.4, 0.02, 0.85};
-        std::vector<cd> got(std::size(zs));
-        whitehead_kernel(zs, int(std::size(zs)), in, got.data());
-        for (std::size_t i = 0; i < std::size(zs); ++i) {
+        const std::vector<double> zs = {-0.4, 0.02, 0.85};
+        std::vector<cd> got(zs.size());
+        whitehead_kernel(zs.data(), int(zs.size()), in, got.data());
+        const std::vector<cd> big = kernel_big_batch(zs, in);
+        for (std::size_t i = 0; i < zs.size(); ++i) {
             const cd ref = kernel_from_wake(zs[i], in, wake_brute(zs[i], in, L));
-            INFO("h=" << h << " z=" << zs[i] << " got=" << got[i] << " ref=" << ref);
+            INFO("h=" << h << " z=" << zs[i] << " got=" << got[i] << " big=" << big[i] << " ref=" << ref);
             CHECK(rel(got[i], ref, std::abs(whitehead_v(zs[i], in))) < 1e-13);
+            CHECK(rel(big[i], ref, std::abs(whitehead_v(zs[i], in))) < 1e-13);
         }
     }
 }
@@ -550,6 +567,32 @@ TEST_CASE("batch equals single-point evaluation, any order and duplicates", "[ca
     CHECK(out[0] == out[2]);
     CHECK(out[0] == out[7]);
     whitehead_kernel(zs.data(), 0, in, out.data());  // n = 0 is a no-op
+}
+
+TEST_CASE("large batches (Chebyshev panels) equal single-point evaluation (Gauss-Legendre)",
+          "[cascade][whitehead]") {
+    const WhiteheadInputs ins[] = {{1.0, 0.5, 1.0, 1.0},           {0.2, deg(89), 10.0, 0.0},
+                                   {0.2, deg(-89), 0.05, 1e-6},    {1000.0, deg(89), 10.0, 2.5},
+                                   {1000.0, 0.0, 0.001, kPi},      {0.5, deg(75), 4.0, -2.0},
+                                   {3.0, deg(-30), 7.0, -1e-6}};
+    // collocation-like differences x'_i - x_j on the chord, as a solver would request
+    std::vector<double> zs;
+    const int np = 24;
+    for (int i = 0; i < np; ++i)
+        for (int j = 0; j < np; ++j)
+            zs.push_back(0.5 * (std::cos(kPi * (j + 0.25) / np) - std::cos(kPi * (i + 0.5) / np)));
+    for (const WhiteheadInputs& in : ins) {
+        std::vector<cd> out(zs.size());
+        whitehead_kernel(zs.data(), int(zs.size()), in, out.data());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < zs.size(); i += 7) {
+            const cd single = whitehead_kernel(zs[i], in);
+            worst = std::max(worst, rel(out[i], single, std::abs(whitehead_v(zs[i], in))));
+        }
+        INFO("h=" << in.gap_chord << " th=" << in.stagger << " lam=" << in.reduced_frequency
+                  << " sigma=" << in.ibpa << " worst=" << worst);
+        CHECK(worst < 1e-13);
+    }
 }
 
 TEST_CASE("whitehead: invalid inputs throw InvalidArgument", "[cascade][whitehead]") {

@@ -47,9 +47,13 @@
 /// 2 (condition number) x 1.1e-16.  Larger |z| works but costs more (more poles and
 /// oscillations between -1 and z).
 ///
-/// Cost: the batch call shares the upstream integral and the panels between points; about
-/// 1.5-2.5 us per value for 400 points and 1.2-1.8 us for 2500 (one core, -O2).  A single
-/// call costs 15-300 us (the integral from -inf to z is done from scratch): prefer the batch.
+/// Cost: the batch call computes the upstream integral once; for the real-axis part a large
+/// batch builds Chebyshev panels independent of the points and evaluates the antiderivative
+/// of the interpolant at each point (a small batch integrates Gauss-Legendre panels from one
+/// sorted point to the next; the cheaper is chosen).  Measured (one core, -O2, CPU time):
+/// 0.5-0.7 us per value for 400 points and 0.3-0.5 us for 2500 in ordinary geometries, up
+/// to 2.6 / 1.0 us at h = 0.2, theta = 89 deg (many near-real poles).  A single call costs
+/// 15-300 us (everything from scratch): prefer the batch.
 ///
 /// All functions throw turboflutter::InvalidArgument for non-finite inputs, h <= 0,
 /// |theta| >= pi/2, lambda < 0, and (V, K) for z == 0.
