@@ -14,6 +14,7 @@ Examples
 """
 
 from ._core import __version__, have_suitesparse
+from . import cascade, energy, flutter, rotor  # noqa: F401  (tf.energy.*, tf.rotor.*, tf.flutter.*)
 from .cascade import (
     CascadeResult,
     aero_matrix,
@@ -24,6 +25,10 @@ from .cascade import (
 
 __all__ = [
     "__version__",
+    "cascade",
+    "energy",
+    "flutter",
+    "rotor",
     "have_suitesparse",
     "CascadeResult",
     "aero_matrix",
