@@ -12,7 +12,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr cdouble kI(0.0, 1.0);
-constexpr int kHurwitzTerms = 30;  // powers of t in the Hurwitz series
 
 // Truncated power series in u of length L.
 using Series = std::vector<cdouble>;
@@ -195,8 +194,11 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     }
     // Hurwitz data
     const double ap = L.a_tail;
-    L.t_h = std::min(1.5, 3.0 / ap);
-    const int K = kHurwitzTerms;
+    // Hurwitz series in t: converges like (|t|/2pi)^k; its terms grow like exp(|t| a') before they
+    // cancel, so |t| is kept below 4/a' (at most a factor e^4 of cancellation)
+    L.t_h = std::min(2.5, 4.0 / ap);
+    // (the zeta(-m, a') grow like a'^m / m, so the terms also behave like (a' |t|)^k / k! <= 4^k / k!)
+    const int K = std::max(33, static_cast<int>(std::ceil(41.0 / std::log(kTwoPi / L.t_h))));
     // zeta(n-k, ap) for n-k in [-(K), na]
     const int zmin = -K, zmax = std::max(na, 2);
     std::vector<double> zeta(static_cast<std::size_t>(zmax - zmin + 1), 0.0);
@@ -251,6 +253,19 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
             }
         }
         if (wi == 1) L.hurwitz_error = herr;
+        // drop trailing coefficients that cannot matter for |z| < z_h
+        const double zh = L.t_h / std::abs(tau);
+        double scale = 0.0, zp = 1.0;
+        for (std::size_t m = 0; m < c.size(); ++m, zp *= zh)
+            scale = std::max(scale, std::max(std::abs(c[m]), std::abs(d[m])) * zp);
+        std::size_t keep = c.size();
+        zp = std::pow(zh, static_cast<double>(c.size() - 1));
+        while (keep > 1 && std::max(std::abs(c[keep - 1]), std::abs(d[keep - 1])) * zp < 1e-19 * scale) {
+            --keep;
+            zp /= zh;
+        }
+        c.resize(keep);
+        d.resize(keep);
     }
 }
 
@@ -296,37 +311,43 @@ void SmithKernel::add_separable(double beta, int wave, const Eigen::Ref<const Ei
             if (mask(m, l) == mask_value) K(m, l) += e[m] * f[l];
 }
 
+namespace {
+// exp(e) for the small exponent corrections of the recurrences
+inline cdouble exp_small(cdouble e) {
+    if (std::abs(e) > 1e-3) return std::exp(e);
+    return 1.0 + e * (1.0 + e * (0.5 + e * (1.0 / 6.0 + e * (1.0 / 24.0 + e / 120.0))));
+}
+}  // namespace
+
 void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                        Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const {
     const Eigen::Index nm = xp.size(), nl = x.size();
     K.setZero(nm, nl);
-    // classify the entries: code = wave (1/2) for Hurwitz-regime tails, 10 + wave for direct tails,
-    // per lattice (the threshold depends on the lattice)
     Eigen::MatrixXi side(nm, nl);
-    double zmin_direct[2][2] = {{1e300, 1e300}, {1e300, 1e300}};  // [lattice][wave]
-    const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
     for (Eigen::Index l = 0; l < nl; ++l)
         for (Eigen::Index m = 0; m < nm; ++m) {
             const double z = xp[m] - x[l];
             if (z == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
             side(m, l) = z > 0 ? 2 : 1;
         }
+    const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
+    const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);  // Re kappa per unit |rho| / (2pi/s)
     long terms = 0;
     double err = 0.0;
+    std::vector<std::pair<int, int>> direct;  // entries summed term by term
     for (int li = 0; li < 2; ++li) {
         const Lattice& L = lat_[li];
-        err = std::max(err, L.asym_error);
+        err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
         // window: exact terms, every entry on its side
         for (int j = 0; j < L.window; ++j) {
-            const long r = L.r0 - L.g * j;
-            const double beta = beta_r(r);
+            const double beta = beta_r(L.r0 - L.g * j);
             for (int wave = 1; wave <= 2; ++wave) add_separable(beta, wave, xp, x, side, wave, K);
             terms += 2;
         }
-        // tails
+        const double zh = L.t_h / tau_abs;
         for (int wave = 1; wave <= 2; ++wave) {
-            const double zh = L.t_h / tau_abs;
-            bool any_direct = false;
+            const int wi = wave - 1;
+            direct.clear();
             double zmin = 1e300;
             for (Eigen::Index l = 0; l < nl; ++l)
                 for (Eigen::Index m = 0; m < nm; ++m) {
@@ -335,39 +356,62 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
                     if (std::abs(z) < zh) {
                         K(m, l) += tail_hurwitz(L, wave, z);
                     } else {
-                        any_direct = true;
+                        direct.emplace_back(static_cast<int>(m), static_cast<int>(l));
                         zmin = std::min(zmin, std::abs(z));
                     }
                 }
-            zmin_direct[li][wave - 1] = zmin;
-            err = std::max(err, L.hurwitz_error);
-            if (!any_direct) continue;
-            // direct summation of the exact terms for the entries with |z| >= zh
-            Eigen::MatrixXi mask(nm, nl);
-            for (Eigen::Index l = 0; l < nl; ++l)
-                for (Eigen::Index m = 0; m < nm; ++m) {
-                    const double z = xp[m] - x[l];
-                    mask(m, l) = (side(m, l) == wave && std::abs(z) >= zh) ? 1 : 0;
+            if (direct.empty()) continue;
+            // Exact terms j >= window for the entries with |z| >= zh, until exp(-Re kappa |z|) < e^-39.
+            // Exponentials by recurrence: kappa_j = kappa_lin |rho_j| + kappa_0 + kappa_c(u_j) with
+            // |rho_j| = (2 pi/s)(j + a); the step is kappa_lin 2pi/s plus a small correction.
+            const double re_first = decay_rate * L.a_tail * zmin;
+            const long n_extra = std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 39.0 - re_first) / (decay_rate * zmin))) + 1);
+            const cdouble step = L.kappa_lin[wi] * (kTwoPi / s_);
+            const double sw = wave == 1 ? -1.0 : 1.0;
+            auto kappa_c = [&](double u) {  // -sw B cos (sqrt(1 - d^2 u^2) - 1)/u / (1 - Mx^2), no cancellation
+                return sw * B_ * cos_ * delta_ * delta_ * u / ((1.0 + std::sqrt(1.0 - delta_ * delta_ * u * u)) * (1.0 - mx2_));
+            };
+            Eigen::VectorXcd e(nm), f(nl), es(nm), fs(nl);
+            const long j0 = L.window;
+            const double rho0 = (kTwoPi / s_) * (L.a + j0);
+            const cdouble k0 = L.kappa_lin[wi] * rho0 + kappa0_ + kappa_c(1.0 / rho0);
+            if (std::abs(k0.real()) + std::abs(step.real()) * n_extra > 1400.0) {
+                // very long sums (extreme stagger or gap): plain per-entry exponentials
+                for (long j = j0; j < j0 + n_extra; ++j) {
+                    const double beta = beta_r(L.r0 - L.g * j);
+                    const Term tm = term(beta, q_physical(beta), wave);
+                    for (const auto& ml : direct) K(ml.first, ml.second) += tm.amp * std::exp(tm.kappa * (xp[ml.first] - x[ml.second]));
+                    ++terms;
                 }
-            const double decay = zmin * (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);  // per term
-            // terms until exp(-Re kappa |z|) < 1e-17 relative to the first tail term
-            const double rho_first = (kTwoPi / s_) * L.a_tail;
-            const double re_first = rho_first * B_ * cos_ / (1.0 - mx2_) * zmin;
-            long n_extra = static_cast<long>(std::ceil(std::max(0.0, 39.0 - re_first) / decay)) + 1;
-            const long n_cap = 2000000;
-            if (n_extra > n_cap) n_extra = n_cap;
-            for (long j = L.window; j < L.window + n_extra; ++j) {
-                const long r = L.r0 - L.g * j;
-                const double beta = beta_r(r);
-                // stop when the terms are below underflow-safe magnitude
-                const double re_kappa = (kTwoPi / s_) * (L.a + j) * B_ * cos_ / (1.0 - mx2_);
-                if (re_kappa * zmin > 745.0) break;
-                add_separable(beta, wave, xp, x, mask, 1, K);
+                continue;
+            }
+            for (Eigen::Index m = 0; m < nm; ++m) {
+                e[m] = std::exp(k0 * (xp[m] - 0.5));
+                es[m] = std::exp(step * (xp[m] - 0.5));
+            }
+            for (Eigen::Index l = 0; l < nl; ++l) {
+                f[l] = std::exp(-k0 * (x[l] - 0.5));
+                fs[l] = std::exp(-step * (x[l] - 0.5));
+            }
+            double kc_prev = 0.0;
+            cdouble kcv_prev = kappa_c(1.0 / rho0);
+            (void)kc_prev;
+            for (long j = j0; j < j0 + n_extra; ++j) {
+                if (j > j0) {
+                    const double rho = (kTwoPi / s_) * (L.a + j);
+                    const cdouble kcv = kappa_c(1.0 / rho);
+                    const cdouble dk = kcv - kcv_prev;
+                    kcv_prev = kcv;
+                    for (Eigen::Index m = 0; m < nm; ++m) e[m] *= es[m] * exp_small(dk * (xp[m] - 0.5));
+                    for (Eigen::Index l = 0; l < nl; ++l) f[l] *= fs[l] * exp_small(-dk * (x[l] - 0.5));
+                }
+                const double beta = beta_r(L.r0 - L.g * j);
+                const cdouble amp = term(beta, q_physical(beta), wave).amp;
+                for (const auto& ml : direct) K(ml.first, ml.second) += amp * e[ml.first] * f[ml.second];
                 ++terms;
             }
         }
     }
-    (void)zmin_direct;
     // shed vorticity wave
     for (Eigen::Index l = 0; l < nl; ++l)
         for (Eigen::Index m = 0; m < nm; ++m) K(m, l) += wake(xp[m] - x[l]);

@@ -38,16 +38,13 @@ const std::vector<double>& bernoulli_numbers() {
 
 double bernoulli_polynomial(int n, double x) {
     const auto& b = bernoulli_numbers();
-    // B_n(x) = sum_k C(n,k) B_k x^(n-k), evaluated by Horner in x with running binomials.
-    double binom = 1.0;  // C(n, k)
+    // B_n(x) = sum_j C(n, j) B_(n-j) x^j, Horner in x from j = n down (C(n, j) updated downwards)
+    double binom = 1.0;  // C(n, n)
     double result = 0.0;
-    // collect terms c_j x^j with c_j = C(n, n-j) B_(n-j)
-    std::vector<double> c(n + 1);
-    for (int k = 0; k <= n; ++k) {
-        c[n - k] = binom * b[k];
-        binom = binom * (n - k) / (k + 1);
+    for (int j = n; j >= 0; --j) {
+        result = result * x + binom * b[n - j];
+        binom = binom * j / (n - j + 1.0);  // C(n, j-1)
     }
-    for (int j = n; j >= 0; --j) result = result * x + c[j];
     return result;
 }
 

@@ -1,0 +1,381 @@
+// Validation of the cascade solver against independent sources: the reference LINSUB output,
+// closed forms of the isolated flat plate (Theodorsen, Sears), Whitehead's incompressible
+// kernel, symmetries, convergence and the resonance condition.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <complex>
+#include <random>
+
+#include "reference_data.hpp"
+#include "turboflutter/cascade/linsub.hpp"
+#include "turboflutter/core/error.hpp"
+
+using namespace turboflutter::cascade;
+using cd = std::complex<double>;
+static const double kPi = 3.14159265358979323846;
+static const double kDeg = kPi / 180.0;
+static const cd I(0.0, 1.0);
+
+namespace {
+CascadeParams sc1(double ibpa_deg, int np = 0) {
+    CascadeParams p;
+    p.gap_chord = 0.75;
+    p.stagger = 55.0 * kDeg;
+    p.mach = 0.18;
+    p.reduced_frequency = 0.244;
+    p.ibpa = ibpa_deg * kDeg;
+    p.n_points = np;
+    return p;
+}
+template <class A, class B>
+double maxdiff(const A& a, const B& b) { return (a - b).cwiseAbs().maxCoeff(); }
+
+// Theodorsen C(k) = H1/(H1 + i H0), Hankel functions of the second kind (std special functions).
+cd theodorsen(double k) {
+    const cd H1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
+    const cd H0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
+    return H1 / (H1 + I * H0);
+}
+}  // namespace
+
+TEST_CASE("SC1 at sigma = 0 reproduces the reference LINSUB matrix", "[cascade][reference]") {
+    const std::string js = tf_test::read_reference_json();
+    const auto ref = tf_test::complex_list(js, "sc1_sigma0", "resonance_ibpa_deg");
+    REQUIRE(ref.size() == 25);
+    const CascadeResult r = linsub(sc1(0.0));
+    REQUIRE(r.waves_propagate);
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j) {
+            INFO("entry " << i << "," << j << " got " << r.coefficients(i, j) << " ref " << ref[5 * i + j]);
+            // printed to 5 significant digits
+            CHECK(std::abs(r.coefficients(i, j) - ref[5 * i + j]) <= 1e-4 * std::max(std::abs(ref[5 * i + j]), 0.05));
+        }
+    const auto res = tf_test::number_list(js, "resonance_ibpa_deg");
+    CHECK(r.resonance_ibpa_lower / kDeg == Approx(res[0]).epsilon(5e-5));
+    CHECK(r.resonance_ibpa_upper / kDeg == Approx(res[1]).epsilon(5e-5));
+}
+
+TEST_CASE("resonance IBPAs make the r = 0 axial discriminant vanish (eq. 3.36-3.37)", "[cascade]") {
+    for (double M : {0.18, 0.5, 0.8})
+        for (double th : {-40.0, 10.0, 55.0})
+            for (double lam : {0.2, 1.0}) {
+                const double s = 0.9, t = th * kDeg;
+                const auto res = resonance_ibpa(s, t, M, lam);
+                for (double sig : {res.first, res.second}) {
+                    const double beta = sig / s;
+                    const double E = beta * beta - M * M * (lam * lam + 2 * lam * beta * std::sin(t) + beta * beta);
+                    CHECK(std::abs(E) < 1e-12 * (1 + beta * beta));
+                }
+                // waves propagate strictly between the two
+                CascadeParams p;
+                p.gap_chord = s; p.stagger = t; p.mach = M; p.reduced_frequency = lam; p.n_points = 8;
+                p.ibpa = 0.5 * (res.first + res.second);
+                CHECK(linsub(p).waves_propagate);
+                p.ibpa = res.second + 0.05;
+                const CascadeResult out = linsub(p);
+                CHECK_FALSE(out.waves_propagate);
+                CHECK(out.coefficients.block<2, 5>(3, 0).cwiseAbs().maxCoeff() == 0.0);
+                CHECK(out.coefficients.block<5, 2>(0, 3).cwiseAbs().maxCoeff() == 0.0);
+            }
+}
+
+TEST_CASE("isolated flat plate: Theodorsen and Sears closed forms", "[cascade][isolated]") {
+    for (double lam : {0.1, 0.5, 1.0, 2.0, 4.0}) {
+        CascadeParams p;
+        p.gap_chord = 1000.0;
+        p.stagger = 0.0;
+        p.mach = 0.0;
+        p.reduced_frequency = lam;
+        p.ibpa = kPi;
+        const Coeff5 c = linsub(p).coefficients;
+        const double k = lam / 2;
+        const cd C = theodorsen(k);
+        const cd J0(std::cyl_bessel_j(0.0, k)), J1(std::cyl_bessel_j(1.0, k));
+        const cd S = (J0 - I * J1) * C + I * J1;
+        const cd c00 = -kPi * C - I * kPi * lam / 4.0;
+        const cd c01 = -kPi * C * (1.0 + 3.0 * I * lam / 4.0) - I * kPi * lam / 4.0 + kPi * lam * lam / 8.0;
+        const cd c10 = -kPi * C / 4.0 - I * kPi * lam / 8.0;
+        const cd c11 = -(kPi / 4.0) * (C * (1.0 + 3.0 * I * lam / 4.0) + 3.0 * I * lam / 4.0 - 9.0 * lam * lam / 32.0);
+        const cd c02 = kPi * S * std::exp(-I * lam / 2.0);
+        INFO("lambda = " << lam);
+        CHECK(std::abs(c(0, 0) - c00) < 5e-5);
+        CHECK(std::abs(c(0, 1) - c01) < 5e-5);
+        CHECK(std::abs(c(1, 0) - c10) < 5e-5);
+        CHECK(std::abs(c(1, 1) - c11) < 5e-5);
+        CHECK(std::abs(c(0, 2) - c02) < 5e-5);
+        CHECK(std::abs(c(1, 2) - c02 / 4.0) < 5e-5);
+        // Smith's compressible series in the incompressible limit takes the same values
+        p.kernel = Kernel::Smith;
+        p.mach = 1e-9;
+        p.gap_chord = 50.0;
+        const Coeff5 cs = linsub(p).coefficients;
+        p.kernel = Kernel::Whitehead;
+        p.mach = 0.0;
+        const Coeff5 cw = linsub(p).coefficients;
+        CHECK(maxdiff(cs.topLeftCorner<3, 3>(), cw.topLeftCorner<3, 3>()) < 1e-8);
+    }
+}
+
+TEST_CASE("Smith's series equals Whitehead's closed form at M = 0", "[cascade][whitehead]") {
+    for (double s : {0.5, 0.75, 1.3})
+        for (double th : {-60.0, 0.0, 30.0, 55.0})
+            for (double lam : {0.05, 0.5, 1.5})
+                for (double sig : {-150.0, -20.0, 45.0, 180.0}) {
+                    CascadeParams p;
+                    p.gap_chord = s;
+                    p.stagger = th * kDeg;
+                    p.reduced_frequency = lam;
+                    p.ibpa = sig * kDeg;
+                    p.n_points = 16;
+                    p.kernel = Kernel::Smith;
+                    const Coeff5 a = linsub(p).coefficients;
+                    p.kernel = Kernel::Whitehead;
+                    const Coeff5 b = linsub(p).coefficients;
+                    INFO("s=" << s << " th=" << th << " lam=" << lam << " sig=" << sig);
+                    CHECK(maxdiff(a, b) < 1e-10 * std::max(1.0, b.cwiseAbs().maxCoeff()));
+                }
+}
+
+TEST_CASE("auto kernel: Whitehead at M = 0 (including sigma = 0), Smith otherwise", "[cascade]") {
+    CascadeParams p = sc1(0.0, 12);
+    p.mach = 0.0;
+    const CascadeResult r = linsub(p);
+    CHECK(r.kernel_used == Kernel::Whitehead);
+    CHECK(std::isfinite(std::abs(r.coefficients(0, 0))));
+    // continuity at sigma -> 0 for lambda > 0
+    p.ibpa = 1e-7;
+    CHECK(maxdiff(linsub(p).coefficients, r.coefficients) < 1e-5);
+    CHECK(linsub(sc1(10.0, 12)).kernel_used == Kernel::Smith);
+}
+
+TEST_CASE("convergence in the number of collocation points", "[cascade][convergence]") {
+    for (double lam : {0.05, 0.244, 1.0, 2.0}) {
+        for (double sig : {-120.0, 0.0, 72.0}) {
+            CascadeParams p = sc1(sig);
+            p.reduced_frequency = lam;
+            p.mach = 0.5;
+            const Coeff5 d = linsub(p).coefficients;  // default n_points
+            p.n_points = 64;
+            const Coeff5 fine = linsub(p).coefficients;
+            INFO("lambda=" << lam << " sigma=" << sig);
+            CHECK(maxdiff(d, fine) <= 1e-8 * fine.cwiseAbs().maxCoeff());
+        }
+    }
+    for (double lam : {3.0, 5.0}) {
+        CascadeParams p = sc1(40.0);
+        p.reduced_frequency = lam;
+        const Coeff5 d = linsub(p).coefficients;
+        p.n_points = 96;
+        const Coeff5 fine = linsub(p).coefficients;
+        CHECK(maxdiff(d, fine) <= 1e-6 * fine.cwiseAbs().maxCoeff());
+    }
+    // and the error falls fast (spectral) with n_points
+    double prev = 1.0;
+    CascadeParams p = sc1(72.0, 64);
+    const Coeff5 fine = linsub(p).coefficients;
+    for (int n : {4, 8, 16}) {
+        p.n_points = n;
+        const double e = maxdiff(linsub(p).coefficients, fine);
+        CHECK(e < 0.2 * prev);
+        prev = e;
+    }
+}
+
+TEST_CASE("sigma -> sigma + 2 pi invariance and wrapping", "[cascade]") {
+    const Coeff5 a = linsub(sc1(72.0, 12)).coefficients;
+    const Coeff5 b = linsub(sc1(72.0 + 360.0, 12)).coefficients;
+    const Coeff5 c = linsub(sc1(72.0 - 720.0, 12)).coefficients;
+    CHECK(maxdiff(a, b) < 1e-11);
+    CHECK(maxdiff(a, c) < 1e-11);
+    CHECK(wrap_ibpa(kPi) == Approx(kPi));
+    CHECK(wrap_ibpa(-kPi) == Approx(kPi));
+    CHECK(wrap_ibpa(3 * kPi / 2) == Approx(-kPi / 2));
+}
+
+TEST_CASE("mirror symmetry: stagger and IBPA reversed", "[cascade][symmetry]") {
+    // Reflecting the cascade about the chord line maps (theta, sigma) -> (-theta, -sigma) and flips
+    // h, alpha, lift, moment, upwash and vorticity, but not pressure.
+    for (double sig : {-100.0, 0.5, 30.0}) {
+        CascadeParams p = sc1(sig, 14);
+        p.mach = 0.6;
+        p.reduced_frequency = 0.8;
+        const CascadeResult a = linsub(p);
+        p.stagger = -p.stagger;
+        p.ibpa = -p.ibpa;
+        const CascadeResult b = linsub(p);
+        REQUIRE(a.waves_propagate == b.waves_propagate);
+        for (int i = 0; i < 5; ++i)
+            for (int j = 0; j < 5; ++j) {
+                const double sign = ((i >= 3) != (j >= 3)) ? -1.0 : 1.0;
+                CHECK(std::abs(a.coefficients(i, j) - sign * b.coefficients(i, j)) < 1e-11);
+            }
+    }
+}
+
+TEST_CASE("steady limit lambda -> 0 is continuous", "[cascade][steady]") {
+    for (double sig : {-60.0, 30.0, 150.0}) {
+        CascadeParams p = sc1(sig, 16);
+        p.mach = 0.4;
+        p.reduced_frequency = 0.0;
+        const Coeff5 a = linsub(p).coefficients;
+        p.reduced_frequency = 1e-6;
+        const Coeff5 b = linsub(p).coefficients;
+        CHECK(maxdiff(a.topLeftCorner<3, 3>(), b.topLeftCorner<3, 3>()) < 1e-4);
+        CHECK(std::isfinite(a(0, 1).real()));
+    }
+    // isolated steady plate: lift slope 2 pi / sqrt(1 - M^2) (per rho U^2 c alpha: -pi / B)
+    CascadeParams p;
+    p.gap_chord = 200.0;
+    p.mach = 0.5;
+    p.reduced_frequency = 0.0;
+    p.ibpa = kPi;
+    const Coeff5 c = linsub(p).coefficients;
+    CHECK(c(0, 1).real() == Approx(-kPi / std::sqrt(1 - 0.25)).epsilon(1e-4));
+    CHECK(std::abs(c(0, 1).imag()) < 1e-10);
+}
+
+TEST_CASE("near a resonance the coefficients stay finite on both sides", "[cascade][resonance]") {
+    CascadeParams p = sc1(0.0, 12);
+    const auto res = resonance_ibpa(p.gap_chord, p.stagger, p.mach, p.reduced_frequency);
+    for (double eps : {1e-3, 1e-5, 1e-7}) {
+        for (double side : {-1.0, 1.0}) {
+            p.ibpa = res.second + side * eps * kDeg;
+            const Coeff5 c = linsub(p).coefficients;
+            CHECK(c.cwiseAbs().maxCoeff() < 100.0);
+        }
+    }
+    // square-root behaviour very close to it: the lift changes like sqrt(distance)
+    p.ibpa = res.second - 1e-10;
+    const cd a = linsub(p).coefficients(0, 0);
+    p.ibpa = res.second - 4e-10;
+    const cd b = linsub(p).coefficients(0, 0);
+    p.ibpa = res.second - 16e-10;
+    const cd c = linsub(p).coefficients(0, 0);
+    const double ratio = std::abs(c - b) / std::abs(b - a);
+    CHECK(ratio == Approx(2.0).epsilon(0.1));
+}
+
+TEST_CASE("pitch axis moves the pitch and the moment axis; aero_matrix follows eq. 4.14", "[cascade]") {
+    CascadeParams p = sc1(72.0, 14);
+    const Coeff5 le = linsub(p).coefficients;
+    p.pitch_axis = 0.5;
+    const Coeff5 mid = linsub(p).coefficients;
+    const double x = 0.5, lam = p.reduced_frequency;
+    // rotation about x: h_LE = -x alpha; moment about x = moment about LE - x lift
+    CHECK(std::abs(mid(0, 1) - (le(0, 1) - I * lam * x * le(0, 0))) < 1e-12);
+    CHECK(std::abs(mid(1, 1) - (le(1, 1) - I * lam * x * le(1, 0) - x * (le(0, 1) - I * lam * x * le(0, 0)))) < 1e-12);
+    CHECK(std::abs(mid(0, 0) - le(0, 0)) < 1e-12);
+    const Eigen::Matrix2cd H = aero_matrix(p);
+    CHECK(std::abs(H(1, 1) - 2.0 * mid(1, 1)) < 1e-12);  // pitch-up about x and clockwise moment: signs cancel
+    CHECK(std::abs(H(0, 0) - 2.0 * I * lam * le(0, 0)) < 1e-12);
+}
+
+TEST_CASE("N = 4 influence coefficients of SC1 (Fig. 2.9)", "[cascade][reference]") {
+    const std::string js = tf_test::read_reference_json();
+    const auto row = tf_test::complex_list(js, "sc1_influence_n4_first_row", "");
+    REQUIRE(row.size() == 4);
+    const int N = 4;
+    std::vector<cd> l(N);
+    for (int n = 0; n < N; ++n) {
+        CascadeParams p = sc1(360.0 * n / N);
+        p.pitch_axis = 0.5;
+        l[n] = 2.0 * linsub(p).coefficients(1, 1);
+    }
+    // L = E diag(l) E*, E_mn = exp(i 2 pi m n / N) / sqrt(N): first row L_0k = (1/N) sum_n l_n exp(-i 2 pi n k / N)
+    for (int k = 0; k < N; ++k) {
+        cd acc = 0.0;
+        for (int n = 0; n < N; ++n) acc += l[n] * std::exp(-I * (2.0 * kPi * n * k / N));
+        acc /= double(N);
+        INFO("k = " << k << " got " << acc << " ref " << row[k]);
+        CHECK(std::abs(acc - row[k]) < 2e-4 * std::max(0.1, std::abs(row[k])));
+    }
+}
+
+TEST_CASE("linsub_grid equals single solves and does not depend on the thread count", "[cascade][grid]") {
+    const std::vector<double> ibpa = {-2.0, -0.3, 0.7, 2.9};
+    const std::vector<double> lam = {0.1, 0.8, 1.7};
+    CascadeParams base = sc1(0.0, 10);
+    const auto one = linsub_grid(base, ibpa, lam, 1);
+    const auto two = linsub_grid(base, ibpa, lam, 2);
+    const auto three = linsub_grid(base, ibpa, lam, 3);
+    REQUIRE(one.size() == 12);
+    for (std::size_t k = 0; k < one.size(); ++k) {
+        CHECK(maxdiff(one[k], two[k]) == 0.0);
+        CHECK(maxdiff(one[k], three[k]) == 0.0);
+    }
+    CascadeParams p = base;
+    p.ibpa = ibpa[2];
+    p.reduced_frequency = lam[1];
+    CHECK(maxdiff(one[2 * 3 + 1], linsub(p).coefficients) == 0.0);
+}
+
+TEST_CASE("invalid input raises InvalidArgument naming the parameter", "[cascade][errors]") {
+    using turboflutter::InvalidArgument;
+    auto expect = [](CascadeParams p, const std::string& word) {
+        try {
+            linsub(p);
+            FAIL("no exception for " << word);
+        } catch (const InvalidArgument& e) {
+            CHECK_THAT(std::string(e.what()), Catch::Contains(word));
+        }
+    };
+    const double nan = std::nan("");
+    const double inf = std::numeric_limits<double>::infinity();
+    CascadeParams p = sc1(30.0, 8);
+    auto q = p; q.mach = 1.0; expect(q, "mach");
+    q = p; q.mach = -0.1; expect(q, "mach");
+    q = p; q.mach = nan; expect(q, "mach");
+    q = p; q.gap_chord = 0.0; expect(q, "gap_chord");
+    q = p; q.gap_chord = -1.0; expect(q, "gap_chord");
+    q = p; q.gap_chord = inf; expect(q, "gap_chord");
+    q = p; q.stagger = kPi / 2; expect(q, "stagger");
+    q = p; q.stagger = nan; expect(q, "stagger");
+    q = p; q.reduced_frequency = -0.1; expect(q, "reduced_frequency");
+    q = p; q.reduced_frequency = inf; expect(q, "reduced_frequency");
+    q = p; q.ibpa = nan; expect(q, "ibpa");
+    q = p; q.ibpa = inf; expect(q, "ibpa");
+    q = p; q.pitch_axis = nan; expect(q, "pitch_axis");
+    q = p; q.n_points = 1; expect(q, "n_points");
+    q = p; q.n_points = -3; expect(q, "n_points");
+    q = p; q.reduced_frequency = 0.0; q.ibpa = 0.0; expect(q, "actuator-disc");
+    q = p; q.reduced_frequency = 0.0; q.ibpa = 2 * kPi; expect(q, "actuator-disc");
+    q = p; q.kernel = Kernel::Whitehead; expect(q, "kernel");
+    q = p; q.mach = 0.0; q.ibpa = 0.0; q.kernel = Kernel::Smith; expect(q, "kernel");
+    const auto res = resonance_ibpa(p.gap_chord, p.stagger, p.mach, p.reduced_frequency);
+    q = p; q.ibpa = res.first; expect(q, "resonance");
+    q = p; q.ibpa = res.second; expect(q, "resonance");
+    CHECK_THROWS_AS(parse_kernel("fast"), InvalidArgument);
+    CHECK(parse_kernel("whitehead") == Kernel::Whitehead);
+    CHECK_THROWS_AS(linsub_grid(p, {0.1}, {0.1}, 0), InvalidArgument);
+    CHECK_THROWS_AS(linsub_grid(p, {0.1, 0.0}, {0.0}, 1), InvalidArgument);
+}
+
+TEST_CASE("seeded fuzz: finite results or InvalidArgument only", "[cascade][fuzz]") {
+    std::mt19937_64 rng(20261213);
+    std::uniform_real_distribution<double> U(0.0, 1.0);
+    int solved = 0, rejected = 0;
+    for (int it = 0; it < 2000; ++it) {
+        CascadeParams p;
+        p.gap_chord = 0.2 + 2.8 * U(rng);
+        p.stagger = (U(rng) * 2 - 1) * 80.0 * kDeg;
+        p.mach = U(rng) < 0.1 ? 0.0 : 0.95 * U(rng);
+        p.reduced_frequency = U(rng) < 0.05 ? 0.0 : 5.0 * U(rng);
+        p.ibpa = U(rng) < 0.05 ? 0.0 : (U(rng) * 2 - 1) * 4.0;
+        p.n_points = 2 + static_cast<int>(U(rng) * 20);
+        p.pitch_axis = U(rng);
+        try {
+            const CascadeResult r = linsub(p);
+            bool finite = true;
+            for (int i = 0; i < 5; ++i)
+                for (int j = 0; j < 5; ++j)
+                    finite = finite && std::isfinite(r.coefficients(i, j).real()) && std::isfinite(r.coefficients(i, j).imag());
+            INFO("s=" << p.gap_chord << " th=" << p.stagger << " M=" << p.mach << " lam=" << p.reduced_frequency << " sig=" << p.ibpa);
+            CHECK(finite);
+            ++solved;
+        } catch (const turboflutter::InvalidArgument&) {
+            ++rejected;
+        }
+    }
+    CHECK(solved > 1800);
+}

@@ -1,0 +1,72 @@
+// The converged Smith kernel against brute-force partial sums of its own series, and the
+// independently computed log coefficient against the Borel sum of the asymptotic tail.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "turboflutter/cascade/detail/smith_kernel.hpp"
+#include "turboflutter/core/error.hpp"
+
+using turboflutter::cascade::detail::SmithKernel;
+using cd = std::complex<double>;
+static const double kPi = 3.14159265358979323846;
+static const double kDeg = kPi / 180.0;
+
+TEST_CASE("kernel equals a brute-force sum of 1e6 harmonics", "[cascade][kernel]") {
+    struct Case { double s, th, M, lam, sig; };
+    for (const Case& c : {Case{0.75, 55, 0.18, 0.244, 0.0}, Case{0.75, 55, 0.18, 0.244, 72.0},
+                          Case{1.0, -30, 0.7, 1.5, -120.0}, Case{0.5, 10, 0.5, 3.0, 170.0},
+                          Case{2.0, 70, 0.3, 0.6, 20.0}}) {
+        const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
+        for (double z : {-0.95, -0.4, -0.15, -0.05, -0.02, 0.02, 0.05, 0.15, 0.4, 0.95}) {
+            const cd v = k.value(z);
+            const cd b = k.partial_sum(z, 500000);  // 1e6 + 1 harmonics
+            INFO("case s=" << c.s << " M=" << c.M << " lam=" << c.lam << " z=" << z << " v=" << v << " b=" << b);
+            CHECK(std::abs(v - b) <= 1e-12 * std::abs(b));
+        }
+    }
+}
+
+TEST_CASE("kernel: Cauchy coefficient sqrt(1-M^2)/(2 pi) and a log singularity without a jump", "[cascade][kernel]") {
+    const SmithKernel k(0.75, 55 * kDeg, 0.5, 0.8, 0.4);
+    auto H = [&](double z) { return k.value(z) - k.cauchy_coefficient() / z - k.log_coefficient(z) * std::log(std::abs(z)); };
+    // H is smooth through z = 0: its one-sided limits agree and the odd part is linear
+    const cd hp3 = H(1e-3), hm3 = H(-1e-3), hp5 = H(1e-5), hm5 = H(-1e-5);
+    CHECK(std::abs(hp5 - hm5) < 0.015 * std::abs(hp3 - hm3));  // odd part linear: ratio 1e-2
+    CHECK(std::abs(0.5 * (hp5 + hm5) - 0.5 * (hp3 + hm3)) < 1e-4);
+    CHECK(k.cauchy_coefficient() == Approx(std::sqrt(1 - 0.25) / (2 * kPi)));
+    // and z K(z) -> sqrt(1 - M^2) / (2 pi)
+    CHECK(std::abs(1e-7 * k.value(1e-7) - k.cauchy_coefficient()) < 1e-5);
+}
+
+TEST_CASE("log coefficient: branch-cut integral equals the Borel sum of the tail", "[cascade][kernel]") {
+    for (double M : {0.0, 0.18, 0.5, 0.7})
+        for (double lam : {0.3, 1.0, 2.0}) {
+            const SmithKernel k(0.8, 35 * kDeg, M, lam, 1.1);
+            for (double z : {-0.9, -0.3, 0.0, 0.2, 0.7, 1.0}) {
+                const cd a = k.log_coefficient(z), b = k.log_coefficient_series(z);
+                INFO("M=" << M << " lam=" << lam << " z=" << z << " " << a << " " << b);
+                CHECK(std::abs(a - b) < 1e-9 * std::max(1e-3, std::abs(b)));  // the Borel sum loses a few digits
+            }
+            // at z = 0: D(0) = -i lambda / (2 pi sqrt(1 - M^2))
+            CHECK(std::abs(k.log_coefficient(0.0) - cd(0, -lam / (2 * kPi * std::sqrt(1 - M * M)))) < 1e-12);
+        }
+}
+
+TEST_CASE("log coefficient is a property of the isolated blade (independent of s, stagger, IBPA)", "[cascade][kernel]") {
+    const SmithKernel a(0.75, 0.0, 0.6, 1.2, 0.3), b(2.5, 50 * kDeg, 0.6, 1.2, -2.0), c(0.4, -70 * kDeg, 0.6, 1.2, 3.0);
+    for (double z : {-0.8, 0.1, 0.9}) {
+        CHECK(std::abs(a.log_coefficient(z) - b.log_coefficient(z)) < 1e-12);
+        CHECK(std::abs(a.log_coefficient(z) - c.log_coefficient(z)) < 1e-12);
+    }
+    // incompressible: -(i lambda / 2 pi) exp(-i lambda z) (wake of the bound vortex)
+    const SmithKernel d(0.9, 20 * kDeg, 0.0, 1.7, 0.5);
+    for (double z : {-0.5, 0.3}) CHECK(std::abs(d.log_coefficient(z) - cd(0, -1.7 / (2 * kPi)) * std::exp(cd(0, -1.7 * z))) < 1e-13);
+}
+
+TEST_CASE("kernel constructor rejects the singular and resonant cases", "[cascade][kernel][errors]") {
+    CHECK_THROWS_AS(SmithKernel(1.0, 0.2, 0.0, 0.5, 0.0), turboflutter::InvalidArgument);
+    const double s = 0.75, th = 55 * kDeg, M = 0.18, lam = 0.244;
+    const double sig = (M * std::sin(th) + std::sqrt(1 - M * M * std::cos(th) * std::cos(th))) * M * lam * s / (1 - M * M);
+    CHECK_THROWS_AS(SmithKernel(s, th, M, lam, sig).value(0.1), turboflutter::InvalidArgument);
+}
