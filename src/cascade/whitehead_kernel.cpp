@@ -669,7 +669,9 @@ void whitehead_kernel(const double* z, int n, const WhiteheadInputs& in, std::co
 
     std::vector<cd> vals(n);
     for (int i = 0; i < n; ++i) vals[i] = v_of(z[i], P);
-    if (P.lambda == 0.0) {
+    // lambda = 0: no wake.  (Below 1e-300 the wake term is below rounding of V unless
+    // |sigma| is of the same absurd order; skipping it avoids denormal denominators.)
+    if (P.lambda < 1e-300) {
         std::copy(vals.begin(), vals.end(), out);
         return;
     }
