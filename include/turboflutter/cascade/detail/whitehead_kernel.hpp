@@ -77,7 +77,8 @@ std::complex<double> whitehead_v(double z, const WhiteheadInputs& in);
 
 /// Full kernel (eq. 3.15): K(z) = V(z) - i lambda exp(-i lambda z) PV int_{-inf}^{z}
 /// exp(i lambda z1) V(z1) dz1, i.e. the bound vortex row plus its shed wakes.  The integral
-/// is a principal value through the pole at z1 = 0.  K = V at lambda = 0 (and for lambda < 1e-300).  z != 0.
+/// is a principal value through the pole at z1 = 0.  K = V at lambda = 0 (and for
+/// lambda < 1e-300).  z != 0.
 std::complex<double> whitehead_kernel(double z, const WhiteheadInputs& in);
 
 /// Batch version: out[i] = whitehead_kernel(z[i], in) for i < n (n >= 0).  The points are
