@@ -5,6 +5,7 @@
 
 #include "turboflutter/flutter/aero.hpp"
 #include "turboflutter/flutter/boundary.hpp"
+#include "turboflutter/flutter/mistuned.hpp"
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/strip.hpp"
 #include "turboflutter/flutter/structure.hpp"
