@@ -371,6 +371,35 @@ void bind_flutter(py::module_& m) {
         py::arg("xtol") = 1e-6, py::arg("max_refine") = 60, py::arg("threads") = 1, py::arg("aero") = py::none(),
         py::arg("n_points") = 0, py::arg("kernel") = "auto");
 
+    m.def(
+        "mistuned_pk",
+        [](const std::vector<tf::StructuralModel>& blades, const std::vector<tf::Strip>& strips, double tol,
+           int max_iter, int threads, bool secant, const py::object& aero, int n_points, const std::string& kernel) {
+            tf::MistunedRotor rotor{blades, strips};
+            const tf::PkOptions o = pk_options(tol, max_iter, threads, secant, false, "frequency");
+            const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            tf::MistunedPkResult r;
+            {
+                py::gil_scoped_release release;
+                r = tf::mistuned_pk(rotor, o, a);
+            }
+            tf::PkResult flat;  // reuse the (n_ibpa = 1, P = N*P) array conversion
+            flat.ibpa = {0.0};
+            flat.n_modes = r.n_blades * r.n_modes;
+            flat.n_strips = r.n_strips;
+            flat.roots = r.roots;
+            flat.converged = r.converged;
+            flat.iterations = r.iterations;
+            flat.residual = r.residual;
+            flat.message = r.message;
+            py::dict d = pk_to_dict(flat);
+            d["n_blades"] = r.n_blades;
+            d["n_modes"] = r.n_modes;
+            return d;
+        },
+        py::arg("blades"), py::arg("strips"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
+        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto");
+
     m.def("mac", &tf::mac, py::arg("a"), py::arg("b"));
     m.def("mac_matrix", &tf::mac_matrix, py::arg("reference"), py::arg("candidates"));
     m.def("assign_max", &tf::assign_max, py::arg("score"));

@@ -54,6 +54,8 @@ __all__ = [
     "theodorsen_function",
     "theodorsen_coefficients",
     "gap_chord_from_radius",
+    "MistunedPkResult",
+    "mistuned_pk",
     "mac",
     "mac_matrix",
     "track_sweep",
@@ -565,6 +567,84 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     return BoundaryResult(parameter=np.asarray(d["parameter"]), sweep=[PkResult._from_dict(s) for s in d["sweep"]],
                           crossings=crossings, critical_parameter=float(d["critical_parameter"]),
                           converged=bool(d["converged"]), message=d["message"])
+
+
+@dataclass
+class MistunedPkResult:
+    """p-k roots of a rotor in individual-blade coordinates (``N*P`` roots by frequency).
+
+    Attributes
+    ----------
+    eigenvalues, damping_ratio, frequency_hz, converged, iterations, residual : ndarray, shape (N*P,)
+    reduced_frequency : ndarray, shape (N*P, M)
+    eigenvectors : ndarray of complex, shape (N*P, N*P)
+        ``eigenvectors[r]`` is root r's vector, blade-major (entry ``j*P + p``: mode p of blade j).
+    messages : list of str
+    all_converged : bool
+    message : str
+    """
+
+    eigenvalues: np.ndarray
+    damping_ratio: np.ndarray
+    frequency_hz: np.ndarray
+    reduced_frequency: np.ndarray
+    eigenvectors: np.ndarray
+    converged: np.ndarray
+    iterations: np.ndarray
+    residual: np.ndarray
+    messages: list
+    all_converged: bool
+    message: str
+
+
+def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mistuning=None, blades=None,
+                tol: float = 1e-8, max_iter: int = 50, threads: int = 1, aero: AeroSpec = None, n_points: int = 0,
+                kernel: str = "auto") -> MistunedPkResult:
+    """p-k of a (mistuned) rotor in individual-blade coordinates; each root iterates its own frequency.
+
+    The blades share ``model``'s strips and mode shapes.  Give either ``n_blades`` (tuned rotor),
+    ``stiffness_mistuning`` (length N: blade j has ``K_j = (1 + eps_j) K``), or ``blades``, a list of
+    N ``(mass, stiffness)`` or ``(mass, stiffness, damping)`` tuples.  IBPAs are
+    ``sigma_n = 360 n / N`` deg with blade j leading blade 0 by ``j sigma_n``.  The aerodynamic
+    stiffness and damping in blade coordinates are the influence-coefficient matrices of
+    ``Re A_n`` and ``Im A_n / w``, so a tuned rotor reproduces :func:`pk` at those IBPAs exactly.
+
+    Returns
+    -------
+    MistunedPkResult
+    """
+    if not isinstance(model, BladeModel):
+        raise ValueError("model must be a turboflutter.flutter.BladeModel")
+    given = sum(x is not None for x in (n_blades, stiffness_mistuning, blades))
+    if given != 1:
+        raise ValueError("give exactly one of n_blades, stiffness_mistuning, blades")
+    m0, k0 = model.mass, model.stiffness
+    d0 = model.damping if model._c.structure.damping.size else np.zeros((0, 0))
+    if n_blades is not None:
+        if int(n_blades) < 1:
+            raise ValueError(f"n_blades must be >= 1, got {n_blades}")
+        structs = [(m0, k0, d0)] * int(n_blades)
+    elif stiffness_mistuning is not None:
+        eps = np.atleast_1d(np.asarray(stiffness_mistuning, dtype=float))
+        if np.any(~np.isfinite(eps)) or np.any(eps <= -1):
+            raise ValueError("stiffness_mistuning must be finite and > -1")
+        structs = [(m0, (1 + e) * k0, d0) for e in eps]
+    else:
+        structs = [tuple(b) + ((np.zeros((0, 0)),) if len(b) == 2 else ()) for b in blades]
+    core = []
+    for j, (m, k, d) in enumerate(structs):
+        try:
+            core.append(_c.StructuralModel(np.atleast_2d(m), np.atleast_2d(k), np.atleast_2d(d)))
+        except ValueError as e:
+            raise ValueError(f"blades[{j}]: {e}") from None
+    d = _c.mistuned_pk(core, model._c.strips, tol=float(tol), max_iter=int(max_iter), threads=int(threads),
+                       aero=_aero_arg(aero), n_points=int(n_points), kernel=kernel)
+    return MistunedPkResult(eigenvalues=d["eigenvalues"][0], damping_ratio=d["damping_ratio"][0],
+                            frequency_hz=d["frequency_hz"][0], reduced_frequency=d["reduced_frequency"][0],
+                            eigenvectors=d["eigenvectors"][0], converged=d["converged_roots"][0],
+                            iterations=d["iterations_roots"][0], residual=d["residuals"][0],
+                            messages=list(d["messages"][0]), all_converged=bool(d["converged"]),
+                            message=d["message"])
 
 
 def structural_roots(mass, stiffness, damping=None):

@@ -302,3 +302,19 @@ def test_plots(tmp_path):
     assert (tmp_path / "r.png").exists() and (tmp_path / "m.png").exists()
     with pytest.raises(ValueError, match="mode_labels"):
         plot_flutter.damping_ratio_vs_ibpa(r, mode_labels=["only one"])
+
+
+def test_mistuned_tuned_equals_per_ibpa():
+    m = two_mode_model()
+    n = 4
+    r = fl.pk(m, ibpa_deg=360.0 * np.arange(n) / n, aero=synthetic)
+    t = fl.mistuned_pk(m, n_blades=n, aero=synthetic, threads=2)
+    assert t.all_converged, t.message
+    exp = np.sort_complex(r.eigenvalues.ravel())
+    got = np.sort_complex(t.eigenvalues)
+    exp, got = exp[np.argsort(exp.imag)], got[np.argsort(got.imag)]
+    np.testing.assert_allclose(got, exp, rtol=1e-8)
+    mt = fl.mistuned_pk(m, stiffness_mistuning=[0.02, -0.02, 0.03, -0.03], aero=synthetic)
+    assert mt.all_converged and mt.eigenvalues.shape == (8,) and mt.eigenvectors.shape == (8, 8)
+    with pytest.raises(ValueError, match="exactly one"):
+        fl.mistuned_pk(m, n_blades=3, stiffness_mistuning=[0.1])

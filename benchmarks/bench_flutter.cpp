@@ -1,0 +1,97 @@
+// Benchmark of the flutter module on the Table 6.1 rotor (24 IBPAs x 2 modes x 10 strips):
+//  1. the full p-k sweep on one thread (issue 5 target: <= 50 ms), with the number and cost of the
+//     cascade-solver calls, and the same sweep with a closed-form aerodynamic provider (the p-k
+//     machinery alone);
+//  2. a 50-point rpm flutter boundary (12000..22000 rpm) on two threads (target: <= 3 s).
+//
+// Usage: bench_flutter [repetitions=3] [boundary_points=50]   (boundary_points 0 skips part 2)
+#include "../examples/cpp/06_rotor_model.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace {
+
+namespace tf = turboflutter::flutter;
+
+std::string cpu_name() {
+    std::ifstream f("/proc/cpuinfo");
+    std::string line;
+    while (std::getline(f, line))
+        if (line.rfind("model name", 0) == 0) {
+            const auto pos = line.find(':');
+            return pos == std::string::npos ? line : line.substr(pos + 2);
+        }
+    return "unknown CPU";
+}
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    const int reps = argc > 1 ? std::max(1, std::atoi(argv[1])) : 3;
+    const int npts = argc > 2 ? std::max(0, std::atoi(argv[2])) : 50;
+    std::printf("bench_flutter: %s, %u hardware threads\n", cpu_name().c_str(), std::thread::hardware_concurrency());
+    const tf::BladeModel model = table61::model();
+    const std::vector<double> ibpa = table61::ibpa_15deg();
+
+    std::atomic<long> calls{0};
+    const tf::AeroProvider linsub = tf::linsub_aero();
+    const tf::AeroProvider counted = [&](const tf::Strip& s, int m, double l, double sg) {
+        calls.fetch_add(1, std::memory_order_relaxed);
+        return linsub(s, m, l, sg);
+    };
+    tf::PkOptions o;
+    o.threads = 1;
+    std::vector<double> t_lin, t_th;
+    int max_it = 0;
+    bool conv = true;
+    for (int r = 0; r < reps; ++r) {
+        calls = 0;
+        auto t0 = std::chrono::steady_clock::now();
+        const tf::PkResult res = tf::pk(model, ibpa, o, counted);
+        t_lin.push_back(seconds_since(t0));
+        max_it = res.iterations;
+        conv = conv && res.converged;
+        t0 = std::chrono::steady_clock::now();
+        const tf::PkResult th = tf::pk(model, ibpa, o, tf::theodorsen_aero());
+        t_th.push_back(seconds_since(t0));
+    }
+    std::sort(t_lin.begin(), t_lin.end());
+    std::sort(t_th.begin(), t_th.end());
+    std::printf("full p-k sweep (24 IBPAs x 2 modes x 10 strips, 1 thread, LINSUB): min %.1f ms, median %.1f ms "
+                "(target 50 ms); %ld cascade solves, %.0f us each; max %d eigen-solves per root; converged %s\n",
+                1e3 * t_lin.front(), 1e3 * t_lin[t_lin.size() / 2], calls.load(),
+                1e6 * t_lin.front() / std::max(1L, calls.load()), max_it, conv ? "yes" : "no");
+    std::printf("same sweep, closed-form isolated-plate aerodynamics (p-k machinery alone): min %.2f ms\n",
+                1e3 * t_th.front());
+
+    if (npts >= 2) {
+        std::vector<double> rpm;
+        for (int j = 0; j < npts; ++j) rpm.push_back(12000.0 + 10000.0 * j / (npts - 1));
+        tf::BoundaryOptions bo;
+        bo.threads = 2;
+        calls = 0;
+        const auto t0 = std::chrono::steady_clock::now();
+        const tf::BoundaryResult br = tf::flutter_boundary(
+            tf::sweep_builder(table61::rotor_blade(), tf::SweepParameter::Rpm), rpm, ibpa, bo, counted);
+        const double t = seconds_since(t0);
+        std::printf("rpm flutter boundary (%d points 12000..22000 rpm x 24 IBPAs x 2 modes, 2 threads): %.2f s "
+                    "(target 3 s); %ld cascade solves; %zu crossings; converged %s\n",
+                    npts, t, calls.load(), br.crossings.size(), br.converged ? "yes" : "no");
+        for (const auto& c : br.crossings)
+            std::printf("  crossing: rpm %.1f, IBPA %.0f deg, mode %d, %.1f Hz, %s\n", c.parameter,
+                        c.ibpa / table61::kDeg, c.mode, c.frequency_hz, c.direction > 0 ? "destabilising" : "stabilising");
+    }
+    return 0;
+}
