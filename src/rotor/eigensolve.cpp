@@ -154,15 +154,21 @@ QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const
         out.converged = complex_eig(Z, compute_vectors, values, vecs);
         std::vector<Eigen::Index> idx(static_cast<std::size_t>(2 * n));
         std::iota(idx.begin(), idx.end(), Eigen::Index(0));
-        std::stable_sort(idx.begin(), idx.end(),
-                         [&](Eigen::Index a, Eigen::Index b) { return values(a).imag() > values(b).imag(); });
+        // Largest Im s first; a zero frequency (|Im s| <= 1e-13 |s|) counts as Im s = 0 and ties go to the
+        // larger Re s (the less stable root, as for an undamped divergence pair).
+        auto freq = [&](Eigen::Index a) {
+            return std::abs(values(a).imag()) <= 1e-13 * std::abs(values(a)) ? 0.0 : values(a).imag();
+        };
+        std::stable_sort(idx.begin(), idx.end(), [&](Eigen::Index a, Eigen::Index b) {
+            return freq(a) > freq(b) || (freq(a) == freq(b) && values(a).real() > values(b).real());
+        });
         out.s.resize(n);
         if (compute_vectors) out.vectors.resize(n, n);
         for (Eigen::Index k = 0; k < n; ++k) {
             out.s(k) = values(idx[static_cast<std::size_t>(k)]);
             if (compute_vectors) out.vectors.col(k) = vecs.col(idx[static_cast<std::size_t>(k)]).head(n);
         }
-        if (out.converged && n > 0 && !(values(idx[static_cast<std::size_t>(n - 1)]).imag() > 0.0)) {
+        if (out.converged && n > 0 && !(freq(idx[static_cast<std::size_t>(n - 1)]) > 0.0)) {
             out.message = "fewer than " + std::to_string(n) +
                           " roots have Im s > 0 (overdamped or divergent modes): returned the " + std::to_string(n) +
                           " roots of largest Im s";

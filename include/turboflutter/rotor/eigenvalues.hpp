@@ -16,7 +16,8 @@
 ///
 /// Undamped rotors (C absent or zero) are solved through the eigenvalues mu of M^{-1}(K - A),
 /// s = i sqrt(mu) (principal square root); damped ones through the 2NG x 2NG companion form,
-/// keeping the NG roots of largest Im s (a message is set when fewer than NG have Im s > 0).
+/// keeping the NG roots of largest Im s (a message is set when fewer than NG have Im s > 0; among
+/// zero-frequency roots the one of larger Re s, the less stable, is kept).
 /// Dense O((NG)^3); a complex eigensolver (LAPACK zgeev when the library is built with
 /// TURBOFLUTTER_HAVE_LAPACK, Eigen's otherwise) after diagonal balancing.
 

@@ -165,6 +165,15 @@ TEST_CASE("A divergent (zero-frequency) pair returns the root with Re s >= 0", "
     CHECK(std::abs(r.s(0) - 2.0) < 1e-14);
 }
 
+TEST_CASE("An overdamped rotor says that fewer than N*G roots have Im s > 0", "[rotor][eigen]") {
+    // m s^2 + c s + k = 0 with c^2 > 4 m k: two real roots -k/c-ish and -c/m-ish, none with Im s > 0.
+    const Eigen::MatrixXd m = Eigen::MatrixXd::Constant(1, 1, 1.0), k = m, c = Eigen::MatrixXd::Constant(1, 1, 10.0);
+    const tr::FrozenResult r = tr::frozen_eigenvalues(m, k, Eigen::MatrixXcd::Zero(1, 1), c);
+    CHECK(r.message.find("fewer than 1 roots have Im s > 0") != std::string::npos);
+    const double root = (-10.0 + std::sqrt(96.0)) / 2.0;  // the larger of the two real roots
+    CHECK(std::abs(r.s(0) - root) < 1e-12);
+}
+
 TEST_CASE("Frozen eigenvalues reject bad input with clear messages", "[rotor][eigen]") {
     const int n = 4;
     const Eigen::MatrixXd M = Eigen::MatrixXd::Identity(n, n), K = 100.0 * M;

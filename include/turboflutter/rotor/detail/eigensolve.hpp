@@ -20,7 +20,7 @@ struct QuadraticRoots {
 /// positive definite (checked: InvalidArgument naming `mass_name`), C empty or all zero for no
 /// damping.  Undamped: the eigenvalues mu of M^{-1} F give s = i sqrt(mu) (principal root; a
 /// zero-frequency pair returns the root with Re s >= 0).  Damped: the n roots of largest Im s of
-/// the 2n x 2n companion form.
+/// the 2n x 2n companion form (zero-frequency ties: the larger Re s first).
 QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& C,
                                const Eigen::Ref<const Eigen::MatrixXcd>& F, bool compute_vectors,
                                const std::string& mass_name = "mass");
