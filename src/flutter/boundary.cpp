@@ -225,7 +225,6 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
             } else {
                 a = b;
                 fa = fb;
-                if (side == +1) {}  // nothing
                 side = +1;
             }
             b = x;

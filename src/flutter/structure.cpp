@@ -150,7 +150,9 @@ void StructuralTable::validate() const {
 
 StructuralModel StructuralTable::at(double rpm_value) const {
     validate();
-    require(std::isfinite(rpm_value) && rpm_value >= rpm.front() && rpm_value <= rpm.back(), "rpm",
+    require(std::isfinite(rpm_value) && rpm_value >= 0, "rpm", "finite and >= 0", rpm_value);
+    if (rpm.size() == 1) return models[0];  // speed-independent structure
+    require(rpm_value >= rpm.front() && rpm_value <= rpm.back(), "rpm",
             "within the tabulated range [" + turboflutter::detail::to_string_prec(rpm.front()) + ", " +
                 turboflutter::detail::to_string_prec(rpm.back()) + "]",
             rpm_value);

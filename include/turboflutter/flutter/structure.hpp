@@ -49,9 +49,10 @@ struct StructuralTable {
 
     /// Throws InvalidArgument (rpm order/sign, sizes, every model valid).
     void validate() const;
-    /// Interpolated model at `rpm_value` (natural cubic spline in Omega^2 per entry; one table entry
-    /// gives a constant, two a straight line in Omega^2).  Throws InvalidArgument outside
-    /// [rpm.front(), rpm.back()] (no extrapolation) and if the interpolated mass is not SPD.
+    /// Interpolated model at `rpm_value` (natural cubic spline in Omega^2 per entry; two entries give
+    /// a straight line in Omega^2).  A single entry is a speed-independent structure, returned for
+    /// any rpm >= 0.  Otherwise throws InvalidArgument outside [rpm.front(), rpm.back()] (no
+    /// extrapolation) and if the interpolated mass is not SPD.
     StructuralModel at(double rpm_value) const;
 };
 
