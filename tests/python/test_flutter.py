@@ -318,3 +318,26 @@ def test_mistuned_tuned_equals_per_ibpa():
     assert mt.all_converged and mt.eigenvalues.shape == (8,) and mt.eigenvectors.shape == (8, 8)
     with pytest.raises(ValueError, match="exactly one"):
         fl.mistuned_pk(m, n_blades=3, stiffness_mistuning=[0.1])
+
+
+def test_rotor_blade_follows_rpm_and_boundary_callback(flutter_point):
+    rpm = [10000.0, 20000.0]
+    K0, K1 = np.diag([1e3, 8e3]), np.diag([1e-5, 2e-5])
+    table = fl.StructuralTable(rpm=rpm, mass=np.diag([0.01, 0.001]), stiffness=[K0 + r * r * K1 for r in rpm])
+    kw = dict(radius=[0.1, 0.12], span=[0.02, 0.02], chord=0.03, stagger_deg=45.0, n_blades=20, inflow_mach=0.4,
+              temperature=290.0, density=1.2, rpm=15000.0, mode_shapes=np.tile(np.eye(2), (2, 1, 1)))
+    blade = fl.RotorBlade(structure=table, **kw)
+    m = blade.model(rpm=17000.0)
+    np.testing.assert_allclose(m.stiffness, K0 + 17000.0 ** 2 * K1, rtol=1e-12)
+    ref = fl.rotor_strips(**{**kw, "rpm": 17000.0})
+    assert [s.mach for s in m.strips] == pytest.approx([s.mach for s in ref], rel=1e-14)
+    b = fl.flutter_boundary(blade, [11000.0, 15000.0, 19000.0], ibpa_deg=[0.0, 90.0], parameter="rpm",
+                            aero=synthetic, threads=2)
+    assert len(b.sweep) == 3 and b.sweep[0].eigenvalues.shape == (2, 2)
+    with pytest.raises(ValueError, match="parameter"):
+        fl.flutter_boundary(blade, [11000.0, 15000.0], ibpa_deg=0.0, parameter="velocity_scale", aero=synthetic)
+    # user callback: the typical section rebuilt at each speed
+    U_f, w_f = flutter_point
+    cb = fl.flutter_boundary(lambda u: section_model(u), [0.6 * U_f, 0.9 * U_f, 1.02 * U_f], ibpa_deg=180.0,
+                             aero="theodorsen", xtol=1e-10)
+    assert cb.critical_parameter == pytest.approx(U_f, rel=1e-6)
