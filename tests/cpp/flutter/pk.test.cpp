@@ -2,6 +2,7 @@
 
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter.hpp"
+#include "turboflutter/rotor/eigenvalues.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -249,6 +250,14 @@ TEST_CASE("one strip, one mode: the p-k root is the frozen-frequency root at the
         CHECK(std::abs(root.eigenvalue - root_exact) < 1e-10 * std::abs(root_exact));
         CHECK(std::abs(root.eigenvalue.imag() - w) <= 1e-8 * w);
         CHECK(root.damping_ratio == Approx(-root_exact.real() / std::abs(root_exact)).epsilon(1e-9));
+        // the rotor formulations' frozen-frequency root (complex stiffness A at the converged lambda,
+        // one blade) is the same root up to O(zeta^2): p-k splits A into stiffness and damping at w
+        const auto fr = turboflutter::rotor::frozen_eigenvalues(m.structure.mass, m.structure.stiffness,
+                                                                Eigen::MatrixXcd::Constant(1, 1, A));
+        REQUIRE(fr.s.size() == 1);
+        const double z = root.damping_ratio;
+        CHECK(std::abs(fr.s(0) - root.eigenvalue) <= (2.0 * z * z + 1e-10) * std::abs(root.eigenvalue));
+        CHECK(std::abs(fr.s(0).imag() - root.eigenvalue.imag()) <= 2.0 * z * z * root.eigenvalue.imag() + 1e-9);
     }
 }
 
