@@ -16,7 +16,12 @@ magnitude, and every difference is printed.
 Writes ``rotor_damping_vs_ibpa.png`` (damping ratio vs IBPA, Fig. 6.3 style) and
 ``rotor_root_locus.png`` (complex plane with Table 6.2 overlaid, Fig. 6.4 style).
 
-Run:  python examples/python/06_compressor_rotor_flutter.py [output_dir]
+With ``--rpm-sweep N`` it also sweeps N speeds from 12000 to 22000 rpm (structure held at the
+16926-rpm frequencies, the only ones the theory gives; strips rebuilt by eq. 6.3-6.6 at each
+speed), reports every zero crossing of Re s and writes ``rotor_stability_map.png`` (slow: about
+N times the single-speed run).
+
+Run:  python examples/python/06_compressor_rotor_flutter.py [output_dir] [--rpm-sweep N]
 (default: ``$TURBOFLUTTER_OUTPUT_DIR``, else the current directory)
 """
 
@@ -61,7 +66,8 @@ TABLE_6_2 = np.array([
 
 
 def output_dir(argv):
-    d = pathlib.Path(argv[1] if len(argv) > 1 else os.environ.get("TURBOFLUTTER_OUTPUT_DIR", "."))
+    args = [a for a in argv[1:] if not a.startswith("--") and not a.isdigit()]
+    d = pathlib.Path(args[0] if args else os.environ.get("TURBOFLUTTER_OUTPUT_DIR", "."))
     d.mkdir(parents=True, exist_ok=True)
     return d
 
@@ -143,6 +149,20 @@ def main(argv):
     fig.suptitle("Table 6.1 rotor, 16926 rpm: eigenvalues (labels: IBPA in deg)")
     fig.savefig(p2, dpi=120)
     print(f"wrote {p1}\nwrote {p2}")
+
+    if "--rpm-sweep" in argv:
+        n = int(argv[argv.index("--rpm-sweep") + 1])
+        rpm = np.linspace(12000.0, 22000.0, n)
+        t0 = time.perf_counter()
+        b = fl.flutter_boundary(rotor_model, rpm, ibpa_deg=ibpa, threads=2)
+        print(f"rpm sweep, {n} speeds x {ibpa.size} IBPAs: {time.perf_counter() - t0:.1f} s, "
+              f"{len(b.crossings)} zero crossings of Re s, converged: {b.converged}")
+        for c in b.crossings:
+            print(f"  rpm {c.parameter:.1f}  IBPA {c.ibpa_deg:g} deg  mode {c.mode}  {c.frequency_hz:.1f} Hz  "
+                  f"{'destabilising' if c.direction > 0 else 'stabilising'}")
+        p3 = out / "rotor_stability_map.png"
+        plot_flutter.stability_map(b.parameter, b.sweep, path=p3, crossings=b.crossings, parameter_label="rpm")
+        print(f"wrote {p3}")
     return 0 if res.all_converged and np.isfinite(res.eigenvalues).all() else 1
 
 

@@ -208,8 +208,8 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
     zz = np.nanmin(z, axis=2) if mode is None else z[:, :, mode]
     zz = 100.0 * zz
     finite = zz[np.isfinite(zz)]
-    vmin = min(float(finite.min()) if finite.size else -1.0, -1e-3)
     vmax = max(float(finite.max()) if finite.size else 1.0, 1e-3)
+    vmin = min(float(finite.min()) if finite.size else -1.0, -0.25 * vmax)
     mesh = ax.pcolormesh(x, ib[order], zz.T, shading="nearest", cmap="RdYlGn",
                          norm=TwoSlopeNorm(vmin=vmin, vcenter=0.0, vmax=vmax))
     if x.size >= 2 and ib.size >= 2:
