@@ -22,6 +22,7 @@ from .cascade import (
     linsub_grid,
     resonance_ibpa_deg,
 )
+from .energy import aerodynamic_damping, work_per_cycle
 
 __all__ = [
     "__version__",
@@ -35,4 +36,6 @@ __all__ = [
     "linsub",
     "linsub_grid",
     "resonance_ibpa_deg",
+    "aerodynamic_damping",
+    "work_per_cycle",
 ]
