@@ -75,6 +75,22 @@ int main(int argc, char** argv) {
                 1e6 * t_lin.front() / std::max(1L, calls.load()), max_it, conv ? "yes" : "no");
     std::printf("same sweep, closed-form isolated-plate aerodynamics (p-k machinery alone): min %.2f ms\n",
                 1e3 * t_th.front());
+    {
+        // accuracy / speed trade-off: fewer collocation points in the cascade solver
+        const tf::PkResult ref = tf::pk(model, ibpa, o);
+        for (int np : {6, 8, 12}) {
+            tf::LinsubAeroOptions lo;
+            lo.n_points = np;
+            const auto t0 = std::chrono::steady_clock::now();
+            const tf::PkResult r = tf::pk(model, ibpa, o, tf::linsub_aero(lo));
+            const double t = seconds_since(t0);
+            double err = 0;
+            for (size_t i = 0; i < r.roots.size(); ++i)
+                err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
+                                        std::abs(ref.roots[i].eigenvalue.real()));
+            std::printf("  with n_points = %2d: %.1f ms, max |ds| / |Re s| vs default = %.1e\n", np, 1e3 * t, err);
+        }
+    }
 
     if (npts >= 2) {
         std::vector<double> rpm;
