@@ -14,7 +14,12 @@
 ///      MAC assignment of the P roots to the P structural modes (tracking.hpp);
 ///   5. w_k <- Im s (eq. 6.12), accelerated by a secant step on r(w) = Im s(w) - w after the
 ///      second solve; stop when |Im s - w| <= tol * w.
-/// Branch k starts from the k-th structural root (aero off, sorted by frequency).
+/// Branch k starts from the k-th structural root (aero off, sorted by frequency).  When fewer than
+/// P roots of the state matrix are oscillatory (a root went real, e.g. a heavily damped plunge
+/// branch far above the flutter speed) the branch stops with converged = false and a message.
+/// With PkOptions::track the result's column k is the MAC-tracked mode k (walking the sorted IBPAs
+/// from the structural modes); PkRoot::start_mode tells which branch produced it.
+/// Cost: one aerodynamic evaluation per strip and eigen-solve (about 4-5 per root with the secant).
 /// Sign convention: time factor exp(s t), stable when Re s < 0; damping ratio zeta = -Re s / |s|.
 
 #include "turboflutter/flutter/aero.hpp"
