@@ -569,7 +569,7 @@ def frozen_eigenvalues(
     Undamped: the eigenvalues ``mu`` of ``M^-1 (K - A)`` give ``s = i sqrt(mu)``; damped: the
     ``N*G`` roots of largest ``Im s`` of the companion form.  Dense, ``O((N G)**3)``.
     """
-    M, K, C, A, nb = _rotor_system(mass, stiffness, aero_stiffness, damping, None)
+    M, K, C, A, _ = _rotor_system(mass, stiffness, aero_stiffness, damping, None)
     r = _r.frozen_eigenvalues(M, K, A, C, 0, False)
     return np.asarray(r.s)
 
