@@ -148,6 +148,11 @@ set_target_properties(turboflutter PROPERTIES
     SOVERSION ${PROJECT_VERSION_MAJOR}
     EXPORT_NAME turboflutter)
 turboflutter_target_warnings(turboflutter)
+# Complex products without the C99 Annex G NaN/inf recovery path (every input is validated
+# finite); divisions keep their range scaling.  About 15 % off a cascade solve.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(turboflutter PRIVATE -fcx-fortran-rules)
+endif()
 
 # ---------------------------------------------------------------------------
 # Install and export: cmake --install, then find_package(turboflutter CONFIG).

@@ -73,6 +73,39 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     }
     setup_lattice(lat_[0], +1);
     setup_lattice(lat_[1], -1);
+    const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
+    zh_min_ = std::min(lat_[0].t_h, lat_[1].t_h) / tau_abs;
+    for (int wi = 0; wi < 2; ++wi) {
+        const double zsign = wi == 0 ? -1.0 : 1.0;  // wave 1 lives at z < 0, wave 2 at z > 0
+        std::size_t len = std::max(lat_[0].c[wi].size(), lat_[1].c[wi].size());
+        merged_c_[wi].assign(len, 0.0);
+        merged_d_[wi].assign(len, 0.0);
+        for (const Lattice& L : lat_) {
+            // log(t) = log(sign(z) tau) + log|z|
+            const cdouble log_tau = std::log(zsign * (-L.kappa_lin[wi] * (kTwoPi / s_)));
+            for (std::size_t m = 0; m < L.c[wi].size(); ++m) {
+                merged_c_[wi][m] += L.c[wi][m] + L.d[wi][m] * log_tau;
+                merged_d_[wi][m] += L.d[wi][m];
+            }
+        }
+    }
+}
+
+cdouble SmithKernel::tail_merged(int wave, double z) const {
+    const int wi = wave - 1;
+    cdouble phi = 0.0;
+    for (const Lattice& L : lat_) {
+        const cdouble t = -L.kappa_lin[wi] * (kTwoPi / s_) * z;
+        phi += L.P[wi][0] * std::exp(-t * L.a_tail) / (-cexpm1(-t));
+    }
+    cdouble reg = 0.0, lg = 0.0;
+    const auto& c = merged_c_[wi];
+    const auto& d = merged_d_[wi];
+    for (std::size_t m = c.size(); m-- > 0;) {
+        reg = reg * z + c[m];
+        lg = lg * z + d[m];
+    }
+    return std::exp(z * kappa0_) * (phi + reg + std::log(std::abs(z)) * lg);
 }
 
 double SmithKernel::beta_r(long r) const { return (sigma_ - kTwoPi * static_cast<double>(r)) / s_; }
@@ -227,6 +260,7 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         std::vector<cdouble> mt(static_cast<std::size_t>(K + Ls + 1));
         mt[0] = 1.0;
         for (std::size_t k = 1; k < mt.size(); ++k) mt[k] = mt[k - 1] * (-tau) / static_cast<double>(k);
+        const double zh_pow_k = std::pow(L.t_h / std::abs(tau), K);
         double harmonic = 0.0;  // H_{n-1}
         double sfac = 1.0;      // (s / 2pi)^n
         double herr = 0.0;
@@ -246,9 +280,7 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
                     c[static_cast<std::size_t>(p + k)] += Pnp * h;
                 }
                 d[static_cast<std::size_t>(p + n - 1)] += -Pnp * mt[n - 1];
-                const double tail_k =
-                    std::abs(Pnp * mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]) *
-                    std::pow(L.t_h / std::abs(tau), K);
+                const double tail_k = std::abs(Pnp * mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]) * zh_pow_k;
                 herr = std::max(herr, tail_k);
             }
         }
@@ -314,7 +346,7 @@ void SmithKernel::add_separable(double beta, int wave, const Eigen::Ref<const Ei
 namespace {
 // exp(e) for the small exponent corrections of the recurrences
 inline cdouble exp_small(cdouble e) {
-    if (std::abs(e) > 1e-3) return std::exp(e);
+    if (std::abs(e.real()) + std::abs(e.imag()) > 1e-3) return std::exp(e);
     return 1.0 + e * (1.0 + e * (0.5 + e * (1.0 / 6.0 + e * (1.0 / 24.0 + e / 120.0))));
 }
 }  // namespace
@@ -335,6 +367,12 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
     long terms = 0;
     double err = 0.0;
     std::vector<std::pair<int, int>> direct;  // entries summed term by term
+    // entries close to the diagonal: both lattices' tails from the merged Hurwitz series
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) {
+            const double z = xp[m] - x[l];
+            if (std::abs(z) < zh_min_) K(m, l) += tail_merged(side(m, l), z);
+        }
     for (int li = 0; li < 2; ++li) {
         const Lattice& L = lat_[li];
         err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
@@ -353,6 +391,7 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
                 for (Eigen::Index m = 0; m < nm; ++m) {
                     if (side(m, l) != wave) continue;
                     const double z = xp[m] - x[l];
+                    if (std::abs(z) < zh_min_) continue;  // done above
                     if (std::abs(z) < zh) {
                         K(m, l) += tail_hurwitz(L, wave, z);
                     } else {
@@ -393,9 +432,7 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
                 f[l] = std::exp(-k0 * (x[l] - 0.5));
                 fs[l] = std::exp(-step * (x[l] - 0.5));
             }
-            double kc_prev = 0.0;
             cdouble kcv_prev = kappa_c(1.0 / rho0);
-            (void)kc_prev;
             for (long j = j0; j < j0 + n_extra; ++j) {
                 if (j > j0) {
                     const double rho = (kTwoPi / s_) * (L.a + j);
@@ -472,7 +509,7 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
     double zext = 0.0;
     for (Eigen::Index m = 0; m < nm; ++m)
         for (Eigen::Index l = 0; l < nl; ++l) zext = std::max(zext, std::abs(xp[m] - x[l]));
-    int nphi = 8;
+    int nphi = 4;
     std::vector<std::pair<cdouble, cdouble>> ex1, ex2;
     add_cut(nphi, ex1);
     double diff = 0.0;
@@ -493,6 +530,35 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
         }
     }
     err = std::max(err, diff);
+    // D(z) = sum_i w_i exp(kappa_i z): when every |kappa_i z| is small, its Taylor series is the
+    // cheapest exact evaluation; otherwise separable exponentials
+    double kmax = 0.0;
+    for (const auto& e : ex1) kmax = std::max(kmax, std::abs(e.second));
+    const double kz = kmax * zext;
+    if (kz <= 3.0) {
+        int nk = 1;
+        double term = 1.0;
+        while (term > 1e-18 && nk < 60) {
+            term *= kz / nk;
+            ++nk;
+        }
+        std::vector<cdouble> taylor(static_cast<std::size_t>(nk), 0.0);
+        for (const auto& e : ex1) {
+            cdouble pk = e.first;
+            for (int k = 0; k < nk; ++k) {
+                taylor[static_cast<std::size_t>(k)] += pk;
+                pk *= e.second / static_cast<double>(k + 1);
+            }
+        }
+        for (Eigen::Index l = 0; l < nl; ++l)
+            for (Eigen::Index m = 0; m < nm; ++m) {
+                const double z = xp[m] - x[l];
+                cdouble acc = 0.0;
+                for (int k = nk; k-- > 0;) acc = acc * z + taylor[static_cast<std::size_t>(k)];
+                D(m, l) = acc;
+            }
+        return;
+    }
     for (const auto& e : ex1) {
         Eigen::VectorXcd ev(nm), fv(nl);
         for (Eigen::Index m = 0; m < nm; ++m) ev[m] = e.first * std::exp(e.second * (xp[m] - 0.5));

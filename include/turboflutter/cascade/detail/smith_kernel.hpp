@@ -98,6 +98,10 @@ private:
     cdouble kappa0_;
     double wake_factor_;
     Lattice lat_[2];  // g = +1, g = -1
+    // both lattices' Hurwitz tails merged, per wave, for |z| < min(z_h): regular and log|z| series
+    std::vector<cdouble> merged_c_[2], merged_d_[2];
+    double zh_min_ = 0.0;
+    cdouble tail_merged(int wave, double z) const;
 };
 
 }  // namespace turboflutter::cascade::detail
