@@ -71,11 +71,7 @@ int main(int argc, char** argv) {
     const int threads = argc > 4 ? std::atoi(argv[4]) : 2;
     std::mt19937 rng(2024);
     std::printf("bench_rotor on %s\n", machine().c_str());
-#ifdef TURBOFLUTTER_HAVE_LAPACK
-    std::printf("eigensolver: LAPACK zgeev\n\n");
-#else
-    std::printf("eigensolver: Eigen ComplexEigenSolver\n\n");
-#endif
+    std::printf("dense eigensolver: %s\n\n", tr::eigensolver_backend().c_str());
 
     // 1. 24 blades, one DOF (Table 2.1 blade).
     {

@@ -81,6 +81,8 @@ void bind_rotor(py::module_& m) {
         py::arg("compute_vectors") = false, release(),
         "Full N*G x N*G matrices; damping a 0 x 0 array for none.");
 
+    m.def("eigensolver_backend", &tr::eigensolver_backend,
+          "Dense complex eigensolver of the build: 'lapack-zgeev' or 'eigen'.");
     py::class_<tr::WaveRoots>(m, "WaveRoots")
         .def_readonly("s", &tr::WaveRoots::s)
         .def_readonly("wave", &tr::WaveRoots::wave)

@@ -65,6 +65,7 @@ __all__ = [
     "blade_from_travelling",
     "block_diagonal",
     "circulant_deviation",
+    "eigensolver_backend",
     "eigenvalue_centroid",
     "fourier_matrix",
     "frozen_eigensystem",
@@ -475,6 +476,17 @@ def circulant_deviation(L: ArrayLike, n_blades: int) -> float:
 # ---------------------------------------------------------------------------------------------
 # eigenvalues
 # ---------------------------------------------------------------------------------------------
+
+
+def eigensolver_backend() -> str:
+    """The dense complex eigensolver of this build.
+
+    Returns
+    -------
+    str
+        ``"lapack-zgeev"`` (built with LAPACK) or ``"eigen"`` (Eigen's ComplexEigenSolver).
+    """
+    return str(_r.eigensolver_backend())
 
 
 @dataclass(frozen=True)

@@ -2,6 +2,7 @@
 #include "turboflutter/rotor/detail/eigensolve.hpp"
 
 #include "turboflutter/rotor/detail/checks.hpp"
+#include "turboflutter/rotor/eigenvalues.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -16,6 +17,18 @@ extern "C" void zgeev_(const char* jobvl, const char* jobvr, const int* n, std::
                        std::complex<double>* w, std::complex<double>* vl, const int* ldvl, std::complex<double>* vr,
                        const int* ldvr, std::complex<double>* work, const int* lwork, double* rwork, int* info);
 #endif
+
+namespace turboflutter::rotor {
+
+std::string eigensolver_backend() {
+#ifdef TURBOFLUTTER_HAVE_LAPACK
+    return "lapack-zgeev";
+#else
+    return "eigen";
+#endif
+}
+
+}  // namespace turboflutter::rotor
 
 namespace turboflutter::rotor::detail {
 

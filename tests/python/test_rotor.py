@@ -235,6 +235,10 @@ def test_tuned_formulations_agree(n, g, damped):
     assert match(s_blade, ref) < 1e-9
 
 
+def test_eigensolver_backend():
+    assert tf.rotor.eigensolver_backend() in ("eigen", "lapack-zgeev")
+
+
 def test_input_forms_equivalent_and_eigensystem():
     n = 6
     r = rng(5)

@@ -93,6 +93,10 @@ WaveRoots standing_wave_eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& mas
                                     const Eigen::Ref<const Eigen::MatrixXcd>& aero_coefficients,
                                     const Eigen::Ref<const Eigen::MatrixXd>& damping_blade);
 
+/// The dense complex eigensolver this library was built with: "lapack-zgeev" (built with
+/// TURBOFLUTTER_HAVE_LAPACK) or "eigen" (Eigen's ComplexEigenSolver).
+std::string eigensolver_backend();
+
 /// Block-diagonal N*G x N*G matrix from stacked per-blade blocks ((N*G) x G, block m = blade m).
 Eigen::MatrixXd block_diagonal(const Eigen::Ref<const Eigen::MatrixXd>& blocks);
 

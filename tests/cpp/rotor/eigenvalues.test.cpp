@@ -158,6 +158,11 @@ TEST_CASE("Mistuned rotor: roots satisfy the equations and are invariant under t
     }
 }
 
+TEST_CASE("The eigensolver backend is named", "[rotor][eigen]") {
+    const std::string b = tr::eigensolver_backend();
+    CHECK((b == "eigen" || b == "lapack-zgeev"));
+}
+
 TEST_CASE("A divergent (zero-frequency) pair returns the root with Re s >= 0", "[rotor][eigen]") {
     // k - a < 0 and real: s^2 = (a - k) / m > 0.
     const tr::FrozenResult r = tr::frozen_eigenvalues(Eigen::MatrixXd::Constant(1, 1, 2.0), Eigen::MatrixXd::Constant(1, 1, 1.0),
