@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Install what is needed, then run the demo: SC1 cascade coefficients against the inter-blade phase
-# angle, printed and plotted to build-demo/sc1_coefficients.png.
+# Install what is needed, then run the demo: p-k flutter analysis of the 24-blade compressor rotor of
+# Table 6.1 (damping ratio vs IBPA and root locus with Table 6.2 overlaid, written to
+# build-demo/rotor_damping_vs_ibpa.png and build-demo/rotor_root_locus.png).
 # Usage: bash scripts/demo.sh            (build trees under build-demo/, or $TURBOFLUTTER_BUILD_DIR)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -15,5 +16,5 @@ tf_system_deps
 tf_python_env "${BUILD}/venv"
 tf_pip_install "${BUILD}/pip"
 
-tf_log "examples/python/01_sc1_coefficients.py"
-MPLBACKEND=Agg "${PY}" examples/python/01_sc1_coefficients.py "${BUILD}"
+tf_log "examples/python/06_compressor_rotor_flutter.py"
+MPLBACKEND=Agg "${PY}" examples/python/06_compressor_rotor_flutter.py "${BUILD}"
