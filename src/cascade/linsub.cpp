@@ -58,8 +58,7 @@ std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, doubl
 void CascadeParams::validate() const {
     require_finite(gap_chord, "gap_chord");
     require(gap_chord > 0.0, "gap_chord", "> 0", gap_chord);
-    require(gap_chord <= 1e4, "gap_chord", "<= 1e4 (use a larger value only as an isolated airfoil)",
-            gap_chord);
+    require(gap_chord <= 1e4, "gap_chord", "<= 1e4", gap_chord);
     require_finite(stagger, "stagger");
     require(std::abs(stagger) < 0.5 * kPi, "stagger", "in (-90, 90) deg", stagger);
     require_finite(mach, "mach");
@@ -133,7 +132,7 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
                 km.D(m, l) = detail::whitehead_log_coefficient(z[i], in);
             }
         km.terms = 0;
-        km.err = 1e-13;
+        km.err = 1e-13;  // the closed form's verified accuracy bound (whitehead_kernel.hpp), not a per-solve estimate
     }
     return km;
 }

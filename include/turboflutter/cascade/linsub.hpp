@@ -50,12 +50,12 @@ int default_n_points(double reduced_frequency);
 
 /// Inputs of one cascade solve.  Angles in radians.
 struct CascadeParams {
-    double gap_chord = 1.0;          ///< s/c, > 0
+    double gap_chord = 1.0;          ///< s/c, in (0, 1e4]
     double stagger = 0.0;            ///< theta [rad], |theta| < pi/2
     double mach = 0.0;               ///< 0 <= M < 1
-    double reduced_frequency = 0.0;  ///< lambda = w c / U >= 0
+    double reduced_frequency = 0.0;  ///< lambda = w c / U, in [0, 100]
     double ibpa = 0.0;               ///< sigma [rad], any finite value, wrapped to (-pi, pi]
-    int n_points = 0;                ///< collocation points (>= 2); 0 selects default_n_points()
+    int n_points = 0;                ///< collocation points in [2, 1024]; 0 selects default_n_points()
     double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE (finite)
     Kernel kernel = Kernel::Auto;
 
@@ -74,6 +74,7 @@ struct CascadeResult {
     Kernel kernel_used = Kernel::Smith;    ///< kernel actually used
     long series_terms = 0;                 ///< kernel series terms evaluated (all matrix entries)
     double truncation_error = 0.0;         ///< estimated relative truncation error of the kernel entries
+                                           ///< (Smith: from the series tails; Whitehead: its accuracy bound)
 };
 
 /// Wrap an angle to (-pi, pi].
