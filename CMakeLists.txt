@@ -68,6 +68,17 @@ if(TURBOFLUTTER_WITH_SUITESPARSE)
 endif()
 message(STATUS "turboflutter ${PROJECT_VERSION}: SuiteSparse ${TURBOFLUTTER_HAVE_SUITESPARSE}")
 
+# LAPACK (zgeev) for the dense complex eigenproblems of mistuned rotors; Eigen's solver otherwise.
+option(TURBOFLUTTER_WITH_LAPACK "Use LAPACK for dense complex eigenproblems when it is found" ON)
+set(TURBOFLUTTER_HAVE_LAPACK OFF)
+if(TURBOFLUTTER_WITH_LAPACK)
+    find_package(LAPACK QUIET)
+    if(LAPACK_FOUND AND TARGET LAPACK::LAPACK)
+        set(TURBOFLUTTER_HAVE_LAPACK ON)
+    endif()
+endif()
+message(STATUS "turboflutter ${PROJECT_VERSION}: LAPACK ${TURBOFLUTTER_HAVE_LAPACK}")
+
 # Warnings for turboflutter's own targets (never exported).
 function(turboflutter_target_warnings target)
     if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -139,6 +150,10 @@ target_include_directories(turboflutter PUBLIC
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_compile_definitions(turboflutter PRIVATE TURBOFLUTTER_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(turboflutter PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
+if(TURBOFLUTTER_HAVE_LAPACK)
+    target_compile_definitions(turboflutter PRIVATE TURBOFLUTTER_HAVE_LAPACK=1)
+    target_link_libraries(turboflutter PRIVATE LAPACK::LAPACK)
+endif()
 if(TURBOFLUTTER_HAVE_SUITESPARSE)
     target_compile_definitions(turboflutter PUBLIC TURBOFLUTTER_HAVE_SUITESPARSE=1)
     target_link_libraries(turboflutter PRIVATE SuiteSparse::SPQR SuiteSparse::CHOLMOD)

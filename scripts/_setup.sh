@@ -4,7 +4,7 @@
 #                    build and run dependencies from PyPI; puts D/bin first on PATH
 # Environment: PYTHON (interpreter to use, default python3), JOBS (parallel build jobs, default 2).
 
-TF_APT_PACKAGES="g++ make libeigen3-dev libsuitesparse-dev catch2 pybind11-dev"
+TF_APT_PACKAGES="g++ make libeigen3-dev libsuitesparse-dev liblapack-dev catch2 pybind11-dev"
 TF_PIP_PACKAGES="scikit-build-core>=0.10 pybind11>=2.12 numpy>=1.22 matplotlib>=3.5 pytest>=7 cmake>=3.18 ninja"
 JOBS="${JOBS:-2}"
 
