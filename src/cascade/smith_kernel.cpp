@@ -473,12 +473,12 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
                 const double phi = (i + 0.5) * kPi / nphi;
                 const double beta = beta_c_ + delta_ * std::cos(phi);
                 const double w = delta_ * std::sin(phi);
-                const double wt = (kPi / nphi) * delta_ * std::sin(phi) * pref / (kI * kPi).imag();
+                // (1/(i pi)) pref * (midpoint weight pi/nphi) * (dbeta/dphi = delta sin phi)
+                const cdouble wt = cdouble(0.0, -1.0) * (pref * delta_ * std::sin(phi) / nphi);
                 const Term a = term(beta, cdouble(-B_ * w, 0.0), 2);
                 const Term b = term(beta, cdouble(B_ * w, 0.0), 2);
-                // (1/(i pi)) = -i/pi
-                out.push_back({a.amp * (wt * cdouble(0.0, -1.0)), a.kappa});
-                out.push_back({-b.amp * (wt * cdouble(0.0, -1.0)), b.kappa});
+                out.push_back({a.amp * wt, a.kappa});
+                out.push_back({-b.amp * wt, b.kappa});
             }
         }
         // poles of 1/N at beta_p = -lambda sin +- i lambda cos
