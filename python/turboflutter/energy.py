@@ -66,37 +66,30 @@ def _mode(mode) -> str:
     return _MODE_ALIASES[mode.lower()]
 
 
-def _real(name: str, value) -> np.ndarray:
-    """``value`` as a float64 array of finite reals, else ValueError naming ``name``."""
+def _finite_array(name: str, value, kinds: str, dtype, what: str) -> np.ndarray:
+    """``value`` as a finite array of ``dtype`` (numpy kinds ``kinds``), else ValueError naming ``name``."""
     if isinstance(value, (str, bytes)) or value is None:
-        raise ValueError(f"{name} must be a finite real number or array, got {value!r}")
+        raise ValueError(f"{name} must be {what}, got {value!r}")
     try:
         a = np.asarray(value)
     except Exception as exc:
-        raise ValueError(f"{name} must be a finite real number or array: {exc}") from None
-    if a.dtype.kind == "b" or a.dtype.kind not in "iuf":
-        raise ValueError(f"{name} must be a finite real number or array, got dtype {a.dtype}")
-    a = a.astype(np.float64)
+        raise ValueError(f"{name} must be {what}: {exc}") from None
+    if a.dtype.kind == "b" or a.dtype.kind not in kinds:
+        raise ValueError(f"{name} must be {what}, got dtype {a.dtype}")
+    a = a.astype(dtype)
     bad = ~np.isfinite(a)
     if bad.any():
         raise ValueError(f"{name} must be finite, got {a[bad].flat[0]!r}")
     return a
+
+
+def _real(name: str, value) -> np.ndarray:
+    """``value`` as a float64 array of finite reals, else ValueError naming ``name``."""
+    return _finite_array(name, value, "iuf", np.float64, "a finite real number or array")
 
 
 def _complex(name: str, value) -> np.ndarray:
-    if isinstance(value, (str, bytes)) or value is None:
-        raise ValueError(f"{name} must be a finite (complex) amplitude or array, got {value!r}")
-    try:
-        a = np.asarray(value)
-    except Exception as exc:
-        raise ValueError(f"{name} must be a finite (complex) amplitude or array: {exc}") from None
-    if a.dtype.kind == "b" or a.dtype.kind not in "iufc":
-        raise ValueError(f"{name} must be a finite (complex) amplitude or array, got dtype {a.dtype}")
-    a = a.astype(np.complex128)
-    bad = ~np.isfinite(a)
-    if bad.any():
-        raise ValueError(f"{name} must be finite, got {a[bad].flat[0]!r}")
-    return a
+    return _finite_array(name, value, "iufc", np.complex128, "a finite (complex) amplitude or array")
 
 
 def _check(ok, name: str, allowed: str, values: np.ndarray) -> None:
