@@ -40,6 +40,18 @@ int default_n_points(double reduced_frequency) {
     return 24;
 }
 
+int default_n_points_for(const CascadeParams& p) {
+    const int base = default_n_points(p.reduced_frequency);
+    // distance of the nearest neighbouring-blade singularity from the z-range [-1, 1]
+    const double B = std::sqrt(1.0 - p.mach * p.mach);
+    const double re = std::abs(p.gap_chord * std::sin(p.stagger));
+    const double im = B * p.gap_chord * std::abs(std::cos(p.stagger));
+    const double d = re <= 1.0 ? im : std::hypot(re - 1.0, im);
+    // collocation error ~ exp(-4.3 d n) (measured): n = 5.5 / d gives ~1e-10
+    const double need = 5.5 / std::max(d, 1e-3);
+    return static_cast<int>(std::min(256.0, std::max(static_cast<double>(base), std::ceil(need))));
+}
+
 double wrap_ibpa(double sigma) {
     double w = std::remainder(sigma, 2.0 * kPi);  // [-pi, pi]
     if (w <= -kPi) w += 2.0 * kPi;
@@ -143,7 +155,7 @@ CascadeResult linsub(const CascadeParams& params) {
     params.validate();
     CascadeParams p = params;
     const double sigma = wrap_ibpa(p.ibpa);
-    const int n = p.n_points == 0 ? default_n_points(p.reduced_frequency) : p.n_points;
+    const int n = p.n_points == 0 ? default_n_points_for(p) : p.n_points;
     const auto colp = detail::collocation(n);
     const detail::Collocation& col = *colp;
     const double lam = p.reduced_frequency;

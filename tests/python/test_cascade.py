@@ -106,6 +106,14 @@ def test_convergence_default_points():
         assert np.abs(d - fine).max() <= 1e-8 * np.abs(fine).max()
 
 
+def test_convergence_default_points_tight_cascade():
+    kw = dict(gap_chord=0.361, stagger_deg=-63.7, mach=0.782, reduced_frequency=0.667, ibpa_deg=-65.25)
+    d = tf.linsub(**kw)
+    fine = tf.linsub(**kw, n_points=2 * d.n_points).coefficients
+    assert d.n_points > 24
+    assert np.abs(d.coefficients - fine).max() <= 1e-8 * np.abs(fine).max()
+
+
 def test_ibpa_periodicity_and_mirror_symmetry():
     a = tf.linsub(**SC1, ibpa_deg=72.0, n_points=12).coefficients
     b = tf.linsub(**SC1, ibpa_deg=72.0 + 360.0, n_points=12).coefficients

@@ -44,9 +44,15 @@ Kernel parse_kernel(const std::string& name);
 /// Lower-case name of a kernel.
 std::string kernel_name(Kernel k);
 
-/// Default number of collocation points: gives <= 1e-8 relative error for lambda <= 2
-/// and <= 1e-6 up to lambda = 5.
+/// Baseline number of collocation points for a well-spaced cascade (24 for lambda <= 2, else 40).
 int default_n_points(double reduced_frequency);
+
+struct CascadeParams;
+/// Number of collocation points used when `n_points` = 0: the baseline, raised for tight
+/// cascades, where the neighbouring blades' vortices (at z = +-s sin(theta) +- i B s cos(theta),
+/// B = sqrt(1 - M^2)) come close to the chord and slow the convergence; aims at <= 1e-8 relative
+/// error for lambda <= 2 and <= 1e-6 up to lambda = 5.  At most 256.
+int default_n_points_for(const CascadeParams& params);
 
 /// Inputs of one cascade solve.  Angles in radians.
 struct CascadeParams {

@@ -162,6 +162,20 @@ TEST_CASE("convergence in the number of collocation points", "[cascade][converge
             CHECK(maxdiff(d, fine) <= 1e-8 * fine.cwiseAbs().maxCoeff());
         }
     }
+    // tight, highly staggered, high-Mach cascades: the neighbouring blades come close to the chord
+    // and the default raises n_points
+    struct Tight { double s, th, M, lam, sig; };
+    for (const Tight& t : {Tight{0.361, -63.7, 0.782, 0.667, -65.25}, Tight{0.405, -57.0, 0.867, 1.507, -58.4},
+                           Tight{0.3, 70.0, 0.5, 0.3, 100.0}}) {
+        CascadeParams p;
+        p.gap_chord = t.s; p.stagger = t.th * kDeg; p.mach = t.M; p.reduced_frequency = t.lam; p.ibpa = t.sig * kDeg;
+        const CascadeResult d = linsub(p);
+        p.n_points = 2 * d.n_points;
+        const Coeff5 fine = linsub(p).coefficients;
+        INFO("tight cascade s=" << t.s << " n_points=" << d.n_points);
+        CHECK(d.n_points > default_n_points(t.lam));
+        CHECK(maxdiff(d.coefficients, fine) <= 1e-8 * fine.cwiseAbs().maxCoeff());
+    }
     for (double lam : {3.0, 5.0}) {
         CascadeParams p = sc1(40.0);
         p.reduced_frequency = lam;
