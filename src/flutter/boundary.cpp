@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/boundary.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/flutter/detail/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 
 #include <algorithm>
@@ -86,33 +87,7 @@ double BoundaryResult::critical_parameter() const {
 
 namespace {
 
-template <class F>
-void parallel_for(size_t n, int threads, F&& f) {
-    std::atomic<size_t> next{0};
-    std::exception_ptr error;
-    std::mutex mu;
-    auto worker = [&]() {
-        for (;;) {
-            const size_t t = next.fetch_add(1);
-            if (t >= n) return;
-            try {
-                f(t);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mu);
-                if (!error) error = std::current_exception();
-            }
-        }
-    };
-    const int nt = static_cast<int>(std::min<size_t>(static_cast<size_t>(std::max(threads, 1)), n));
-    if (nt <= 1) {
-        worker();
-    } else {
-        std::vector<std::thread> pool;
-        for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
-        for (auto& th : pool) th.join();
-    }
-    if (error) std::rethrow_exception(error);
-}
+using detail::parallel_for;
 
 BladeModel build_at(const ModelBuilder& builder, double p) {
     try {

@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/mistuned.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/flutter/detail/common.hpp"
 #include "turboflutter/rotor/influence.hpp"
 
 #include <Eigen/Cholesky>
@@ -21,14 +22,7 @@ using turboflutter::detail::to_string_prec;
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 
-Eigen::VectorXcd normalise(const Eigen::VectorXcd& v) {
-    Eigen::Index imax = 0;
-    v.cwiseAbs().maxCoeff(&imax);
-    const double a = std::abs(v(imax));
-    if (!(a > 0)) return v;
-    Eigen::VectorXcd out = v * (std::conj(v(imax)) / a);
-    return out / out.norm();
-}
+using detail::normalise;
 
 struct RotorMatrices {
     Eigen::MatrixXd m, k, c;
@@ -195,30 +189,8 @@ MistunedPkResult mistuned_pk(const MistunedRotor& rotor, const PkOptions& option
         return root;
     };
 
-    std::atomic<int> next{0};
-    std::exception_ptr error;
-    std::mutex mu;
-    auto worker = [&]() {
-        for (;;) {
-            const int r = next.fetch_add(1);
-            if (r >= n) return;
-            try {
-                res.roots[static_cast<size_t>(r)] = solve_root(r);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(mu);
-                if (!error) error = std::current_exception();
-            }
-        }
-    };
-    const int nt = std::min(options.threads, n);
-    if (nt <= 1) {
-        worker();
-    } else {
-        std::vector<std::thread> pool;
-        for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
-        for (auto& th : pool) th.join();
-    }
-    if (error) std::rethrow_exception(error);
+    detail::parallel_for(static_cast<size_t>(n), options.threads,
+                         [&](size_t r) { res.roots[r] = solve_root(static_cast<int>(r)); });
 
     res.converged = true;
     std::ostringstream msg;

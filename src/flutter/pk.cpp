@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/pk.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/flutter/detail/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 
 #include <Eigen/Cholesky>
@@ -23,14 +24,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-Eigen::VectorXcd normalise(const Eigen::VectorXcd& v) {
-    Eigen::Index imax = 0;
-    v.cwiseAbs().maxCoeff(&imax);
-    const double a = std::abs(v(imax));
-    if (!(a > 0)) return v;
-    Eigen::VectorXcd out = v * (std::conj(v(imax)) / a);
-    return out / out.norm();
-}
+using detail::normalise;
 
 }  // namespace
 
@@ -213,34 +207,13 @@ PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOp
     const size_t n_tasks = ibpa.size() * static_cast<size_t>(p);
     res.roots.resize(n_tasks);
 
-    std::atomic<size_t> next{0};
-    std::exception_ptr error;
-    std::mutex error_mutex;
-    auto worker = [&]() {
-        for (;;) {
-            const size_t t = next.fetch_add(1);
-            if (t >= n_tasks) return;
-            const size_t i = t / static_cast<size_t>(p);
-            const int k = static_cast<int>(t % static_cast<size_t>(p));
-            try {
-                PkRoot r = pk_root(model, ibpa[i], k, s0, v0, options, aero);
-                r.start_mode = k;
-                res.roots[t] = std::move(r);
-            } catch (...) {
-                std::lock_guard<std::mutex> lock(error_mutex);
-                if (!error) error = std::current_exception();
-            }
-        }
-    };
-    const int nt = static_cast<int>(std::min<size_t>(static_cast<size_t>(options.threads), n_tasks));
-    if (nt <= 1) {
-        worker();
-    } else {
-        std::vector<std::thread> pool;
-        for (int t = 0; t < nt; ++t) pool.emplace_back(worker);
-        for (auto& th : pool) th.join();
-    }
-    if (error) std::rethrow_exception(error);
+    detail::parallel_for(n_tasks, options.threads, [&](size_t t) {
+        const size_t i = t / static_cast<size_t>(p);
+        const int k = static_cast<int>(t % static_cast<size_t>(p));
+        PkRoot r = pk_root(model, ibpa[i], k, s0, v0, options, aero);
+        r.start_mode = k;
+        res.roots[t] = std::move(r);
+    });
 
     if (options.track) track_ibpa(res, v0);
 
