@@ -164,9 +164,10 @@ set_target_properties(turboflutter PROPERTIES
     EXPORT_NAME turboflutter)
 turboflutter_target_warnings(turboflutter)
 # Complex products without the C99 Annex G NaN/inf recovery path (every input is validated
-# finite); divisions keep their range scaling.  About 15 % off a cascade solve.
+# finite); divisions keep their range scaling.  About 15 % off a cascade solve.  The library's
+# own sources are built with -O3 in Release (loop vectorisation of the kernel evaluation).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-    target_compile_options(turboflutter PRIVATE -fcx-fortran-rules)
+    target_compile_options(turboflutter PRIVATE -fcx-fortran-rules $<$<CONFIG:Release>:-O3>)
 endif()
 
 # ---------------------------------------------------------------------------

@@ -125,7 +125,7 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     if (k == Kernel::Smith) {
         detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma);
         detail::KernelStats st;
-        sk.fill(col.xp, col.x, km.K, km.D, st);
+        if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;
         km.err = st.truncation_error;
     } else {

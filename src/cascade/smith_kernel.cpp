@@ -211,11 +211,19 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // P[n][p] = [u^n] (A kc^p / p!)
         std::vector<cdouble>& P = L.P[wi];
         P.assign(static_cast<std::size_t>(Ls * Ls), 0.0);
-        Series Sp = A;
+        // kc is odd in u (S is even), so A kc^p starts at u^p and the product below skips the
+        // zeros of both factors
+        Series Sp = A, Sn(Ls);
         for (int p = 0; p < Ls; ++p) {
-            for (int n = 0; n < Ls; ++n) P[n * Ls + p] = Sp[n];
-            Sp = mul(Sp, kcw);
-            for (auto& x : Sp) x /= (p + 1.0);
+            for (int n = p; n < Ls; ++n) P[n * Ls + p] = Sp[n];
+            if (p + 1 == Ls) break;
+            const double inv_p1 = 1.0 / (p + 1.0);
+            for (int n = 0; n < Ls; ++n) Sn[n] = 0.0;
+            for (int i = p; i < Ls; ++i) {
+                const cdouble a = Sp[i] * inv_p1;
+                for (int j = 1; i + j < Ls; j += 2) Sn[i + j] += a * kcw[j];
+            }
+            std::swap(Sp, Sn);
         }
         // estimate of the truncation of the asymptotic expansion (relative to |A0|)
         if (wi == 1) {
@@ -231,19 +239,17 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     // cancel, so |t| is kept below 4/a' (at most a factor e^4 of cancellation)
     L.t_h = std::min(2.5, 4.0 / ap);
     // (the zeta(-m, a') grow like a'^m / m, so the terms also behave like (a' |t|)^k / k! <= 4^k / k!)
-    const int K = std::max(33, static_cast<int>(std::ceil(41.0 / std::log(kTwoPi / L.t_h))));
+    const int K = std::max(33, static_cast<int>(std::ceil(37.0 / std::log(kTwoPi / L.t_h))));
     // zeta(n-k, ap) for n-k in [-(K), na]
     const int zmin = -K, zmax = std::max(na, 2);
     std::vector<double> zeta(static_cast<std::size_t>(zmax - zmin + 1), 0.0);
-    for (int m = zmin; m <= zmax; ++m) {
-        double v;
-        if (m >= 2)
-            v = hurwitz_zeta(m, ap);
-        else if (m == 1)
-            v = 0.0;  // not used (excluded term)
-        else
-            v = -bernoulli_polynomial(1 - m, ap) / (1.0 - m);  // zeta(-k, a) = -B_{k+1}(a)/(k+1)
-        zeta[static_cast<std::size_t>(m - zmin)] = v;
+    {
+        // zeta(-k, a) = -B_{k+1}(a)/(k+1) for m = -k <= 0; m = 1 is the excluded term
+        std::vector<double> bp(static_cast<std::size_t>(K) + 2);
+        bernoulli_polynomials(K + 1, ap, bp.data());
+        for (int m = zmin; m <= 0; ++m)
+            zeta[static_cast<std::size_t>(m - zmin)] = -bp[static_cast<std::size_t>(1 - m)] / (1.0 - m);
+        hurwitz_zeta_range(zmax, ap, &zeta[static_cast<std::size_t>(2 - zmin)]);
     }
     const double psi_a = digamma(ap);
     const double euler_gamma = 0.57721566490153286061;
@@ -261,6 +267,13 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         mt[0] = 1.0;
         for (std::size_t k = 1; k < mt.size(); ++k) mt[k] = mt[k - 1] * (-tau) / static_cast<double>(k);
         const double zh_pow_k = std::pow(L.t_h / std::abs(tau), K);
+        // c[p + k] += sum_n P[n][p] (s/2pi)^n mt[k] Z[n][k] with Z[n][k] = zeta(n - k, a') (k != n - 1)
+        // or psi(n) - psi(a') (k = n - 1): H = P^T Z as two real matrix products, then
+        // c[m] = sum_k mt[k] H[m - k][k]
+        Eigen::MatrixXd Pr(Ls, Ls), Pi(Ls, Ls), Z(Ls, K + 1);  // Pr(p, n)
+        Pr.setZero();
+        Pi.setZero();
+        Z.setZero();
         double harmonic = 0.0;  // H_{n-1}
         double sfac = 1.0;      // (s / 2pi)^n
         double herr = 0.0;
@@ -268,33 +281,32 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
             sfac *= s_ / kTwoPi;
             if (n >= 2) harmonic += 1.0 / (n - 1);
             const double psi_n = harmonic - euler_gamma;
+            double pmax = 0.0;
             for (int p = 0; p <= n; ++p) {
                 const cdouble Pnp = L.P[wi][n * Ls + p] * sfac;
-                if (Pnp == 0.0) continue;
-                for (int k = 0; k <= K; ++k) {
-                    cdouble h;
-                    if (k == n - 1)
-                        h = mt[k] * (psi_n - psi_a);
-                    else
-                        h = mt[k] * zeta[static_cast<std::size_t>(n - k - zmin)];
-                    c[static_cast<std::size_t>(p + k)] += Pnp * h;
-                }
+                Pr(p, n) = Pnp.real();
+                Pi(p, n) = Pnp.imag();
+                pmax = std::max(pmax, std::norm(Pnp));
                 d[static_cast<std::size_t>(p + n - 1)] += -Pnp * mt[n - 1];
-                const double tail_k = std::abs(Pnp * mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]) * zh_pow_k;
-                herr = std::max(herr, tail_k);
             }
+            for (int k = 0; k <= K; ++k) Z(n, k) = k == n - 1 ? psi_n - psi_a : zeta[static_cast<std::size_t>(n - k - zmin)];
+            herr = std::max(herr, pmax * std::norm(mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]));
         }
-        if (wi == 1) L.hurwitz_error = herr;
+        const Eigen::MatrixXd Hr = Pr * Z, Hi = Pi * Z;  // (p, k)
+        for (int p = 0; p < Ls; ++p)
+            for (int k = 0; k <= K; ++k) c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr(p, k), Hi(p, k));
+        if (wi == 1) L.hurwitz_error = std::sqrt(herr) * zh_pow_k;
         // drop trailing coefficients that cannot matter for |z| < z_h
         const double zh = L.t_h / std::abs(tau);
+        const double zh2 = zh * zh;
         double scale = 0.0, zp = 1.0;
-        for (std::size_t m = 0; m < c.size(); ++m, zp *= zh)
-            scale = std::max(scale, std::max(std::abs(c[m]), std::abs(d[m])) * zp);
+        for (std::size_t m = 0; m < c.size(); ++m, zp *= zh2)
+            scale = std::max(scale, std::max(std::norm(c[m]), std::norm(d[m])) * zp);
         std::size_t keep = c.size();
-        zp = std::pow(zh, static_cast<double>(c.size() - 1));
-        while (keep > 1 && std::max(std::abs(c[keep - 1]), std::abs(d[keep - 1])) * zp < 1e-19 * scale) {
+        zp = std::pow(zh2, static_cast<double>(c.size() - 1));
+        while (keep > 1 && std::max(std::norm(c[keep - 1]), std::norm(d[keep - 1])) * zp < 1e-38 * scale) {
             --keep;
-            zp /= zh;
+            zp /= zh2;
         }
         c.resize(keep);
         d.resize(keep);
@@ -400,11 +412,11 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
                     }
                 }
             if (direct.empty()) continue;
-            // Exact terms j >= window for the entries with |z| >= zh, until exp(-Re kappa |z|) < e^-39.
+            // Exact terms j >= window for the entries with |z| >= zh, until exp(-Re kappa |z|) < e^-35.
             // Exponentials by recurrence: kappa_j = kappa_lin |rho_j| + kappa_0 + kappa_c(u_j) with
             // |rho_j| = (2 pi/s)(j + a); the step is kappa_lin 2pi/s plus a small correction.
             const double re_first = decay_rate * L.a_tail * zmin;
-            const long n_extra = std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 39.0 - re_first) / (decay_rate * zmin))) + 1);
+            const long n_extra = std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 35.0 - re_first) / (decay_rate * zmin))) + 1);
             const cdouble step = L.kappa_lin[wi] * (kTwoPi / s_);
             const double sw = wave == 1 ? -1.0 : 1.0;
             auto kappa_c = [&](double u) {  // -sw B cos (sqrt(1 - d^2 u^2) - 1)/u / (1 - Mx^2), no cancellation
@@ -458,16 +470,14 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
     stats.truncation_error = std::max(stats.truncation_error, std::max(err, derr));
 }
 
-void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
-                           Eigen::MatrixXcd& D, double& err) const {
-    const Eigen::Index nm = xp.size(), nl = x.size();
-    D.setZero(nm, nl);
-    if (lambda_ == 0.0) return;
+SmithKernel::LogRep SmithKernel::log_rep(double zext) const {
+    LogRep rep;
+    if (lambda_ == 0.0) return rep;
     // D(z) = (1/(i pi)) (s/2pi) int_cut [T(q=-Bw) - T(q=+Bw)] dbeta - (s/2pi) sum_poles Res[T(S+) - T(-S+)]
     const double pref = s_ / kTwoPi;
-    std::vector<std::pair<cdouble, cdouble>> expo;  // (weight * amp, kappa)
-    auto add_cut = [&](int nphi, std::vector<std::pair<cdouble, cdouble>>& out) {
-        out.clear();
+    auto add_cut = [&](int nphi, LogRep& out) {
+        out.w.clear();
+        out.k.clear();
         if (delta_ > 0.0) {
             for (int i = 0; i < nphi; ++i) {
                 const double phi = (i + 0.5) * kPi / nphi;
@@ -477,8 +487,10 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
                 const cdouble wt = cdouble(0.0, -1.0) * (pref * delta_ * std::sin(phi) / nphi);
                 const Term a = term(beta, cdouble(-B_ * w, 0.0), 2);
                 const Term b = term(beta, cdouble(B_ * w, 0.0), 2);
-                out.push_back({a.amp * wt, a.kappa});
-                out.push_back({-b.amp * wt, b.kappa});
+                out.w.push_back(a.amp * wt);
+                out.k.push_back(a.kappa);
+                out.w.push_back(-b.amp * wt);
+                out.k.push_back(b.kappa);
             }
         }
         // poles of 1/N at beta_p = -lambda sin +- i lambda cos
@@ -495,45 +507,46 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
                 const cdouble alpha = (mach_ * mach_ * cos_ * W + sw * q) / (1.0 - mx2_);
                 const cdouble cN = (sw * (bp + lambda_ * sin_) - bp * lambda_ * cos_ / q) / 2.0;
                 const cdouble amp = cN * (bp * cos_ - alpha * sin_) / s_ / dN;
-                const cdouble kap = kI * (alpha * cos_ + bp * sin_);
-                out.push_back({-pref * double(br) * amp, kap});
+                out.w.push_back(-pref * double(br) * amp);
+                out.k.push_back(kI * (alpha * cos_ + bp * sin_));
             }
         }
     };
-    auto eval = [&](const std::vector<std::pair<cdouble, cdouble>>& ex, double z) {
+    auto eval = [&](const LogRep& ex, double z) {
         cdouble acc = 0.0;
-        for (const auto& e : ex) acc += e.first * std::exp(e.second * z);
+        for (std::size_t i = 0; i < ex.w.size(); ++i) acc += ex.w[i] * std::exp(ex.k[i] * z);
         return acc;
     };
     // choose the cut resolution by doubling until the extreme |z| agree
-    double zext = 0.0;
-    for (Eigen::Index m = 0; m < nm; ++m)
-        for (Eigen::Index l = 0; l < nl; ++l) zext = std::max(zext, std::abs(xp[m] - x[l]));
     int nphi = 4;
-    std::vector<std::pair<cdouble, cdouble>> ex1, ex2;
-    add_cut(nphi, ex1);
+    LogRep ex2;
+    add_cut(nphi, rep);
     double diff = 0.0;
+    const double zs[4] = {zext, -zext, 0.5 * zext, -0.5 * zext};
+    cdouble v1[4], v2[4];
+    for (int i = 0; i < 4; ++i) v1[i] = eval(rep, zs[i]);
     for (int it = 0; it < 12; ++it) {
         add_cut(2 * nphi, ex2);
         diff = 0.0;
         double mag = 1e-300;
-        for (double z : {zext, -zext, 0.5 * zext, -0.5 * zext}) {
-            const cdouble v1 = eval(ex1, z), v2 = eval(ex2, z);
-            diff = std::max(diff, std::abs(v1 - v2));
-            mag = std::max(mag, std::abs(v2));
+        for (int i = 0; i < 4; ++i) {
+            v2[i] = eval(ex2, zs[i]);
+            diff = std::max(diff, std::abs(v1[i] - v2[i]));
+            mag = std::max(mag, std::abs(v2[i]));
+            v1[i] = v2[i];
         }
         nphi *= 2;
-        ex1.swap(ex2);
+        std::swap(rep.w, ex2.w);
+        std::swap(rep.k, ex2.k);
         if (diff <= 1e-14 * mag || delta_ == 0.0) {
             diff /= mag;
             break;
         }
     }
-    err = std::max(err, diff);
-    // D(z) = sum_i w_i exp(kappa_i z): when every |kappa_i z| is small, its Taylor series is the
-    // cheapest exact evaluation; otherwise separable exponentials
+    rep.err = diff;
+    // when every |k_i z| is small, the Taylor series is the cheapest exact evaluation
     double kmax = 0.0;
-    for (const auto& e : ex1) kmax = std::max(kmax, std::abs(e.second));
+    for (const auto& k : rep.k) kmax = std::max(kmax, std::abs(k));
     const double kz = kmax * zext;
     if (kz <= 3.0) {
         int nk = 1;
@@ -542,29 +555,318 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
             term *= kz / nk;
             ++nk;
         }
-        std::vector<cdouble> taylor(static_cast<std::size_t>(nk), 0.0);
-        for (const auto& e : ex1) {
-            cdouble pk = e.first;
+        rep.taylor.assign(static_cast<std::size_t>(nk), 0.0);
+        for (std::size_t i = 0; i < rep.w.size(); ++i) {
+            cdouble pk = rep.w[i];
             for (int k = 0; k < nk; ++k) {
-                taylor[static_cast<std::size_t>(k)] += pk;
-                pk *= e.second / static_cast<double>(k + 1);
+                rep.taylor[static_cast<std::size_t>(k)] += pk;
+                pk *= rep.k[i] / static_cast<double>(k + 1);
             }
         }
+    }
+    return rep;
+}
+
+namespace {
+// out[i] = sum_k c[k] z[i]^k, vectorisable over i
+void horner_many(const std::vector<cdouble>& c, const double* z, std::size_t n, double* re, double* im) {
+    for (std::size_t i = 0; i < n; ++i) {
+        re[i] = 0.0;
+        im[i] = 0.0;
+    }
+    for (std::size_t k = c.size(); k-- > 0;) {
+        const double cr = c[k].real(), ci = c[k].imag();
+        for (std::size_t i = 0; i < n; ++i) {
+            re[i] = re[i] * z[i] + cr;
+            im[i] = im[i] * z[i] + ci;
+        }
+    }
+}
+}  // namespace
+
+void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           Eigen::MatrixXcd& D, double& err) const {
+    const Eigen::Index nm = xp.size(), nl = x.size();
+    D.setZero(nm, nl);
+    if (lambda_ == 0.0) return;
+    double zext = 0.0;
+    for (Eigen::Index m = 0; m < nm; ++m)
+        for (Eigen::Index l = 0; l < nl; ++l) zext = std::max(zext, std::abs(xp[m] - x[l]));
+    const LogRep rep = log_rep(zext);
+    err = std::max(err, rep.err);
+    if (!rep.taylor.empty()) {
+        const std::size_t ne = static_cast<std::size_t>(nm * nl);
+        std::vector<double> z(ne), re(ne), im(ne);
+        for (Eigen::Index l = 0; l < nl; ++l)
+            for (Eigen::Index m = 0; m < nm; ++m) z[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
+        horner_many(rep.taylor, z.data(), ne, re.data(), im.data());
         for (Eigen::Index l = 0; l < nl; ++l)
             for (Eigen::Index m = 0; m < nm; ++m) {
-                const double z = xp[m] - x[l];
-                cdouble acc = 0.0;
-                for (int k = nk; k-- > 0;) acc = acc * z + taylor[static_cast<std::size_t>(k)];
-                D(m, l) = acc;
+                const std::size_t i = static_cast<std::size_t>(l * nm + m);
+                D(m, l) = cdouble(re[i], im[i]);
             }
         return;
     }
-    for (const auto& e : ex1) {
+    for (std::size_t i = 0; i < rep.w.size(); ++i) {
         Eigen::VectorXcd ev(nm), fv(nl);
-        for (Eigen::Index m = 0; m < nm; ++m) ev[m] = e.first * std::exp(e.second * (xp[m] - 0.5));
-        for (Eigen::Index l = 0; l < nl; ++l) fv[l] = std::exp(-e.second * (x[l] - 0.5));
+        for (Eigen::Index m = 0; m < nm; ++m) ev[m] = rep.w[i] * std::exp(rep.k[i] * (xp[m] - 0.5));
+        for (Eigen::Index l = 0; l < nl; ++l) fv[l] = std::exp(-rep.k[i] * (x[l] - 0.5));
         D.noalias() += ev * fv.transpose();
     }
+}
+
+void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) const {
+    for (int i = 0; i < n; ++i) {
+        if (z[i] == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
+        out[i] = wake(z[i]);
+    }
+    const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);
+    const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
+    std::vector<int> direct;
+    std::vector<cdouble> e, es;
+    for (int i = 0; i < n; ++i)
+        if (std::abs(z[i]) < zh_min_) out[i] += tail_merged(z[i] > 0 ? 2 : 1, z[i]);
+    for (const Lattice& L : lat_) {
+        for (int j = 0; j < L.window; ++j) {
+            const double beta = beta_r(L.r0 - L.g * j);
+            const cdouble q = q_physical(beta);
+            const Term t1 = term(beta, q, 1), t2 = term(beta, q, 2);
+            for (int i = 0; i < n; ++i) {
+                const Term& t = z[i] > 0 ? t2 : t1;
+                out[i] += t.amp * std::exp(t.kappa * z[i]);
+            }
+            terms += 2;
+        }
+        const double zh = L.t_h / tau_abs;
+        for (int wave = 1; wave <= 2; ++wave) {
+            const int wi = wave - 1;
+            const double sw = wave == 1 ? -1.0 : 1.0;
+            direct.clear();
+            for (int i = 0; i < n; ++i) {
+                if ((z[i] > 0) != (wave == 2)) continue;
+                const double az = std::abs(z[i]);
+                if (az < zh_min_) continue;
+                if (az < zh)
+                    out[i] += tail_hurwitz(L, wave, z[i]);
+                else
+                    direct.push_back(i);
+            }
+            if (direct.empty()) continue;
+            // exact terms j >= window per point until exp(-Re kappa |z|) < e^-35; points in order of
+            // increasing |z| need decreasing numbers of terms
+            std::sort(direct.begin(), direct.end(), [&](int a, int b) { return std::abs(z[a]) < std::abs(z[b]); });
+            const std::size_t nd = direct.size();
+            std::vector<long> jend(nd);
+            const long j0 = L.window;
+            for (std::size_t k = 0; k < nd; ++k) {
+                const double az = std::abs(z[direct[k]]);
+                const double re_first = decay_rate * L.a_tail * az;
+                jend[k] = j0 + std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 35.0 - re_first) / (decay_rate * az))) + 1);
+            }
+            auto kappa_c = [&](double u) {  // -sw B cos (sqrt(1 - d^2 u^2) - 1)/u / (1 - Mx^2), no cancellation
+                return sw * B_ * cos_ * delta_ * delta_ * u / ((1.0 + std::sqrt(1.0 - delta_ * delta_ * u * u)) * (1.0 - mx2_));
+            };
+            const cdouble step = L.kappa_lin[wi] * (kTwoPi / s_);
+            const double rho0 = (kTwoPi / s_) * (L.a + j0);
+            const cdouble k0 = L.kappa_lin[wi] * rho0 + kappa0_ + kappa_c(1.0 / rho0);
+            e.resize(nd);
+            es.resize(nd);
+            std::vector<double> zd(nd);
+            for (std::size_t k = 0; k < nd; ++k) {
+                zd[k] = z[direct[k]];
+                e[k] = std::exp(k0 * zd[k]);
+                es[k] = std::exp(step * zd[k]);
+            }
+            std::vector<cdouble> acc(nd, 0.0);
+            cdouble kcv_prev = kappa_c(1.0 / rho0);
+            std::size_t active = nd;
+            for (long j = j0; active > 0; ++j) {
+                while (active > 0 && jend[active - 1] <= j) --active;
+                if (active == 0) break;
+                if (j > j0) {
+                    const double rho = (kTwoPi / s_) * (L.a + j);
+                    const cdouble kcv = kappa_c(1.0 / rho);
+                    const cdouble dk = kcv - kcv_prev;
+                    kcv_prev = kcv;
+                    for (std::size_t k = 0; k < active; ++k) e[k] *= es[k] * exp_small(dk * zd[k]);
+                }
+                const double beta = beta_r(L.r0 - L.g * j);
+                const cdouble amp = term(beta, q_physical(beta), wave).amp;
+                for (std::size_t k = 0; k < active; ++k) acc[k] += amp * e[k];
+                ++terms;
+            }
+            for (std::size_t k = 0; k < nd; ++k) out[direct[k]] += acc[k];
+        }
+    }
+}
+
+namespace {
+// Bernstein-ellipse parameter of the point w (complex) for the interval [-1, 1]
+double bernstein_rho(cdouble w) {
+    const cdouble r = std::sqrt(w - 1.0) * std::sqrt(w + 1.0);
+    return std::max(std::abs(w + r), std::abs(w - r));
+}
+
+// cos(pi k (j + 1/2) / N), k, j < N (row k), cached per thread
+const std::vector<double>& chebyshev_cos(int N) {
+    thread_local std::vector<std::vector<double>> cache;
+    if (static_cast<int>(cache.size()) <= N) cache.resize(static_cast<std::size_t>(N) + 1);
+    auto& c = cache[static_cast<std::size_t>(N)];
+    if (c.empty()) {
+        c.resize(static_cast<std::size_t>(N) * N);
+        for (int k = 0; k < N; ++k)
+            for (int j = 0; j < N; ++j) c[static_cast<std::size_t>(k) * N + j] = std::cos(kPi * k * (j + 0.5) / N);
+    }
+    return c;
+}
+}  // namespace
+
+bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
+                                    const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::MatrixXcd& K,
+                                    Eigen::MatrixXcd& D, KernelStats& stats) const {
+    const Eigen::Index nm = xp.size(), nl = x.size();
+    double zlen[2] = {0.0, 0.0};  // [0]: z < 0 side extent, [1]: z > 0
+    long count[2] = {0, 0};
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) {
+            const double z = xp[m] - x[l];
+            if (z == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
+            const int si = z > 0 ? 1 : 0;
+            zlen[si] = std::max(zlen[si], std::abs(z));
+            ++count[si];
+        }
+    // Bernstein parameter per side of the nearest image singularity z = n s (sin th +- i B cos th):
+    // the Chebyshev coefficients of R decay like rho^-k
+    double rho[2] = {0.0, 0.0};
+    for (int si = 0; si < 2; ++si) {
+        if (count[si] == 0) continue;
+        const double sg = si == 1 ? 1.0 : -1.0;
+        rho[si] = 1e300;
+        for (int k = -4; k <= 4; ++k) {
+            if (k == 0) continue;
+            const cdouble zs(k * s_ * sin_, k * s_ * B_ * std::abs(cos_));
+            rho[si] = std::min(rho[si], bernstein_rho(2.0 * sg * zs / zlen[si] - 1.0));
+        }
+    }
+    const LogRep rep = log_rep(std::max(zlen[0], zlen[1]));
+    auto logc = [&](double z) {
+        if (lambda_ == 0.0) return cdouble(0.0);
+        cdouble acc = 0.0;
+        if (!rep.taylor.empty()) {
+            for (std::size_t k = rep.taylor.size(); k-- > 0;) acc = acc * z + rep.taylor[k];
+        } else {
+            for (std::size_t i = 0; i < rep.w.size(); ++i) acc += rep.w[i] * std::exp(rep.k[i] * z);
+        }
+        return acc;
+    };
+    const double C = cauchy_coefficient();
+    std::vector<cdouble> coef[2];
+    int nc[2] = {0, 0};
+    double interp_err = 0.0;
+    long terms = 0;
+    // first aim at rho^-N ~ 1e-13, then (if the coefficient tail says so) at 1e-16
+    for (int attempt = 0; attempt < 2; ++attempt) {
+        for (int si = 0; si < 2; ++si) {
+            nc[si] = 0;
+            if (count[si] == 0) continue;
+            const double need = (attempt == 0 ? 30.0 : 37.0) / std::log(rho[si]) + (attempt == 0 ? 3.0 : 6.0);
+            if (!(need <= 0.5 * static_cast<double>(count[si]) && need <= 160.0)) return false;
+            nc[si] = std::max(8, static_cast<int>(std::ceil(need)));
+        }
+        const int ntot = nc[0] + nc[1];
+        std::vector<double> zn(static_cast<std::size_t>(ntot));
+        for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
+            const double sg = si == 1 ? 1.0 : -1.0;
+            for (int j = 0; j < nc[si]; ++j)
+                zn[static_cast<std::size_t>(o + j)] = sg * 0.5 * zlen[si] * (1.0 + std::cos(kPi * (j + 0.5) / nc[si]));
+        }
+        std::vector<cdouble> Kn(static_cast<std::size_t>(ntot));
+        values(zn.data(), ntot, Kn.data(), terms);
+        interp_err = 0.0;
+        for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
+            const int N = nc[si];
+            if (N == 0) continue;
+            std::vector<cdouble> R(static_cast<std::size_t>(N));
+            for (int j = 0; j < N; ++j) {
+                const double z = zn[static_cast<std::size_t>(o + j)];
+                R[static_cast<std::size_t>(j)] = Kn[static_cast<std::size_t>(o + j)] - C / z - logc(z) * std::log(std::abs(z));
+            }
+            const auto& ct = chebyshev_cos(N);
+            auto& a = coef[si];
+            a.assign(static_cast<std::size_t>(N), 0.0);
+            double amax = 0.0;
+            for (int k = 0; k < N; ++k) {
+                cdouble acc = 0.0;
+                const double* row = &ct[static_cast<std::size_t>(k) * N];
+                for (int j = 0; j < N; ++j) acc += R[static_cast<std::size_t>(j)] * row[j];
+                a[static_cast<std::size_t>(k)] = acc * ((k == 0 ? 1.0 : 2.0) / N);
+                amax = std::max(amax, std::norm(a[static_cast<std::size_t>(k)]));
+            }
+            amax = std::sqrt(amax);
+            // entries are of the size of C/z: the tail of the coefficients relative to that
+            double tail = 0.0;
+            for (int k = N - 3; k < N; ++k) tail += std::abs(a[static_cast<std::size_t>(k)]);
+            const double scale = std::max(amax, C / zlen[si]);
+            interp_err = std::max(interp_err, tail / scale);
+        }
+        if (interp_err <= 1e-12) break;
+    }
+    if (interp_err > 1e-12) return false;
+    // K = C/z + D log|z| + R at every entry (Clenshaw, vectorised over the entries of a side)
+    K.resize(nm, nl);
+    D.resize(nm, nl);
+    const std::size_t ne = static_cast<std::size_t>(nm * nl);
+    std::vector<double> w(ne), br1(ne), bi1(ne), br2(ne), bi2(ne), zz(ne), dre(ne), dim(ne);
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) zz[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
+    if (lambda_ != 0.0 && !rep.taylor.empty()) {
+        horner_many(rep.taylor, zz.data(), ne, dre.data(), dim.data());
+    } else {
+        for (std::size_t i = 0; i < ne; ++i) {
+            const cdouble d = logc(zz[i]);
+            dre[i] = d.real();
+            dim[i] = d.imag();
+        }
+    }
+    for (int si = 0; si < 2; ++si) {
+        if (nc[si] == 0) continue;
+        std::vector<std::size_t> idx;
+        idx.reserve(ne);
+        for (std::size_t i = 0; i < ne; ++i)
+            if ((zz[i] > 0) == (si == 1)) idx.push_back(i);
+        const std::size_t n = idx.size();
+        for (std::size_t k = 0; k < n; ++k) {
+            w[k] = 2.0 * std::abs(zz[idx[k]]) / zlen[si] - 1.0;
+            br1[k] = bi1[k] = br2[k] = bi2[k] = 0.0;
+        }
+        const auto& a = coef[si];
+        for (std::size_t c = a.size(); c-- > 1;) {
+            const double ar = a[c].real(), ai = a[c].imag();
+            for (std::size_t k = 0; k < n; ++k) {
+                const double r0 = ar + 2.0 * w[k] * br1[k] - br2[k];
+                const double i0 = ai + 2.0 * w[k] * bi1[k] - bi2[k];
+                br2[k] = br1[k];
+                bi2[k] = bi1[k];
+                br1[k] = r0;
+                bi1[k] = i0;
+            }
+        }
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::size_t i = idx[k];
+            const double z = zz[i];
+            const cdouble Rv(a[0].real() + w[k] * br1[k] - br2[k], a[0].imag() + w[k] * bi1[k] - bi2[k]);
+            const cdouble d(dre[i], dim[i]);
+            const Eigen::Index m = static_cast<Eigen::Index>(i % static_cast<std::size_t>(nm));
+            const Eigen::Index l = static_cast<Eigen::Index>(i / static_cast<std::size_t>(nm));
+            D(m, l) = d;
+            K(m, l) = C / z + d * std::log(std::abs(z)) + Rv;
+        }
+    }
+    stats.terms += terms;
+    double err = std::max(rep.err, interp_err);
+    for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
+    stats.truncation_error = std::max(stats.truncation_error, err);
+    return true;
 }
 
 cdouble SmithKernel::value(double z) const {

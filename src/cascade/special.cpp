@@ -71,6 +71,58 @@ double hurwitz_zeta(int s, double a) {
     return sum;
 }
 
+void hurwitz_zeta_range(int s_max, double a, double* out) {
+    const int N = 12;
+    const auto& b = bernoulli_numbers();
+    for (int s = 2; s <= s_max; ++s) out[s - 2] = 0.0;
+    for (int k = 0; k < N; ++k) {
+        const double inv = 1.0 / (a + k);
+        double p = inv * inv;
+        for (int s = 2; s <= s_max; ++s, p *= inv) out[s - 2] += p;
+    }
+    const double x = a + N, ix = 1.0 / x, ix2 = ix * ix;
+    double xs = ix;  // x^(-s+1) for s = 2
+    for (int s = 2; s <= s_max; ++s, xs *= ix) {
+        double sum = xs / (s - 1.0) + 0.5 * xs * ix;
+        double poch = static_cast<double>(s);  // (s)_(2j-1)
+        double fact = 2.0;                      // (2j)!
+        double xp = xs * ix2;                   // x^(-s-2j+1)
+        for (int j = 1; j <= 14; ++j) {
+            const double term = b[2 * j] / fact * poch * xp;
+            sum += term;
+            if (std::abs(term) < 1e-18 * std::abs(sum)) break;
+            poch *= (s + 2 * j - 1.0) * (s + 2 * j);
+            fact *= (2.0 * j + 1.0) * (2.0 * j + 2.0);
+            xp *= ix2;
+        }
+        out[s - 2] += sum;
+    }
+}
+
+void bernoulli_polynomials(int n, double x, double* out) {
+    const auto& b = bernoulli_numbers();
+    // Pascal's triangle once
+    static const std::vector<double> pascal = [] {
+        std::vector<double> t(96 * 96, 0.0);
+        for (int i = 0; i < 96; ++i) {
+            t[static_cast<std::size_t>(i) * 96] = 1.0;
+            for (int j = 1; j <= i; ++j)
+                t[static_cast<std::size_t>(i) * 96 + j] =
+                    t[static_cast<std::size_t>(i - 1) * 96 + j - 1] + (j < i ? t[static_cast<std::size_t>(i - 1) * 96 + j] : 0.0);
+        }
+        return t;
+    }();
+    double xp[96];
+    xp[0] = 1.0;
+    for (int j = 1; j <= n; ++j) xp[j] = xp[j - 1] * x;
+    for (int m = 0; m <= n; ++m) {
+        const double* row = &pascal[static_cast<std::size_t>(m) * 96];
+        double acc = 0.0;
+        for (int j = 0; j <= m; ++j) acc += row[j] * b[m - j] * xp[j];
+        out[m] = acc;
+    }
+}
+
 double digamma(double x) {
     double result = 0.0;
     while (x < 12.0) {

@@ -55,6 +55,16 @@ public:
     void fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
               Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const;
 
+    /// Same matrices as `fill`, but the regular part R(z) = K(z) - C/z - D(z) log|z| of each side
+    /// (z < 0 and z > 0, analytic on the closed half-interval) is evaluated at Chebyshev nodes
+    /// and interpolated: the nearest singularities of R are the neighbouring blades' images at
+    /// z = n s sin(theta) +- i n B s cos(theta), so the node count follows from their Bernstein
+    /// ellipse and is verified by the decay of the Chebyshev coefficients (their tail is added
+    /// to the truncation error).  Returns false, leaving K and D untouched, when interpolation
+    /// would need more nodes than it saves (tight, highly staggered cascades); use `fill` then.
+    bool fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                           Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const;
+
     /// Kernel at one point (same algorithm as fill).
     cdouble value(double z) const;
     /// Coefficient D(z) of log|z| in K(z), as an analytic function of z (branch-cut integral).
@@ -92,6 +102,15 @@ private:
                        int mask_value, Eigen::MatrixXcd& K) const;
     void fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                   Eigen::MatrixXcd& D, double& err) const;
+    /// D(z) = sum_i w_i exp(k_i z) (branch-cut quadrature converged for |z| <= zext, plus the
+    /// pole residues); `taylor` holds its Taylor coefficients when every |k_i| zext <= 3.
+    struct LogRep {
+        std::vector<cdouble> w, k, taylor;
+        double err = 0.0;
+    };
+    LogRep log_rep(double zext) const;
+    /// Kernel K(z) (without D(z) log|z| removed) at n points z[i] != 0, term by term per point.
+    void values(const double* z, int n, cdouble* out, long& terms) const;
 
     double s_, theta_, mach_, lambda_, sigma_;
     double sin_, cos_, B_, mx2_, beta_c_, delta_, r_sing_;

@@ -16,6 +16,12 @@ double bernoulli_polynomial(int n, double x);
 /// Hurwitz zeta zeta(s, a) = sum_{k>=0} (k + a)^(-s) for integer s >= 2 and a > 0 (Euler-Maclaurin).
 double hurwitz_zeta(int s, double a);
 
+/// zeta(s, a) for every s = 2 .. s_max (out[s - 2]), one Euler-Maclaurin pass without pow.
+void hurwitz_zeta_range(int s_max, double a, double* out);
+
+/// B_0(x) .. B_n(x) (out[0..n]), n <= 95.
+void bernoulli_polynomials(int n, double x, double* out);
+
 /// Digamma psi(x) for x > 0.
 double digamma(double x);
 
