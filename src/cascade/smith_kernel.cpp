@@ -270,10 +270,9 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // c[p + k] += sum_n P[n][p] (s/2pi)^n mt[k] Z[n][k] with Z[n][k] = zeta(n - k, a') (k != n - 1)
         // or psi(n) - psi(a') (k = n - 1): H = P^T Z as two real matrix products, then
         // c[m] = sum_k mt[k] H[m - k][k]
-        Eigen::MatrixXd Pr(Ls, Ls), Pi(Ls, Ls), Z(Ls, K + 1);  // Pr(p, n)
-        Pr.setZero();
-        Pi.setZero();
-        Z.setZero();
+        const int KZ = K + 1;
+        std::vector<double> Pr(static_cast<std::size_t>(Ls * Ls), 0.0), Pi(Pr.size(), 0.0);  // [n * Ls + p]
+        std::vector<double> Z(static_cast<std::size_t>(Ls * KZ), 0.0);                       // [n * KZ + k]
         double harmonic = 0.0;  // H_{n-1}
         double sfac = 1.0;      // (s / 2pi)^n
         double herr = 0.0;
@@ -284,17 +283,34 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
             double pmax = 0.0;
             for (int p = 0; p <= n; ++p) {
                 const cdouble Pnp = L.P[wi][n * Ls + p] * sfac;
-                Pr(p, n) = Pnp.real();
-                Pi(p, n) = Pnp.imag();
+                Pr[static_cast<std::size_t>(n * Ls + p)] = Pnp.real();
+                Pi[static_cast<std::size_t>(n * Ls + p)] = Pnp.imag();
                 pmax = std::max(pmax, std::norm(Pnp));
                 d[static_cast<std::size_t>(p + n - 1)] += -Pnp * mt[n - 1];
             }
-            for (int k = 0; k <= K; ++k) Z(n, k) = k == n - 1 ? psi_n - psi_a : zeta[static_cast<std::size_t>(n - k - zmin)];
+            for (int k = 0; k <= K; ++k)
+                Z[static_cast<std::size_t>(n * KZ + k)] = k == n - 1 ? psi_n - psi_a : zeta[static_cast<std::size_t>(n - k - zmin)];
             herr = std::max(herr, pmax * std::norm(mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]));
         }
-        const Eigen::MatrixXd Hr = Pr * Z, Hi = Pi * Z;  // (p, k)
+        // H[p][k] = sum_{n >= max(p, 1)} P[n][p] Z[n][k] (P[n][p] = 0 for p > n); c[m] beyond
+        // m = K + 4 is below the trimming threshold for |z| < z_h
+        std::vector<double> Hr(static_cast<std::size_t>(Ls * KZ), 0.0), Hi(Hr.size(), 0.0);
+        for (int n = 1; n < Ls; ++n) {
+            const double* __restrict zr = &Z[static_cast<std::size_t>(n * KZ)];
+            for (int p = 0; p <= n; ++p) {
+                const double pr = Pr[static_cast<std::size_t>(n * Ls + p)], pi = Pi[static_cast<std::size_t>(n * Ls + p)];
+                double* __restrict hr = &Hr[static_cast<std::size_t>(p * KZ)];
+                double* __restrict hi = &Hi[static_cast<std::size_t>(p * KZ)];
+                const int kend = std::min(KZ, K + 5 - p);
+                for (int k = 0; k < kend; ++k) {
+                    hr[k] += pr * zr[k];
+                    hi[k] += pi * zr[k];
+                }
+            }
+        }
         for (int p = 0; p < Ls; ++p)
-            for (int k = 0; k <= K; ++k) c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr(p, k), Hi(p, k));
+            for (int k = 0; k < std::min(KZ, K + 5 - p); ++k)
+                c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr[static_cast<std::size_t>(p * KZ + k)], Hi[static_cast<std::size_t>(p * KZ + k)]);
         if (wi == 1) L.hurwitz_error = std::sqrt(herr) * zh_pow_k;
         // drop trailing coefficients that cannot matter for |z| < z_h
         const double zh = L.t_h / std::abs(tau);
@@ -840,15 +856,22 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             br1[k] = bi1[k] = br2[k] = bi2[k] = 0.0;
         }
         const auto& a = coef[si];
-        for (std::size_t c = a.size(); c-- > 1;) {
-            const double ar = a[c].real(), ai = a[c].imag();
-            for (std::size_t k = 0; k < n; ++k) {
-                const double r0 = ar + 2.0 * w[k] * br1[k] - br2[k];
-                const double i0 = ai + 2.0 * w[k] * bi1[k] - bi2[k];
-                br2[k] = br1[k];
-                bi2[k] = bi1[k];
-                br1[k] = r0;
-                bi1[k] = i0;
+        {
+            const double* __restrict wp = w.data();
+            double* __restrict r1 = br1.data();
+            double* __restrict i1 = bi1.data();
+            double* __restrict r2 = br2.data();
+            double* __restrict i2 = bi2.data();
+            for (std::size_t c = a.size(); c-- > 1;) {
+                const double ar = a[c].real(), ai = a[c].imag();
+                for (std::size_t k = 0; k < n; ++k) {
+                    const double r0 = ar + 2.0 * wp[k] * r1[k] - r2[k];
+                    const double i0 = ai + 2.0 * wp[k] * i1[k] - i2[k];
+                    r2[k] = r1[k];
+                    i2[k] = i1[k];
+                    r1[k] = r0;
+                    i1[k] = i0;
+                }
             }
         }
         for (std::size_t k = 0; k < n; ++k) {
