@@ -205,6 +205,16 @@ CascadeResult linsub(const CascadeParams& params) {
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
     const Eigen::MatrixXcd G = lu.solve(U);
     Coeff5 C = Coeff5::Zero();
+    // row weights of the vortex strengths (independent of the column)
+    Eigen::VectorXcd w_shed(n), w_up(n), w_down(n);
+    for (int l = 0; l < n; ++l) {
+        const double xl = col.x[l];
+        w_shed[l] = -kI * lam * std::exp(kI * lam * xl);
+        if (res.waves_propagate) {
+            w_up[l] = std::exp(-kI * kx[0] * xl);
+            w_down[l] = std::exp(-kI * kx[1] * xl);
+        }
+    }
     for (int c = 0; c < ncol; ++c) {
         cdouble lift = 0.0, mom = 0.0, shed = 0.0, up = 0.0, down = 0.0;
         for (int l = 0; l < n; ++l) {
@@ -212,10 +222,10 @@ CascadeResult linsub(const CascadeParams& params) {
             const double xl = col.x[l];
             lift -= g;
             mom -= xl * g;
-            shed -= kI * lam * std::exp(kI * lam * xl) * g;
+            shed += w_shed[l] * g;
             if (res.waves_propagate) {
-                up += std::exp(-kI * kx[0] * xl) * g;
-                down += std::exp(-kI * kx[1] * xl) * g;
+                up += w_up[l] * g;
+                down += w_down[l] * g;
             }
         }
         C(0, c) = lift;
