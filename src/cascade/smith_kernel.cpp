@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "turboflutter/cascade/detail/special.hpp"
 #include "turboflutter/core/error.hpp"
@@ -737,6 +739,122 @@ const std::vector<double>& chebyshev_cos(int N) {
 }
 }  // namespace
 
+namespace {
+// Barycentric interpolation from the first-kind Chebyshev nodes of each side to the entries of a
+// collocation matrix, with log|z| and 1/z of the entries; cached per thread (the collocation
+// point sets and node counts repeat from solve to solve).
+struct InterpPlan {
+    Eigen::Index nm = 0, nl = 0;
+    int nc[2] = {0, 0};
+    double zlen[2] = {0.0, 0.0};
+    std::uint64_t hash = 0;
+    std::vector<std::uint32_t> idx[2];  // entry index l * nm + m of the entries of each side
+    std::vector<double> M[2];           // M[si][j * n_side + k]: weight of node j at entry k
+    std::vector<double> logabs, invz;   // per entry
+};
+
+std::uint64_t hash_points(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x) {
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&](double v) {
+        std::uint64_t b;
+        std::memcpy(&b, &v, sizeof b);
+        h = (h ^ b) * 1099511628211ull;
+    };
+    for (Eigen::Index i = 0; i < xp.size(); ++i) mix(xp[i]);
+    for (Eigen::Index i = 0; i < x.size(); ++i) mix(x[i]);
+    return h;
+}
+
+const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                              const int nc[2], const double zlen[2]) {
+    thread_local std::vector<InterpPlan> cache;
+    thread_local std::size_t next = 0;
+    const std::uint64_t h = hash_points(xp, x);
+    for (const InterpPlan& p : cache)
+        if (p.hash == h && p.nm == xp.size() && p.nl == x.size() && p.nc[0] == nc[0] && p.nc[1] == nc[1] &&
+            p.zlen[0] == zlen[0] && p.zlen[1] == zlen[1])
+            return p;
+    InterpPlan p;
+    p.nm = xp.size();
+    p.nl = x.size();
+    p.hash = h;
+    const std::size_t ne = static_cast<std::size_t>(p.nm * p.nl);
+    p.logabs.resize(ne);
+    p.invz.resize(ne);
+    for (int si = 0; si < 2; ++si) {
+        p.nc[si] = nc[si];
+        p.zlen[si] = zlen[si];
+    }
+    for (Eigen::Index l = 0; l < p.nl; ++l)
+        for (Eigen::Index m = 0; m < p.nm; ++m) {
+            const std::size_t i = static_cast<std::size_t>(l * p.nm + m);
+            const double z = xp[m] - x[l];
+            p.logabs[i] = std::log(std::abs(z));
+            p.invz[i] = 1.0 / z;
+            p.idx[z > 0 ? 1 : 0].push_back(static_cast<std::uint32_t>(i));
+        }
+    for (int si = 0; si < 2; ++si) {
+        const int N = nc[si];
+        const std::size_t n = p.idx[si].size();
+        if (N == 0 || n == 0) continue;
+        std::vector<double> node(static_cast<std::size_t>(N)), bw(static_cast<std::size_t>(N));
+        for (int j = 0; j < N; ++j) {
+            const double th = kPi * (j + 0.5) / N;
+            node[static_cast<std::size_t>(j)] = std::cos(th);
+            bw[static_cast<std::size_t>(j)] = (j % 2 == 0 ? 1.0 : -1.0) * std::sin(th);
+        }
+        auto& M = p.M[si];
+        M.assign(static_cast<std::size_t>(N) * n, 0.0);
+        std::vector<double> t(static_cast<std::size_t>(N));
+        for (std::size_t k = 0; k < n; ++k) {
+            const std::uint32_t i = p.idx[si][k];
+            const double z = xp[static_cast<Eigen::Index>(i % p.nm)] - x[static_cast<Eigen::Index>(i / p.nm)];
+            const double w = 2.0 * std::abs(z) / zlen[si] - 1.0;
+            double sum = 0.0;
+            int hit = -1;
+            for (int j = 0; j < N; ++j) {
+                const double d = w - node[static_cast<std::size_t>(j)];
+                if (d == 0.0) {
+                    hit = j;
+                    break;
+                }
+                t[static_cast<std::size_t>(j)] = bw[static_cast<std::size_t>(j)] / d;
+                sum += t[static_cast<std::size_t>(j)];
+            }
+            for (int j = 0; j < N; ++j)
+                M[static_cast<std::size_t>(j) * n + k] = hit >= 0 ? (j == hit ? 1.0 : 0.0) : t[static_cast<std::size_t>(j)] / sum;
+        }
+    }
+    if (cache.size() < 8) {
+        cache.push_back(std::move(p));
+        return cache.back();
+    }
+    cache[next] = std::move(p);
+    const InterpPlan& r = cache[next];
+    next = (next + 1) % cache.size();
+    return r;
+}
+
+// y_c[k] = sum_j M[j n + k] v_c[j] for four node vectors at once, vectorised over the entries
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("arch=haswell", "default")))
+#endif
+void interp_apply(const double* __restrict M, int N, std::size_t n, const double* __restrict v, double* __restrict y0,
+                  double* __restrict y1, double* __restrict y2, double* __restrict y3) {
+    for (std::size_t k = 0; k < n; ++k) y0[k] = y1[k] = y2[k] = y3[k] = 0.0;
+    for (int j = 0; j < N; ++j) {
+        const double* __restrict row = M + static_cast<std::size_t>(j) * n;
+        const double a0 = v[4 * j], a1 = v[4 * j + 1], a2 = v[4 * j + 2], a3 = v[4 * j + 3];
+        for (std::size_t k = 0; k < n; ++k) {
+            y0[k] += row[k] * a0;
+            y1[k] += row[k] * a1;
+            y2[k] += row[k] * a2;
+            y3[k] += row[k] * a3;
+        }
+    }
+}
+}  // namespace
+
 bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
                                     const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::MatrixXcd& K,
                                     Eigen::MatrixXcd& D, KernelStats& stats) const {
@@ -752,13 +870,13 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             ++count[si];
         }
     // Bernstein parameter per side of the nearest image singularity z = n s (sin th +- i B cos th):
-    // the Chebyshev coefficients of R decay like rho^-k
+    // the Chebyshev coefficients of R decay like rho^-k (farther images have larger rho)
     double rho[2] = {0.0, 0.0};
     for (int si = 0; si < 2; ++si) {
         if (count[si] == 0) continue;
         const double sg = si == 1 ? 1.0 : -1.0;
         rho[si] = 1e300;
-        for (int k = -4; k <= 4; ++k) {
+        for (int k = -2; k <= 2; ++k) {
             if (k == 0) continue;
             const cdouble zs(k * s_ * sin_, k * s_ * B_ * std::abs(cos_));
             rho[si] = std::min(rho[si], bernstein_rho(2.0 * sg * zs / zlen[si] - 1.0));
@@ -776,7 +894,7 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         return acc;
     };
     const double C = cauchy_coefficient();
-    std::vector<cdouble> coef[2];
+    std::vector<double> nodev[2];  // per node: R re, R im, D re, D im
     int nc[2] = {0, 0};
     double interp_err = 0.0;
     long terms = 0;
@@ -802,87 +920,58 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
             const int N = nc[si];
             if (N == 0) continue;
-            std::vector<cdouble> R(static_cast<std::size_t>(N));
+            auto& v = nodev[si];
+            v.assign(static_cast<std::size_t>(4 * N), 0.0);
+            double rmax = 0.0, dmax = 0.0;
             for (int j = 0; j < N; ++j) {
                 const double z = zn[static_cast<std::size_t>(o + j)];
-                R[static_cast<std::size_t>(j)] = Kn[static_cast<std::size_t>(o + j)] - C / z - logc(z) * std::log(std::abs(z));
+                const cdouble d = logc(z);
+                const cdouble r = Kn[static_cast<std::size_t>(o + j)] - C / z - d * std::log(std::abs(z));
+                v[static_cast<std::size_t>(4 * j)] = r.real();
+                v[static_cast<std::size_t>(4 * j + 1)] = r.imag();
+                v[static_cast<std::size_t>(4 * j + 2)] = d.real();
+                v[static_cast<std::size_t>(4 * j + 3)] = d.imag();
+                rmax = std::max(rmax, std::norm(r));
+                dmax = std::max(dmax, std::norm(d));
             }
+            // the last three Chebyshev coefficients of R and of D measure the interpolation error;
+            // entries are of the size of C/z
             const auto& ct = chebyshev_cos(N);
-            auto& a = coef[si];
-            a.assign(static_cast<std::size_t>(N), 0.0);
-            double amax = 0.0;
-            for (int k = 0; k < N; ++k) {
-                cdouble acc = 0.0;
+            double rtail = 0.0, dtail = 0.0;
+            for (int k = N - 3; k < N; ++k) {
+                cdouble ar = 0.0, ad = 0.0;
                 const double* row = &ct[static_cast<std::size_t>(k) * N];
-                for (int j = 0; j < N; ++j) acc += R[static_cast<std::size_t>(j)] * row[j];
-                a[static_cast<std::size_t>(k)] = acc * ((k == 0 ? 1.0 : 2.0) / N);
-                amax = std::max(amax, std::norm(a[static_cast<std::size_t>(k)]));
+                for (int j = 0; j < N; ++j) {
+                    ar += cdouble(v[static_cast<std::size_t>(4 * j)], v[static_cast<std::size_t>(4 * j + 1)]) * row[j];
+                    ad += cdouble(v[static_cast<std::size_t>(4 * j + 2)], v[static_cast<std::size_t>(4 * j + 3)]) * row[j];
+                }
+                rtail += std::abs(ar) * (2.0 / N);
+                dtail += std::abs(ad) * (2.0 / N);
             }
-            amax = std::sqrt(amax);
-            // entries are of the size of C/z: the tail of the coefficients relative to that
-            double tail = 0.0;
-            for (int k = N - 3; k < N; ++k) tail += std::abs(a[static_cast<std::size_t>(k)]);
-            const double scale = std::max(amax, C / zlen[si]);
-            interp_err = std::max(interp_err, tail / scale);
+            const double scale = std::max(std::sqrt(rmax), C / zlen[si]);
+            interp_err = std::max(interp_err, rtail / scale);
+            if (dmax > 0.0) interp_err = std::max(interp_err, dtail / std::sqrt(dmax));
         }
         if (interp_err <= 1e-12) break;
     }
     if (interp_err > 1e-12) return false;
-    // K = C/z + D log|z| + R at every entry (Clenshaw, vectorised over the entries of a side)
+    // K = C/z + D log|z| + R at every entry
+    const InterpPlan& plan = interp_plan(xp, x, nc, zlen);
     K.resize(nm, nl);
     D.resize(nm, nl);
-    const std::size_t ne = static_cast<std::size_t>(nm * nl);
-    std::vector<double> w(ne), br1(ne), bi1(ne), br2(ne), bi2(ne), zz(ne), dre(ne), dim(ne);
-    for (Eigen::Index l = 0; l < nl; ++l)
-        for (Eigen::Index m = 0; m < nm; ++m) zz[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
-    if (lambda_ != 0.0 && !rep.taylor.empty()) {
-        horner_many(rep.taylor, zz.data(), ne, dre.data(), dim.data());
-    } else {
-        for (std::size_t i = 0; i < ne; ++i) {
-            const cdouble d = logc(zz[i]);
-            dre[i] = d.real();
-            dim[i] = d.imag();
-        }
-    }
+    cdouble* Kd = K.data();
+    cdouble* Dd = D.data();
+    std::vector<double> y(4 * static_cast<std::size_t>(std::max(plan.idx[0].size(), plan.idx[1].size())));
     for (int si = 0; si < 2; ++si) {
-        if (nc[si] == 0) continue;
-        std::vector<std::size_t> idx;
-        idx.reserve(ne);
-        for (std::size_t i = 0; i < ne; ++i)
-            if ((zz[i] > 0) == (si == 1)) idx.push_back(i);
-        const std::size_t n = idx.size();
+        const std::size_t n = plan.idx[si].size();
+        if (n == 0) continue;
+        double *y0 = y.data(), *y1 = y0 + n, *y2 = y1 + n, *y3 = y2 + n;
+        interp_apply(plan.M[si].data(), nc[si], n, nodev[si].data(), y0, y1, y2, y3);
         for (std::size_t k = 0; k < n; ++k) {
-            w[k] = 2.0 * std::abs(zz[idx[k]]) / zlen[si] - 1.0;
-            br1[k] = bi1[k] = br2[k] = bi2[k] = 0.0;
-        }
-        const auto& a = coef[si];
-        {
-            const double* __restrict wp = w.data();
-            double* __restrict r1 = br1.data();
-            double* __restrict i1 = bi1.data();
-            double* __restrict r2 = br2.data();
-            double* __restrict i2 = bi2.data();
-            for (std::size_t c = a.size(); c-- > 1;) {
-                const double ar = a[c].real(), ai = a[c].imag();
-                for (std::size_t k = 0; k < n; ++k) {
-                    const double r0 = ar + 2.0 * wp[k] * r1[k] - r2[k];
-                    const double i0 = ai + 2.0 * wp[k] * i1[k] - i2[k];
-                    r2[k] = r1[k];
-                    i2[k] = i1[k];
-                    r1[k] = r0;
-                    i1[k] = i0;
-                }
-            }
-        }
-        for (std::size_t k = 0; k < n; ++k) {
-            const std::size_t i = idx[k];
-            const double z = zz[i];
-            const cdouble Rv(a[0].real() + w[k] * br1[k] - br2[k], a[0].imag() + w[k] * bi1[k] - bi2[k]);
-            const cdouble d(dre[i], dim[i]);
-            const Eigen::Index m = static_cast<Eigen::Index>(i % static_cast<std::size_t>(nm));
-            const Eigen::Index l = static_cast<Eigen::Index>(i / static_cast<std::size_t>(nm));
-            D(m, l) = d;
-            K(m, l) = C / z + d * std::log(std::abs(z)) + Rv;
+            const std::uint32_t i = plan.idx[si][k];
+            const cdouble d(y2[k], y3[k]);
+            Dd[i] = d;
+            Kd[i] = C * plan.invz[i] + d * plan.logabs[i] + cdouble(y0[k], y1[k]);
         }
     }
     stats.terms += terms;
