@@ -633,6 +633,46 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
     }
 }
 
+namespace {
+// One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2,
+// |dk z| < 1e-3: Taylor series to sixth order), then acc += amp e.  Split real/imaginary arrays,
+// vectorised; AVX2/FMA clone where the CPU has it.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("arch=haswell", "default")))
+#endif
+void direct_step(std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
+                 double* __restrict er, double* __restrict ei, const double* __restrict esr, const double* __restrict esi,
+                 double* __restrict ar, double* __restrict ai) {
+    if (mode == 2) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const double wr = dkr * z[k], wi = dki * z[k];
+            // p = 1 + w (1 + w/2 (1 + w/3 (1 + w/4 (1 + w/5 (1 + w/6)))))
+            double pr = 1.0 + wr * (1.0 / 6.0), pi = wi * (1.0 / 6.0);
+            for (int m = 5; m >= 1; --m) {
+                const double inv = 1.0 / m;
+                const double tr = (wr * pr - wi * pi) * inv, ti = (wr * pi + wi * pr) * inv;
+                pr = 1.0 + tr;
+                pi = ti;
+            }
+            const double fr = esr[k] * pr - esi[k] * pi, fi = esr[k] * pi + esi[k] * pr;
+            const double nr = er[k] * fr - ei[k] * fi, ni = er[k] * fi + ei[k] * fr;
+            er[k] = nr;
+            ei[k] = ni;
+        }
+    } else if (mode == 1) {
+        for (std::size_t k = 0; k < n; ++k) {
+            const double nr = er[k] * esr[k] - ei[k] * esi[k], ni = er[k] * esi[k] + ei[k] * esr[k];
+            er[k] = nr;
+            ei[k] = ni;
+        }
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+        ar[k] += ampr * er[k] - ampi * ei[k];
+        ai[k] += ampr * ei[k] + ampi * er[k];
+    }
+}
+}  // namespace
+
 void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) const {
     for (int i = 0; i < n; ++i) {
         if (z[i] == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
@@ -641,7 +681,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
     const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);
     const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
     std::vector<int> direct;
-    std::vector<cdouble> e, es;
+    std::vector<double> buf;
     for (int i = 0; i < n; ++i)
         if (std::abs(z[i]) < zh_min_) out[i] += tail_merged(z[i] > 0 ? 2 : 1, z[i]);
     for (const Lattice& L : lat_) {
@@ -687,33 +727,49 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             const cdouble step = L.kappa_lin[wi] * (kTwoPi / s_);
             const double rho0 = (kTwoPi / s_) * (L.a + j0);
             const cdouble k0 = L.kappa_lin[wi] * rho0 + kappa0_ + kappa_c(1.0 / rho0);
-            e.resize(nd);
-            es.resize(nd);
-            std::vector<double> zd(nd);
+            // split real/imaginary arrays: [z | e_re | e_im | es_re | es_im | acc_re | acc_im]
+            buf.assign(7 * nd, 0.0);
+            double* zd = buf.data();
+            double *er = zd + nd, *ei = er + nd, *esr = ei + nd, *esi = esr + nd, *ar = esi + nd, *ai = ar + nd;
+            double zmax = 0.0;
             for (std::size_t k = 0; k < nd; ++k) {
                 zd[k] = z[direct[k]];
-                e[k] = std::exp(k0 * zd[k]);
-                es[k] = std::exp(step * zd[k]);
+                zmax = std::max(zmax, std::abs(zd[k]));
+                const cdouble e0 = std::exp(k0 * zd[k]), s0 = std::exp(step * zd[k]);
+                er[k] = e0.real();
+                ei[k] = e0.imag();
+                esr[k] = s0.real();
+                esi[k] = s0.imag();
             }
-            std::vector<cdouble> acc(nd, 0.0);
             cdouble kcv_prev = kappa_c(1.0 / rho0);
             std::size_t active = nd;
             for (long j = j0; active > 0; ++j) {
                 while (active > 0 && jend[active - 1] <= j) --active;
                 if (active == 0) break;
+                cdouble dk = 0.0;
+                int mode = j > j0 ? 2 : 0;  // 0: e as is, 1: e *= es, 2: e *= es exp(dk z)
                 if (j > j0) {
                     const double rho = (kTwoPi / s_) * (L.a + j);
                     const cdouble kcv = kappa_c(1.0 / rho);
-                    const cdouble dk = kcv - kcv_prev;
+                    dk = kcv - kcv_prev;
                     kcv_prev = kcv;
-                    for (std::size_t k = 0; k < active; ++k) e[k] *= es[k] * exp_small(dk * zd[k]);
+                    if ((std::abs(dk.real()) + std::abs(dk.imag())) * zmax > 1e-3) {  // rare: exact step
+                        for (std::size_t k = 0; k < active; ++k) {
+                            const cdouble v = cdouble(er[k], ei[k]) * cdouble(esr[k], esi[k]) * std::exp(dk * zd[k]);
+                            er[k] = v.real();
+                            ei[k] = v.imag();
+                        }
+                        mode = 0;
+                    } else if (dk == 0.0) {
+                        mode = 1;
+                    }
                 }
                 const double beta = beta_r(L.r0 - L.g * j);
                 const cdouble amp = term(beta, q_physical(beta), wave).amp;
-                for (std::size_t k = 0; k < active; ++k) acc[k] += amp * e[k];
+                direct_step(active, mode, dk.real(), dk.imag(), amp.real(), amp.imag(), zd, er, ei, esr, esi, ar, ai);
                 ++terms;
             }
-            for (std::size_t k = 0; k < nd; ++k) out[direct[k]] += acc[k];
+            for (std::size_t k = 0; k < nd; ++k) out[direct[k]] += cdouble(ar[k], ai[k]);
         }
     }
 }
