@@ -48,6 +48,30 @@ Series inv(const Series& a) {
 }
 }  // namespace
 
+namespace {
+// H[p][k] += sum_{n = max(p, 1)}^{Ls-1} P[n][p] Z[n][k] for k < min(KZ, K + 5 - p) (real and
+// imaginary parts of P separately); AVX2/FMA clone where the CPU has it
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target_clones("arch=haswell", "default")))
+#endif
+void hurwitz_products(const double* __restrict Pr, const double* __restrict Pi, const double* __restrict Z, int Ls, int KZ,
+                      int K, double* __restrict Hr, double* __restrict Hi) {
+    for (int n = 1; n < Ls; ++n) {
+        const double* __restrict zr = Z + static_cast<std::size_t>(n) * KZ;
+        for (int p = 0; p <= n; ++p) {
+            const double pr = Pr[static_cast<std::size_t>(n) * Ls + p], pi = Pi[static_cast<std::size_t>(n) * Ls + p];
+            double* __restrict hr = Hr + static_cast<std::size_t>(p) * KZ;
+            double* __restrict hi = Hi + static_cast<std::size_t>(p) * KZ;
+            const int kend = std::min(KZ, K + 5 - p);
+            for (int k = 0; k < kend; ++k) {
+                hr[k] += pr * zr[k];
+                hi[k] += pi * zr[k];
+            }
+        }
+    }
+}
+}  // namespace
+
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
                          double sigma)
     : s_(gap_chord), theta_(stagger), mach_(mach), lambda_(reduced_frequency), sigma_(sigma) {
@@ -297,19 +321,7 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // H[p][k] = sum_{n >= max(p, 1)} P[n][p] Z[n][k] (P[n][p] = 0 for p > n); c[m] beyond
         // m = K + 4 is below the trimming threshold for |z| < z_h
         std::vector<double> Hr(static_cast<std::size_t>(Ls * KZ), 0.0), Hi(Hr.size(), 0.0);
-        for (int n = 1; n < Ls; ++n) {
-            const double* __restrict zr = &Z[static_cast<std::size_t>(n * KZ)];
-            for (int p = 0; p <= n; ++p) {
-                const double pr = Pr[static_cast<std::size_t>(n * Ls + p)], pi = Pi[static_cast<std::size_t>(n * Ls + p)];
-                double* __restrict hr = &Hr[static_cast<std::size_t>(p * KZ)];
-                double* __restrict hi = &Hi[static_cast<std::size_t>(p * KZ)];
-                const int kend = std::min(KZ, K + 5 - p);
-                for (int k = 0; k < kend; ++k) {
-                    hr[k] += pr * zr[k];
-                    hi[k] += pi * zr[k];
-                }
-            }
-        }
+        hurwitz_products(Pr.data(), Pi.data(), Z.data(), Ls, KZ, K, Hr.data(), Hi.data());
         for (int p = 0; p < Ls; ++p)
             for (int k = 0; k < std::min(KZ, K + 5 - p); ++k)
                 c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr[static_cast<std::size_t>(p * KZ + k)], Hi[static_cast<std::size_t>(p * KZ + k)]);
