@@ -1,6 +1,6 @@
 #include "turboflutter/cascade/linsub.hpp"
 
-#include <Eigen/LU>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <thread>
@@ -109,6 +109,52 @@ void CascadeParams::validate() const {
 
 namespace {
 
+// Solves A G = U in place (G overwrites U; A is destroyed) by Gaussian elimination with partial
+// pivoting, column-oriented for the small dense systems of the collocation (cheaper than the
+// blocked general-purpose LU at n ~ 20-60).
+const Eigen::MatrixXcd& lu_solve(Eigen::MatrixXcd& A, Eigen::MatrixXcd& U) {
+    const Eigen::Index n = A.rows(), nc = U.cols();
+    for (Eigen::Index k = 0; k < n; ++k) {
+        Eigen::Index p = k;
+        double best = std::norm(A(k, k));
+        for (Eigen::Index i = k + 1; i < n; ++i) {
+            const double v = std::norm(A(i, k));
+            if (v > best) {
+                best = v;
+                p = i;
+            }
+        }
+        if (!(best > 0.0)) throw std::runtime_error("linsub: singular collocation matrix (internal error); please report the inputs");
+        if (p != k) {
+            A.row(k).swap(A.row(p));
+            U.row(k).swap(U.row(p));
+        }
+        const cdouble inv = 1.0 / A(k, k);
+        cdouble* ck = &A(0, k);
+        for (Eigen::Index i = k + 1; i < n; ++i) ck[i] *= inv;
+        for (Eigen::Index j = k + 1; j < n; ++j) {
+            const cdouble a = A(k, j);
+            cdouble* cj = &A(0, j);
+            for (Eigen::Index i = k + 1; i < n; ++i) cj[i] -= ck[i] * a;
+        }
+        for (Eigen::Index c = 0; c < nc; ++c) {
+            const cdouble u = U(k, c);
+            cdouble* uc = &U(0, c);
+            for (Eigen::Index i = k + 1; i < n; ++i) uc[i] -= ck[i] * u;
+        }
+    }
+    for (Eigen::Index c = 0; c < nc; ++c) {
+        cdouble* uc = &U(0, c);
+        for (Eigen::Index k = n; k-- > 0;) {
+            uc[k] /= A(k, k);
+            const cdouble u = uc[k];
+            const cdouble* ck = &A(0, k);
+            for (Eigen::Index i = 0; i < k; ++i) uc[i] -= ck[i] * u;
+        }
+    }
+    return U;
+}
+
 struct KernelMatrices {
     Eigen::MatrixXcd K, D;
     long terms = 0;
@@ -202,8 +248,7 @@ CascadeResult linsub(const CascadeParams& params) {
             for (int j = 0; j < 2; ++j)
                 U(m, 3 + j) = (beta0 * std::cos(th) - alpha[j] * std::sin(th)) / omega[j] * std::exp(kI * kx[j] * xm);
     }
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(A);
-    const Eigen::MatrixXcd G = lu.solve(U);
+    const Eigen::MatrixXcd& G = lu_solve(A, U);
     Coeff5 C = Coeff5::Zero();
     // row weights of the vortex strengths (independent of the column)
     Eigen::VectorXcd w_shed(n), w_up(n), w_down(n);
@@ -280,11 +325,14 @@ std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<dou
     std::vector<std::exception_ptr> errors(static_cast<std::size_t>(nt));
     auto work = [&](int t) {
         try {
+            // frequency-major order: consecutive solves of a thread share the reduced frequency,
+            // so the kernel's IBPA-independent series are reused (thread-local caches)
             for (std::size_t k = static_cast<std::size_t>(t); k < total; k += static_cast<std::size_t>(nt)) {
+                const std::size_t i = k % ni, j = k / ni;
                 CascadeParams p = base;
-                p.ibpa = ibpa[k / nl];
-                p.reduced_frequency = reduced_frequency[k % nl];
-                out[k] = linsub(p).coefficients;
+                p.ibpa = ibpa[i];
+                p.reduced_frequency = reduced_frequency[j];
+                out[i * nl + j] = linsub(p).coefficients;
             }
         } catch (...) {
             errors[static_cast<std::size_t>(t)] = std::current_exception();

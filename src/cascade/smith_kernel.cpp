@@ -163,28 +163,7 @@ SmithKernel::Term SmithKernel::term(cdouble beta, cdouble q, int wave) const {
     return t;
 }
 
-void SmithKernel::setup_lattice(Lattice& L, int g) const {
-    L.g = g;
-    const double a0 = (sigma_ - beta_c_ * s_) / kTwoPi;
-    const double fl = std::floor(a0);
-    const double f = a0 - fl;
-    if (g > 0) {
-        L.a = f;  // rho_j = (2pi/s)(f + j), r = fl - j
-        L.r0 = static_cast<long>(fl);
-    } else {
-        L.a = 1.0 - f;  // rho_j = -(2pi/s)(1 - f + j), r = fl + 1 + j
-        L.r0 = static_cast<long>(fl) + 1;
-    }
-    const double rho_w = 4.0 * r_sing_;
-    int window = 1;
-    while ((kTwoPi / s_) * (L.a + window) < rho_w) ++window;
-    L.window = window;
-    L.a_tail = L.a + window;
-    const double rho_first = (kTwoPi / s_) * L.a_tail;
-    const double ratio = r_sing_ / rho_first;  // <= 1/4
-    int na = 0;
-    if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-38.0 / std::log(ratio)))));
-    L.n_asym = na;
+void SmithKernel::asymptotic_series(int g, int na, std::vector<cdouble> Pout[2]) const {
     const int Ls = na + 1;
     // power series of the wave terms in u = 1/|rho|, beta = beta_c + g/u
     Series S(Ls, 0.0);  // sqrt(1 - delta^2 u^2)
@@ -233,9 +212,8 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         for (auto& x : A) x /= s_;
         Series kcw(Ls);
         for (int i = 0; i < Ls; ++i) kcw[i] = -sw * B_ * cos_ * kc[i] / (1.0 - mx2_);
-        L.kappa_lin[wi] = (kI * (g * sin_) - sw * B_ * cos_) / (1.0 - mx2_);
         // P[n][p] = [u^n] (A kc^p / p!)
-        std::vector<cdouble>& P = L.P[wi];
+        std::vector<cdouble>& P = Pout[wi];
         P.assign(static_cast<std::size_t>(Ls * Ls), 0.0);
         // kc is odd in u (S is even), so A kc^p starts at u^p and the product below skips the
         // zeros of both factors
@@ -251,12 +229,68 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
             }
             std::swap(Sp, Sn);
         }
+    }
+}
+
+void SmithKernel::setup_lattice(Lattice& L, int g) const {
+    L.g = g;
+    const double a0 = (sigma_ - beta_c_ * s_) / kTwoPi;
+    const double fl = std::floor(a0);
+    const double f = a0 - fl;
+    if (g > 0) {
+        L.a = f;  // rho_j = (2pi/s)(f + j), r = fl - j
+        L.r0 = static_cast<long>(fl);
+    } else {
+        L.a = 1.0 - f;  // rho_j = -(2pi/s)(1 - f + j), r = fl + 1 + j
+        L.r0 = static_cast<long>(fl) + 1;
+    }
+    const double rho_w = 4.0 * r_sing_;
+    int window = 1;
+    while ((kTwoPi / s_) * (L.a + window) < rho_w) ++window;
+    L.window = window;
+    L.a_tail = L.a + window;
+    const double rho_first = (kTwoPi / s_) * L.a_tail;
+    const double ratio = r_sing_ / rho_first;  // <= 1/4
+    int na = 0;
+    if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-38.0 / std::log(ratio)))));
+    L.n_asym = na;
+    const int Ls = na + 1;
+    // the asymptotic coefficients do not depend on sigma: cached per thread for the IBPA sweeps
+    struct AsymEntry {
+        double s = 0, th = 0, M = -1, lam = 0;
+        int g = 0, na = -1;
+        std::vector<cdouble> P[2];
+    };
+    thread_local AsymEntry cache[8];
+    thread_local int next = 0;
+    AsymEntry* hit = nullptr;
+    for (AsymEntry& e : cache)
+        if (e.na == na && e.g == g && e.s == s_ && e.th == theta_ && e.M == mach_ && e.lam == lambda_) hit = &e;
+    if (hit == nullptr) {
+        hit = &cache[next];
+        next = (next + 1) % 8;
+        asymptotic_series(g, na, hit->P);
+        hit->s = s_;
+        hit->th = theta_;
+        hit->M = mach_;
+        hit->lam = lambda_;
+        hit->g = g;
+        hit->na = na;
+    }
+    for (int wave = 1; wave <= 2; ++wave) {
+        const double sw = wave == 1 ? -1.0 : 1.0;
+        const int wi = wave - 1;
+        L.kappa_lin[wi] = (kI * (g * sin_) - sw * B_ * cos_) / (1.0 - mx2_);
+        L.P[wi] = hit->P[wi];
+    }
+    {
+        const std::vector<cdouble>& P = L.P[1];
         // estimate of the truncation of the asymptotic expansion (relative to |A0|)
-        if (wi == 1) {
+        {
             double last = 0.0;
             for (int p = 0; p < Ls; ++p) last = std::max(last, std::abs(P[na * Ls + p]));
             const double scale = std::pow(s_ / (kTwoPi * L.a_tail), na) * ratio;
-            L.asym_error = std::abs(A[0]) > 0 ? last * scale / std::abs(A[0]) : 0.0;
+            L.asym_error = std::abs(P[0]) > 0 ? last * scale / std::abs(P[0]) : 0.0;
         }
     }
     // Hurwitz data
@@ -501,6 +535,27 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
 }
 
 SmithKernel::LogRep SmithKernel::log_rep(double zext) const {
+    // independent of sigma: cached per thread for the IBPA sweeps
+    struct Entry {
+        double s = 0, th = 0, M = -1, lam = 0, zext = 0;
+        LogRep rep;
+    };
+    thread_local Entry cache[4];
+    thread_local int next = 0;
+    for (const Entry& e : cache)
+        if (e.zext == zext && e.s == s_ && e.th == theta_ && e.M == mach_ && e.lam == lambda_) return e.rep;
+    Entry& e = cache[next];
+    next = (next + 1) % 4;
+    e.rep = log_rep_uncached(zext);
+    e.s = s_;
+    e.th = theta_;
+    e.M = mach_;
+    e.lam = lambda_;
+    e.zext = zext;
+    return e.rep;
+}
+
+SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
     LogRep rep;
     if (lambda_ == 0.0) return rep;
     // D(z) = (1/(i pi)) (s/2pi) int_cut [T(q=-Bw) - T(q=+Bw)] dbeta - (s/2pi) sum_poles Res[T(S+) - T(-S+)]

@@ -95,6 +95,8 @@ private:
         double hurwitz_error = 0.0;
     };
     void setup_lattice(Lattice& L, int g) const;
+    /// P[wave][n (na+1) + p] = [u^n z^p] A(u) exp(kappa_c(u) z) on the side g (independent of sigma).
+    void asymptotic_series(int g, int na, std::vector<cdouble> P[2]) const;
     cdouble wake(double z) const;
     cdouble tail_hurwitz(const Lattice& L, int wave, double z) const;
     void add_separable(double beta, int wave, const Eigen::Ref<const Eigen::VectorXd>& xp,
@@ -108,7 +110,8 @@ private:
         std::vector<cdouble> w, k, taylor;
         double err = 0.0;
     };
-    LogRep log_rep(double zext) const;
+    LogRep log_rep(double zext) const;  // cached per thread (independent of sigma)
+    LogRep log_rep_uncached(double zext) const;
     /// Kernel K(z) (without D(z) log|z| removed) at n points z[i] != 0, term by term per point.
     void values(const double* z, int n, cdouble* out, long& terms) const;
 
