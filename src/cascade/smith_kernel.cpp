@@ -15,6 +15,29 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr cdouble kI(0.0, 1.0);
 
+// Hot loops are compiled twice, generic and for AVX2/FMA, and picked at run time.
+// four doubles (GCC/Clang vector extension: one AVX register, or two SSE2 registers)
+typedef double v4d __attribute__((vector_size(32)));
+#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
+#define TF_KERNEL_INLINE inline __attribute__((always_inline))
+bool cpu_has_avx2_fma() {
+    static const bool v = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+    return v;
+}
+#define TF_DISPATCH(name, params, args)                                          \
+    __attribute__((target("avx2,fma"))) void name##_avx2 params { name##_body args; } \
+    void name params {                                                           \
+        if (cpu_has_avx2_fma())                                                  \
+            name##_avx2 args;                                                    \
+        else                                                                     \
+            name##_body args;                                                    \
+    }
+#else
+#define TF_KERNEL_INLINE inline
+#define TF_DISPATCH(name, params, args) \
+    void name params { name##_body args; }
+#endif
+
 // Truncated power series in u of length L.
 using Series = std::vector<cdouble>;
 
@@ -50,26 +73,37 @@ Series inv(const Series& a) {
 
 namespace {
 // H[p][k] += sum_{n = max(p, 1)}^{Ls-1} P[n][p] Z[n][k] for k < min(KZ, K + 5 - p) (real and
-// imaginary parts of P separately); AVX2/FMA clone where the CPU has it
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("arch=haswell", "default")))
-#endif
-void hurwitz_products(const double* __restrict Pr, const double* __restrict Pi, const double* __restrict Z, int Ls, int KZ,
-                      int K, double* __restrict Hr, double* __restrict Hi) {
-    for (int n = 1; n < Ls; ++n) {
-        const double* __restrict zr = Z + static_cast<std::size_t>(n) * KZ;
-        for (int p = 0; p <= n; ++p) {
-            const double pr = Pr[static_cast<std::size_t>(n) * Ls + p], pi = Pi[static_cast<std::size_t>(n) * Ls + p];
-            double* __restrict hr = Hr + static_cast<std::size_t>(p) * KZ;
-            double* __restrict hi = Hi + static_cast<std::size_t>(p) * KZ;
-            const int kend = std::min(KZ, K + 5 - p);
-            for (int k = 0; k < kend; ++k) {
-                hr[k] += pr * zr[k];
-                hi[k] += pi * zr[k];
+// imaginary parts of P separately)
+TF_KERNEL_INLINE void hurwitz_products_body(const double* __restrict Pr, const double* __restrict Pi, const double* __restrict Z,
+                                            int Ls, int KZp, int K, double* __restrict Hr, double* __restrict Hi) {
+    // row p of H accumulated over n in registers, eight k at a time (rows padded to KZp, a
+    // multiple of 8)
+    for (int p = 0; p < Ls; ++p) {
+        const int kend = std::min(KZp, K + 5 - p);
+        const int n0 = std::max(p, 1);
+        for (int k0 = 0; k0 < kend; k0 += 8) {
+            v4d ar0 = {0, 0, 0, 0}, ar1 = ar0, ai0 = ar0, ai1 = ar0;
+            for (int n = n0; n < Ls; ++n) {
+                const double pr = Pr[static_cast<std::size_t>(n) * Ls + p], pi = Pi[static_cast<std::size_t>(n) * Ls + p];
+                const double* zr = Z + static_cast<std::size_t>(n) * KZp + k0;
+                v4d z0, z1;
+                std::memcpy(&z0, zr, sizeof z0);
+                std::memcpy(&z1, zr + 4, sizeof z1);
+                ar0 += pr * z0;
+                ar1 += pr * z1;
+                ai0 += pi * z0;
+                ai1 += pi * z1;
             }
+            double* hr = Hr + static_cast<std::size_t>(p) * KZp + k0;
+            double* hi = Hi + static_cast<std::size_t>(p) * KZp + k0;
+            std::memcpy(hr, &ar0, sizeof ar0);
+            std::memcpy(hr + 4, &ar1, sizeof ar1);
+            std::memcpy(hi, &ai0, sizeof ai0);
+            std::memcpy(hi + 4, &ai1, sizeof ai1);
         }
     }
 }
+TF_DISPATCH(hurwitz_products, (const double* Pr, const double* Pi, const double* Z, int Ls, int KZp, int K, double* Hr, double* Hi), (Pr, Pi, Z, Ls, KZp, K, Hr, Hi))
 }  // namespace
 
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
@@ -330,9 +364,9 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // c[p + k] += sum_n P[n][p] (s/2pi)^n mt[k] Z[n][k] with Z[n][k] = zeta(n - k, a') (k != n - 1)
         // or psi(n) - psi(a') (k = n - 1): H = P^T Z as two real matrix products, then
         // c[m] = sum_k mt[k] H[m - k][k]
-        const int KZ = K + 1;
+        const int KZ = K + 1, KZp = (KZ + 7) / 8 * 8;
         std::vector<double> Pr(static_cast<std::size_t>(Ls * Ls), 0.0), Pi(Pr.size(), 0.0);  // [n * Ls + p]
-        std::vector<double> Z(static_cast<std::size_t>(Ls * KZ), 0.0);                       // [n * KZ + k]
+        std::vector<double> Z(static_cast<std::size_t>(Ls * KZp), 0.0);                      // [n * KZp + k]
         double harmonic = 0.0;  // H_{n-1}
         double sfac = 1.0;      // (s / 2pi)^n
         double herr = 0.0;
@@ -349,16 +383,16 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
                 d[static_cast<std::size_t>(p + n - 1)] += -Pnp * mt[n - 1];
             }
             for (int k = 0; k <= K; ++k)
-                Z[static_cast<std::size_t>(n * KZ + k)] = k == n - 1 ? psi_n - psi_a : zeta[static_cast<std::size_t>(n - k - zmin)];
+                Z[static_cast<std::size_t>(n * KZp + k)] = k == n - 1 ? psi_n - psi_a : zeta[static_cast<std::size_t>(n - k - zmin)];
             herr = std::max(herr, pmax * std::norm(mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]));
         }
         // H[p][k] = sum_{n >= max(p, 1)} P[n][p] Z[n][k] (P[n][p] = 0 for p > n); c[m] beyond
         // m = K + 4 is below the trimming threshold for |z| < z_h
-        std::vector<double> Hr(static_cast<std::size_t>(Ls * KZ), 0.0), Hi(Hr.size(), 0.0);
-        hurwitz_products(Pr.data(), Pi.data(), Z.data(), Ls, KZ, K, Hr.data(), Hi.data());
+        std::vector<double> Hr(static_cast<std::size_t>(Ls * KZp), 0.0), Hi(Hr.size(), 0.0);
+        hurwitz_products(Pr.data(), Pi.data(), Z.data(), Ls, KZp, K, Hr.data(), Hi.data());
         for (int p = 0; p < Ls; ++p)
             for (int k = 0; k < std::min(KZ, K + 5 - p); ++k)
-                c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr[static_cast<std::size_t>(p * KZ + k)], Hi[static_cast<std::size_t>(p * KZ + k)]);
+                c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr[static_cast<std::size_t>(p * KZp + k)], Hi[static_cast<std::size_t>(p * KZp + k)]);
         if (wi == 1) L.hurwitz_error = std::sqrt(herr) * zh_pow_k;
         // drop trailing coefficients that cannot matter for |z| < z_h
         const double zh = L.t_h / std::abs(tau);
@@ -703,11 +737,8 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
 namespace {
 // One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2,
 // |dk z| < 1e-3: Taylor series to sixth order), then acc += amp e.  Split real/imaginary arrays,
-// vectorised; AVX2/FMA clone where the CPU has it.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("arch=haswell", "default")))
-#endif
-void direct_step(std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
+// vectorised.
+TF_KERNEL_INLINE void direct_step_body(std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
                  double* __restrict er, double* __restrict ei, const double* __restrict esr, const double* __restrict esi,
                  double* __restrict ar, double* __restrict ai) {
     if (mode == 2) {
@@ -738,6 +769,7 @@ void direct_step(std::size_t n, int mode, double dkr, double dki, double ampr, d
         ai[k] += ampr * ei[k] + ampi * er[k];
     }
 }
+TF_DISPATCH(direct_step, (std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* z, double* er, double* ei, const double* esr, const double* esi, double* ar, double* ai), (n, mode, dkr, dki, ampr, ampi, z, er, ei, esr, esi, ar, ai))
 }  // namespace
 
 void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) const {
@@ -959,23 +991,53 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
 }
 
 // y_c[k] = sum_j M[j n + k] v_c[j] for four node vectors at once, vectorised over the entries
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-__attribute__((target_clones("arch=haswell", "default")))
-#endif
-void interp_apply(const double* __restrict M, int N, std::size_t n, const double* __restrict v, double* __restrict y0,
-                  double* __restrict y1, double* __restrict y2, double* __restrict y3) {
-    for (std::size_t k = 0; k < n; ++k) y0[k] = y1[k] = y2[k] = y3[k] = 0.0;
-    for (int j = 0; j < N; ++j) {
-        const double* __restrict row = M + static_cast<std::size_t>(j) * n;
-        const double a0 = v[4 * j], a1 = v[4 * j + 1], a2 = v[4 * j + 2], a3 = v[4 * j + 3];
-        for (std::size_t k = 0; k < n; ++k) {
-            y0[k] += row[k] * a0;
-            y1[k] += row[k] * a1;
-            y2[k] += row[k] * a2;
-            y3[k] += row[k] * a3;
+TF_KERNEL_INLINE void interp_apply_body(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
+                                        double* __restrict y0, double* __restrict y1, double* __restrict y2,
+                                        double* __restrict y3) {
+    // eight entries at a time with the four sums in registers
+    std::size_t k0 = 0;
+    for (; k0 + 8 <= n; k0 += 8) {
+        v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0, a3 = a0, b3 = a0;
+        for (int j = 0; j < N; ++j) {
+            const double* row = M + static_cast<std::size_t>(j) * n + k0;
+            v4d m0, m1;
+            std::memcpy(&m0, row, sizeof m0);
+            std::memcpy(&m1, row + 4, sizeof m1);
+            const double c0 = v[4 * j], c1 = v[4 * j + 1], c2 = v[4 * j + 2], c3 = v[4 * j + 3];
+            a0 += m0 * c0;
+            b0 += m1 * c0;
+            a1 += m0 * c1;
+            b1 += m1 * c1;
+            a2 += m0 * c2;
+            b2 += m1 * c2;
+            a3 += m0 * c3;
+            b3 += m1 * c3;
         }
+        std::memcpy(y0 + k0, &a0, sizeof a0);
+        std::memcpy(y0 + k0 + 4, &b0, sizeof b0);
+        std::memcpy(y1 + k0, &a1, sizeof a1);
+        std::memcpy(y1 + k0 + 4, &b1, sizeof b1);
+        std::memcpy(y2 + k0, &a2, sizeof a2);
+        std::memcpy(y2 + k0 + 4, &b2, sizeof b2);
+        std::memcpy(y3 + k0, &a3, sizeof a3);
+        std::memcpy(y3 + k0 + 4, &b3, sizeof b3);
+    }
+    for (std::size_t k = k0; k < n; ++k) {
+        double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+        for (int j = 0; j < N; ++j) {
+            const double m = M[static_cast<std::size_t>(j) * n + k];
+            a0 += m * v[4 * j];
+            a1 += m * v[4 * j + 1];
+            a2 += m * v[4 * j + 2];
+            a3 += m * v[4 * j + 3];
+        }
+        y0[k] = a0;
+        y1[k] = a1;
+        y2[k] = a2;
+        y3[k] = a3;
     }
 }
+TF_DISPATCH(interp_apply, (const double* M, int N, std::size_t n, const double* v, double* y0, double* y1, double* y2, double* y3), (M, N, n, v, y0, y1, y2, y3))
 }  // namespace
 
 bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
