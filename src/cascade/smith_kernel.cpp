@@ -347,10 +347,22 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     }
     const double psi_a = digamma(ap);
     const double euler_gamma = 0.57721566490153286061;
+    // Z[n][k] = zeta(n - k, a') (k != n - 1), psi(n) - psi(a') (k = n - 1); rows padded to KZp
+    const int KZ = K + 1, KZp = (KZ + 7) / 8 * 8;
+    std::vector<double> Z(static_cast<std::size_t>(Ls * KZp), 0.0);
+    {
+        double harmonic = 0.0;  // H_{n-1}
+        for (int n = 1; n < Ls; ++n) {
+            if (n >= 2) harmonic += 1.0 / (n - 1);
+            double* zr = &Z[static_cast<std::size_t>(n * KZp)];
+            const double* zeta_n = &zeta[static_cast<std::size_t>(n - zmin)];  // zeta_n[-k] = zeta(n - k)
+            for (int k = 0; k <= K; ++k) zr[k] = zeta_n[-k];
+            if (n - 1 <= K) zr[n - 1] = harmonic - euler_gamma - psi_a;
+        }
+    }
     for (int wave = 1; wave <= 2; ++wave) {
         const int wi = wave - 1;
         const cdouble tau = -L.kappa_lin[wi] * (kTwoPi / s_);
-        const int Ls = na + 1;
         const int MZ = K + 2 * Ls + 1;
         std::vector<cdouble>& c = L.c[wi];
         std::vector<cdouble>& d = L.d[wi];
@@ -359,21 +371,16 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // (-tau)^k / k!
         std::vector<cdouble> mt(static_cast<std::size_t>(K + Ls + 1));
         mt[0] = 1.0;
-        for (std::size_t k = 1; k < mt.size(); ++k) mt[k] = mt[k - 1] * (-tau) / static_cast<double>(k);
+        for (std::size_t k = 1; k < mt.size(); ++k) mt[k] = mt[k - 1] * (-tau) * (1.0 / static_cast<double>(k));
         const double zh_pow_k = std::pow(L.t_h / std::abs(tau), K);
         // c[p + k] += sum_n P[n][p] (s/2pi)^n mt[k] Z[n][k] with Z[n][k] = zeta(n - k, a') (k != n - 1)
         // or psi(n) - psi(a') (k = n - 1): H = P^T Z as two real matrix products, then
         // c[m] = sum_k mt[k] H[m - k][k]
-        const int KZ = K + 1, KZp = (KZ + 7) / 8 * 8;
         std::vector<double> Pr(static_cast<std::size_t>(Ls * Ls), 0.0), Pi(Pr.size(), 0.0);  // [n * Ls + p]
-        std::vector<double> Z(static_cast<std::size_t>(Ls * KZp), 0.0);                      // [n * KZp + k]
-        double harmonic = 0.0;  // H_{n-1}
-        double sfac = 1.0;      // (s / 2pi)^n
+        double sfac = 1.0;  // (s / 2pi)^n
         double herr = 0.0;
         for (int n = 1; n < Ls; ++n) {
             sfac *= s_ / kTwoPi;
-            if (n >= 2) harmonic += 1.0 / (n - 1);
-            const double psi_n = harmonic - euler_gamma;
             double pmax = 0.0;
             for (int p = 0; p <= n; ++p) {
                 const cdouble Pnp = L.P[wi][n * Ls + p] * sfac;
@@ -382,8 +389,6 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
                 pmax = std::max(pmax, std::norm(Pnp));
                 d[static_cast<std::size_t>(p + n - 1)] += -Pnp * mt[n - 1];
             }
-            for (int k = 0; k <= K; ++k)
-                Z[static_cast<std::size_t>(n * KZp + k)] = k == n - 1 ? psi_n - psi_a : zeta[static_cast<std::size_t>(n - k - zmin)];
             herr = std::max(herr, pmax * std::norm(mt[K] * zeta[static_cast<std::size_t>(n - K - zmin)]));
         }
         // H[p][k] = sum_{n >= max(p, 1)} P[n][p] Z[n][k] (P[n][p] = 0 for p > n); c[m] beyond
