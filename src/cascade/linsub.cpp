@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "turboflutter/cascade/detail/collocation.hpp"
+#include "turboflutter/cascade/detail/dispatch.hpp"
 #include "turboflutter/cascade/detail/smith_kernel.hpp"
 #include "turboflutter/cascade/detail/whitehead_kernel.hpp"
 #include "turboflutter/core/error.hpp"
@@ -109,50 +110,99 @@ void CascadeParams::validate() const {
 
 namespace {
 
-// Solves A G = U in place (G overwrites U; A is destroyed) by Gaussian elimination with partial
-// pivoting, column-oriented for the small dense systems of the collocation (cheaper than the
-// blocked general-purpose LU at n ~ 20-60).
-const Eigen::MatrixXcd& lu_solve(Eigen::MatrixXcd& A, Eigen::MatrixXcd& U) {
-    const Eigen::Index n = A.rows(), nc = U.cols();
-    for (Eigen::Index k = 0; k < n; ++k) {
-        Eigen::Index p = k;
-        double best = std::norm(A(k, k));
-        for (Eigen::Index i = k + 1; i < n; ++i) {
-            const double v = std::norm(A(i, k));
+// Gaussian elimination with partial pivoting on split real/imaginary column-major arrays
+// (ld = n): A (n x n) is overwritten by its factors, U (n x nc) by the solution of A G = U.
+// Returns false for a singular matrix.  Column-oriented and vectorised over the rows.
+TF_KERNEL_INLINE bool lu_solve_split_body(int n, int nc, double* __restrict ar, double* __restrict ai, double* __restrict ur,
+                                          double* __restrict ui) {
+    for (int k = 0; k < n; ++k) {
+        int p = k;
+        double best = ar[k * n + k] * ar[k * n + k] + ai[k * n + k] * ai[k * n + k];
+        for (int i = k + 1; i < n; ++i) {
+            const double v = ar[k * n + i] * ar[k * n + i] + ai[k * n + i] * ai[k * n + i];
             if (v > best) {
                 best = v;
                 p = i;
             }
         }
-        if (!(best > 0.0)) throw std::runtime_error("linsub: singular collocation matrix (internal error); please report the inputs");
+        if (!(best > 0.0)) return false;
         if (p != k) {
-            A.row(k).swap(A.row(p));
-            U.row(k).swap(U.row(p));
+            for (int j = 0; j < n; ++j) {
+                std::swap(ar[j * n + k], ar[j * n + p]);
+                std::swap(ai[j * n + k], ai[j * n + p]);
+            }
+            for (int c = 0; c < nc; ++c) {
+                std::swap(ur[c * n + k], ur[c * n + p]);
+                std::swap(ui[c * n + k], ui[c * n + p]);
+            }
         }
-        const cdouble inv = 1.0 / A(k, k);
-        cdouble* ck = &A(0, k);
-        for (Eigen::Index i = k + 1; i < n; ++i) ck[i] *= inv;
-        for (Eigen::Index j = k + 1; j < n; ++j) {
-            const cdouble a = A(k, j);
-            cdouble* cj = &A(0, j);
-            for (Eigen::Index i = k + 1; i < n; ++i) cj[i] -= ck[i] * a;
+        const double dr = ar[k * n + k] / best, di = -ai[k * n + k] / best;  // 1 / A(k, k)
+        double* __restrict lr = ar + k * n;
+        double* __restrict li = ai + k * n;
+        for (int i = k + 1; i < n; ++i) {
+            const double r = lr[i] * dr - li[i] * di, m = lr[i] * di + li[i] * dr;
+            lr[i] = r;
+            li[i] = m;
         }
-        for (Eigen::Index c = 0; c < nc; ++c) {
-            const cdouble u = U(k, c);
-            cdouble* uc = &U(0, c);
-            for (Eigen::Index i = k + 1; i < n; ++i) uc[i] -= ck[i] * u;
+        for (int j = k + 1; j < n + nc; ++j) {
+            double* __restrict cr = j < n ? ar + j * n : ur + (j - n) * n;
+            double* __restrict ci = j < n ? ai + j * n : ui + (j - n) * n;
+            const double xr = cr[k], xi = ci[k];
+            for (int i = k + 1; i < n; ++i) {
+                cr[i] -= lr[i] * xr - li[i] * xi;
+                ci[i] -= lr[i] * xi + li[i] * xr;
+            }
         }
     }
-    for (Eigen::Index c = 0; c < nc; ++c) {
-        cdouble* uc = &U(0, c);
-        for (Eigen::Index k = n; k-- > 0;) {
-            uc[k] /= A(k, k);
-            const cdouble u = uc[k];
-            const cdouble* ck = &A(0, k);
-            for (Eigen::Index i = 0; i < k; ++i) uc[i] -= ck[i] * u;
+    for (int c = 0; c < nc; ++c) {
+        double* __restrict cr = ur + c * n;
+        double* __restrict ci = ui + c * n;
+        for (int k = n; k-- > 0;) {
+            const double pr = ar[k * n + k], pi = ai[k * n + k], q = pr * pr + pi * pi;
+            const double xr = (cr[k] * pr + ci[k] * pi) / q, xi = (ci[k] * pr - cr[k] * pi) / q;
+            cr[k] = xr;
+            ci[k] = xi;
+            const double* __restrict lr = ar + k * n;
+            const double* __restrict li = ai + k * n;
+            for (int i = 0; i < k; ++i) {
+                cr[i] -= lr[i] * xr - li[i] * xi;
+                ci[i] -= lr[i] * xi + li[i] * xr;
+            }
         }
     }
-    return U;
+    return true;
+}
+TF_KERNEL_INLINE void lu_solve_split_call_body(int n, int nc, double* ar, double* ai, double* ur, double* ui, bool* ok) {
+    *ok = lu_solve_split_body(n, nc, ar, ai, ur, ui);
+}
+TF_DISPATCH(lu_solve_split_call, (int n, int nc, double* ar, double* ai, double* ur, double* ui, bool* ok),
+            (n, nc, ar, ai, ur, ui, ok))
+
+// Solves A G = U (A n x n, U n x nc) for the small dense collocation systems.
+Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& U) {
+    const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols());
+    std::vector<double> buf(2 * static_cast<std::size_t>(n) * (n + nc));
+    double* ar = buf.data();
+    double* ai = ar + static_cast<std::size_t>(n) * n;
+    double* ur = ai + static_cast<std::size_t>(n) * n;
+    double* ui = ur + static_cast<std::size_t>(n) * nc;
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            ar[j * n + i] = A(i, j).real();
+            ai[j * n + i] = A(i, j).imag();
+        }
+    for (int j = 0; j < nc; ++j)
+        for (int i = 0; i < n; ++i) {
+            ur[j * n + i] = U(i, j).real();
+            ui[j * n + i] = U(i, j).imag();
+        }
+    bool ok = false;
+    lu_solve_split_call(n, nc, ar, ai, ur, ui, &ok);
+    if (!ok) throw std::runtime_error("linsub: singular collocation matrix (internal error); please report the inputs");
+    Eigen::MatrixXcd G(n, nc);
+    for (int j = 0; j < nc; ++j)
+        for (int i = 0; i < n; ++i) G(i, j) = cdouble(ur[j * n + i], ui[j * n + i]);
+    return G;
 }
 
 struct KernelMatrices {
@@ -248,7 +298,7 @@ CascadeResult linsub(const CascadeParams& params) {
             for (int j = 0; j < 2; ++j)
                 U(m, 3 + j) = (beta0 * std::cos(th) - alpha[j] * std::sin(th)) / omega[j] * std::exp(kI * kx[j] * xm);
     }
-    const Eigen::MatrixXcd& G = lu_solve(A, U);
+    const Eigen::MatrixXcd G = lu_solve(A, U);
     Coeff5 C = Coeff5::Zero();
     // row weights of the vortex strengths (independent of the column)
     Eigen::VectorXcd w_shed(n), w_up(n), w_down(n);

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstring>
 
+#include "turboflutter/cascade/detail/dispatch.hpp"
 #include "turboflutter/cascade/detail/special.hpp"
 #include "turboflutter/core/error.hpp"
 
@@ -14,29 +15,6 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr cdouble kI(0.0, 1.0);
-
-// Hot loops are compiled twice, generic and for AVX2/FMA, and picked at run time.
-// four doubles (GCC/Clang vector extension: one AVX register, or two SSE2 registers)
-typedef double v4d __attribute__((vector_size(32)));
-#if (defined(__GNUC__) || defined(__clang__)) && defined(__x86_64__)
-#define TF_KERNEL_INLINE inline __attribute__((always_inline))
-bool cpu_has_avx2_fma() {
-    static const bool v = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
-    return v;
-}
-#define TF_DISPATCH(name, params, args)                                          \
-    __attribute__((target("avx2,fma"))) void name##_avx2 params { name##_body args; } \
-    void name params {                                                           \
-        if (cpu_has_avx2_fma())                                                  \
-            name##_avx2 args;                                                    \
-        else                                                                     \
-            name##_body args;                                                    \
-    }
-#else
-#define TF_KERNEL_INLINE inline
-#define TF_DISPATCH(name, params, args) \
-    void name params { name##_body args; }
-#endif
 
 // Truncated power series in u of length L.
 using Series = std::vector<cdouble>;
