@@ -756,10 +756,17 @@ TF_DISPATCH(direct_step, (std::size_t n, int mode, double dkr, double dki, doubl
 }  // namespace
 
 void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) const {
-    for (int i = 0; i < n; ++i) {
+    const std::size_t nn = static_cast<std::size_t>(n);
+    std::vector<double> wr(nn), wi_(nn), vr(nn), vi(nn);  // exponents and exponentials, split
+    for (std::size_t i = 0; i < nn; ++i) {
         if (z[i] == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
-        out[i] = wake(z[i]);
+        // shed vorticity wave (z > 0): wake_factor exp(-i lambda z)
+        wr[i] = 0.0;
+        wi_[i] = z[i] > 0.0 ? -lambda_ * z[i] : 0.0;
     }
+    cexp_many(wr.data(), wi_.data(), nn, vr.data(), vi.data());
+    for (std::size_t i = 0; i < nn; ++i)
+        out[i] = z[i] > 0.0 && wake_factor_ != 0.0 ? wake_factor_ * cdouble(vr[i], vi[i]) : cdouble(0.0);
     const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);
     const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
     std::vector<int> direct;
@@ -771,10 +778,13 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             const double beta = beta_r(L.r0 - L.g * j);
             const cdouble q = q_physical(beta);
             const Term t1 = term(beta, q, 1), t2 = term(beta, q, 2);
-            for (int i = 0; i < n; ++i) {
-                const Term& t = z[i] > 0 ? t2 : t1;
-                out[i] += t.amp * std::exp(t.kappa * z[i]);
+            for (std::size_t i = 0; i < nn; ++i) {
+                const cdouble x = (z[i] > 0 ? t2.kappa : t1.kappa) * z[i];
+                wr[i] = x.real();
+                wi_[i] = x.imag();
             }
+            cexp_many(wr.data(), wi_.data(), nn, vr.data(), vi.data());
+            for (std::size_t i = 0; i < nn; ++i) out[i] += (z[i] > 0 ? t2.amp : t1.amp) * cdouble(vr[i], vi[i]);
             terms += 2;
         }
         const double zh = L.t_h / tau_abs;
@@ -817,12 +827,16 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             for (std::size_t k = 0; k < nd; ++k) {
                 zd[k] = z[direct[k]];
                 zmax = std::max(zmax, std::abs(zd[k]));
-                const cdouble e0 = std::exp(k0 * zd[k]), s0 = std::exp(step * zd[k]);
-                er[k] = e0.real();
-                ei[k] = e0.imag();
-                esr[k] = s0.real();
-                esi[k] = s0.imag();
+                ar[k] = (k0 * zd[k]).real();  // exponents (ar, ai are zeroed again below)
+                ai[k] = (k0 * zd[k]).imag();
             }
+            cexp_many(ar, ai, nd, er, ei);
+            for (std::size_t k = 0; k < nd; ++k) {
+                ar[k] = step.real() * zd[k];
+                ai[k] = step.imag() * zd[k];
+            }
+            cexp_many(ar, ai, nd, esr, esi);
+            for (std::size_t k = 0; k < nd; ++k) ar[k] = ai[k] = 0.0;
             cdouble kcv_prev = kappa_c(1.0 / rho0);
             std::size_t active = nd;
             for (long j = j0; active > 0; ++j) {

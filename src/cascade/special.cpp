@@ -1,5 +1,12 @@
 #include "turboflutter/cascade/detail/special.hpp"
 
+#include <algorithm>
+#include <complex>
+#include <cstdint>
+#include <cstring>
+
+#include "turboflutter/cascade/detail/dispatch.hpp"
+
 #include <cmath>
 
 namespace turboflutter::cascade::detail {
@@ -138,6 +145,137 @@ double digamma(double x) {
         xp *= x2;
     }
     return result + std::log(x) - 0.5 / x - series;
+}
+
+namespace {
+typedef std::int64_t v4i __attribute__((vector_size(32)));
+
+// exp(x) e^{i y} for four lanes: exp by 2^k e^r (|r| <= ln2/2, Taylor to r^13), sin/cos by
+// Cody-Waite reduction modulo pi/2 (three-part pi/2) and Taylor polynomials on |r| <= pi/4
+TF_KERNEL_INLINE void cexp4(v4d x, v4d y, v4d& orr, v4d& oi) {
+    const v4d lo = {-708.0, -708.0, -708.0, -708.0};
+    const v4d hi = {709.0, 709.0, 709.0, 709.0};
+    const v4i under = x < lo;  // -1 where x < -708
+    x = x < lo ? lo : x;
+    x = x > hi ? hi : x;
+    // exp(x)
+    const double log2e = 1.4426950408889634074, ln2_hi = 6.93147180369123816490e-01, ln2_lo = 1.90821492927058770002e-10;
+    const double magic = 6755399441055744.0;  // 1.5 * 2^52
+    v4d t = x * log2e + magic;
+    const v4d k = t - magic;
+    const v4d r = (x - k * ln2_hi) - k * ln2_lo;
+    v4d p = 1.0 / 6227020800.0 + r * 0.0;  // 1/13!
+    p = p * r + 1.0 / 479001600.0;
+    p = p * r + 1.0 / 39916800.0;
+    p = p * r + 1.0 / 3628800.0;
+    p = p * r + 1.0 / 362880.0;
+    p = p * r + 1.0 / 40320.0;
+    p = p * r + 1.0 / 5040.0;
+    p = p * r + 1.0 / 720.0;
+    p = p * r + 1.0 / 120.0;
+    p = p * r + 1.0 / 24.0;
+    p = p * r + 1.0 / 6.0;
+    p = p * r + 0.5;
+    p = p * r + 1.0;
+    p = p * r + 1.0;
+    v4i ki;
+    std::memcpy(&ki, &t, sizeof ki);
+    v4i mi;
+    const v4d mg = {magic, magic, magic, magic};
+    std::memcpy(&mi, &mg, sizeof mi);
+    ki = ki - mi;  // k as integer
+    const v4i bits = (ki + 1023) << 52;
+    v4d scale;
+    std::memcpy(&scale, &bits, sizeof scale);
+    v4d ex = p * scale;
+    v4i exi;
+    std::memcpy(&exi, &ex, sizeof exi);
+    exi = exi & ~under;  // flush exp(x < -708) to zero
+    std::memcpy(&ex, &exi, sizeof ex);
+    // sin, cos of y
+    const double two_over_pi = 0.63661977236758134308;
+    const double c1 = 1.57079632673412561417e+00, c2 = 6.07710050650619224932e-11, c3 = 2.02226624879595063154e-21;
+    v4d tq = y * two_over_pi + magic;
+    const v4d q = tq - magic;
+    const v4d rr = ((y - q * c1) - q * c2) - q * c3;
+    const v4d r2 = rr * rr;
+    // sin r = r (1 - r^2/3! + ... - r^14/15!), cos r = 1 - r^2/2! + ... + r^16/16!
+    v4d s = -1.0 / 1307674368000.0 + r2 * 0.0;
+    s = s * r2 + 1.0 / 6227020800.0;
+    s = s * r2 - 1.0 / 39916800.0;
+    s = s * r2 + 1.0 / 362880.0;
+    s = s * r2 - 1.0 / 5040.0;
+    s = s * r2 + 1.0 / 120.0;
+    s = s * r2 - 1.0 / 6.0;
+    s = s * r2 + 1.0;
+    s = s * rr;
+    v4d c = 1.0 / 20922789888000.0 + r2 * 0.0;
+    c = c * r2 - 1.0 / 87178291200.0;
+    c = c * r2 + 1.0 / 479001600.0;
+    c = c * r2 - 1.0 / 3628800.0;
+    c = c * r2 + 1.0 / 40320.0;
+    c = c * r2 - 1.0 / 720.0;
+    c = c * r2 + 1.0 / 24.0;
+    c = c * r2 - 0.5;
+    c = c * r2 + 1.0;
+    v4i qi;
+    std::memcpy(&qi, &tq, sizeof qi);
+    qi = qi - mi;
+    const v4i swap = (qi & 1) != 0;     // odd quadrant: sin <-> cos
+    const v4i negc = (qi & 2) != 0;        // quadrants 2, 3: the sine is negative
+    const v4i negs = ((qi + 1) & 2) != 0;  // quadrants 1, 2: the cosine is negative
+    v4d cs = swap ? s : c;
+    v4d sn = swap ? c : s;
+    cs = negs ? -cs : cs;  // cos(y) = [c, -s, -c, s] for q mod 4 = 0..3
+    sn = negc ? -sn : sn;  // sin(y) = [s, c, -s, -c]
+    orr = ex * cs;
+    oi = ex * sn;
+}
+
+TF_KERNEL_INLINE void cexp_many_dispatch_body(const double* re, const double* im, std::size_t n, double* out_re, double* out_im) {
+    std::size_t i = 0;
+    for (; i + 4 <= n; i += 4) {
+        v4d x, y, a, b;
+        std::memcpy(&x, re + i, sizeof x);
+        std::memcpy(&y, im + i, sizeof y);
+        cexp4(x, y, a, b);
+        std::memcpy(out_re + i, &a, sizeof a);
+        std::memcpy(out_im + i, &b, sizeof b);
+    }
+    if (i < n) {
+        double x[4] = {0, 0, 0, 0}, y[4] = {0, 0, 0, 0}, a[4], b[4];
+        for (std::size_t j = i; j < n; ++j) {
+            x[j - i] = re[j];
+            y[j - i] = im[j];
+        }
+        v4d xv, yv, av, bv;
+        std::memcpy(&xv, x, sizeof xv);
+        std::memcpy(&yv, y, sizeof yv);
+        cexp4(xv, yv, av, bv);
+        std::memcpy(a, &av, sizeof a);
+        std::memcpy(b, &bv, sizeof b);
+        for (std::size_t j = i; j < n; ++j) {
+            out_re[j] = a[j - i];
+            out_im[j] = b[j - i];
+        }
+    }
+}
+TF_DISPATCH(cexp_many_dispatch, (const double* re, const double* im, std::size_t n, double* out_re, double* out_im),
+            (re, im, n, out_re, out_im))
+}  // namespace
+
+void cexp_many(const double* re, const double* im, std::size_t n, double* out_re, double* out_im) {
+    double ymax = 0.0;
+    for (std::size_t i = 0; i < n; ++i) ymax = std::max(ymax, std::abs(im[i]));
+    if (!(ymax <= 1e5)) {
+        for (std::size_t i = 0; i < n; ++i) {
+            const std::complex<double> v = std::exp(std::complex<double>(re[i], im[i]));
+            out_re[i] = v.real();
+            out_im[i] = v.imag();
+        }
+        return;
+    }
+    cexp_many_dispatch(re, im, n, out_re, out_im);
 }
 
 }  // namespace turboflutter::cascade::detail
