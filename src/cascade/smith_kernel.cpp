@@ -256,13 +256,15 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         L.a = 1.0 - f;  // rho_j = -(2pi/s)(1 - f + j), r = fl + 1 + j
         L.r0 = static_cast<long>(fl) + 1;
     }
-    const double rho_w = 4.0 * r_sing_;
+    // exact harmonics out to 16 times the acoustic radius: a short asymptotic expansion (the
+    // exact terms are cheap at the interpolation nodes)
+    const double rho_w = 16.0 * r_sing_;
     int window = 1;
     while ((kTwoPi / s_) * (L.a + window) < rho_w) ++window;
     L.window = window;
     L.a_tail = L.a + window;
     const double rho_first = (kTwoPi / s_) * L.a_tail;
-    const double ratio = r_sing_ / rho_first;  // <= 1/4
+    const double ratio = r_sing_ / rho_first;  // <= 1/16
     int na = 0;
     if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-38.0 / std::log(ratio)))));
     L.n_asym = na;
@@ -1198,16 +1200,19 @@ cdouble SmithKernel::log_coefficient(double z) const {
 }
 
 cdouble SmithKernel::log_coefficient_series(double z) const {
-    // D(z) = -(s/2pi) exp(z kappa0) sum_g sum_{n>=1} P_n(z) (z kappa_lin)^(n-1) / (n-1)!
+    // D(z) = -(s/2pi) exp(z kappa0) sum_g sum_{n>=1} P_n(z) (z kappa_lin)^(n-1) / (n-1)!, with
+    // its own 40 orders of the asymptotic series (independent of the kernel's truncation)
     cdouble acc = 0.0;
+    const int na = 40, Ls = na + 1;
     for (const Lattice& L : lat_) {
-        const int Ls = L.n_asym + 1;
+        std::vector<cdouble> P[2];
+        asymptotic_series(L.g, na, P);
         const cdouble y = z * L.kappa_lin[1];
         cdouble yp = 1.0;  // y^(n-1)/(n-1)!
         for (int n = 1; n < Ls; ++n) {
             cdouble Pn = 0.0, zp = 1.0;
             for (int p = 0; p <= n; ++p) {
-                Pn += L.P[1][n * Ls + p] * zp;
+                Pn += P[1][static_cast<std::size_t>(n * Ls + p)] * zp;
                 zp *= z;
             }
             acc += Pn * yp;
