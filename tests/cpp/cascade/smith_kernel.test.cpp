@@ -70,3 +70,37 @@ TEST_CASE("kernel constructor rejects the singular and resonant cases", "[cascad
     const double sig = (M * std::sin(th) + std::sqrt(1 - M * M * std::cos(th) * std::cos(th))) * M * lam * s / (1 - M * M);
     CHECK_THROWS_AS(SmithKernel(s, th, M, lam, sig).value(0.1), turboflutter::InvalidArgument);
 }
+
+TEST_CASE("interpolated kernel matrix equals the entry-by-entry sum", "[cascade][kernel][interpolation]") {
+    // The regular part of each side is interpolated from Chebyshev nodes; the entry-by-entry
+    // path sums every entry's series.  Same matrices to 1e-12 of the largest entry, and the
+    // interpolation declines (returns false) where it would not save work.
+    struct Case { double s, th, M, lam, sig; int n; };
+    for (const Case& c : {Case{0.75, 55, 0.18, 0.244, 72.0, 20}, Case{0.75, 55, 0.18, 2.0, -100.0, 24},
+                          Case{1.0, -30, 0.7, 1.5, -120.0, 24}, Case{0.5, 10, 0.5, 3.0, 170.0, 40},
+                          Case{2.0, 70, 0.3, 0.6, 20.0, 24}, Case{0.9, 42, 0.67, 0.55, 15.0, 24},
+                          Case{1.0, 45, 0.95, 0.8, 60.0, 32}, Case{0.75, 55, 0.18, 0.0, 40.0, 24},
+                          Case{20.0, 0, 0.4, 1.0, 180.0, 24}}) {
+        const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
+        Eigen::VectorXd x(c.n), xp(c.n);
+        for (int l = 0; l < c.n; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / c.n));
+        for (int m = 0; m < c.n; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / (2.0 * c.n)));
+        Eigen::MatrixXcd K1, D1, K2, D2;
+        turboflutter::cascade::detail::KernelStats s1, s2;
+        k.fill(xp, x, K1, D1, s1);
+        INFO("case s=" << c.s << " th=" << c.th << " M=" << c.M << " lam=" << c.lam << " sig=" << c.sig);
+        REQUIRE(k.fill_interpolated(xp, x, K2, D2, s2));
+        const double scale = K1.cwiseAbs().maxCoeff();
+        CHECK((K1 - K2).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+        CHECK((D1 - D2).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1e-3, D1.cwiseAbs().maxCoeff()));
+        CHECK(s2.truncation_error < 1e-11);
+    }
+    // a tight, highly staggered cascade at high Mach: its image singularities hug the chord
+    const SmithKernel tight(0.3, 75 * kDeg, 0.9, 1.0, 0.5);
+    Eigen::VectorXd x(16), xp(16);
+    for (int l = 0; l < 16; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / 16));
+    for (int m = 0; m < 16; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / 32.0));
+    Eigen::MatrixXcd K, D;
+    turboflutter::cascade::detail::KernelStats st;
+    CHECK_FALSE(tight.fill_interpolated(xp, x, K, D, st));
+}
