@@ -244,6 +244,20 @@ void SmithKernel::asymptotic_series(int g, int na, std::vector<cdouble> Pout[2])
     }
 }
 
+cdouble SmithKernel::tail_amplitude(double beta, int wave) const {
+    // term(beta, q, wave).amp in real arithmetic for a cut-off harmonic (E > 0, q = i sqrt(E))
+    const double N = lambda_ * lambda_ + 2.0 * lambda_ * beta * sin_ + beta * beta;
+    const double W = lambda_ + beta * sin_;
+    const double E = beta * beta - mach_ * mach_ * N;
+    if (!(E > 1e-14 * (beta * beta + mach_ * mach_ * std::abs(N)))) return term(beta, q_physical(beta), wave).amp;
+    const double sw = wave == 1 ? -1.0 : 1.0;
+    const double r = std::sqrt(E), inv = 1.0 / (1.0 - mx2_), inv2n = 0.5 / N;
+    const double are = mach_ * mach_ * cos_ * W * inv, aim = sw * r * inv;           // alpha
+    const double cre = sw * (beta + lambda_ * sin_) * inv2n, cim = beta * lambda_ * cos_ / r * inv2n;  // c
+    const double fre = beta * cos_ - are * sin_, fim = -aim * sin_;
+    return cdouble(cre * fre - cim * fim, cre * fim + cim * fre) / s_;
+}
+
 void SmithKernel::setup_lattice(Lattice& L, int g) const {
     L.g = g;
     const double a0 = (sigma_ - beta_c_ * s_) / kTwoPi;
@@ -877,7 +891,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
                     }
                 }
                 const double beta = beta_r(L.r0 - L.g * j);
-                const cdouble amp = term(beta, q_physical(beta), wave).amp;
+                const cdouble amp = tail_amplitude(beta, wave);
                 direct_step(active, mode, dk.real(), dk.imag(), amp.real(), amp.imag(), zd, er, ei, esr, esi, ar, ai);
                 ++terms;
             }

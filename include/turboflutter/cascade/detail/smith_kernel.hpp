@@ -49,6 +49,8 @@ public:
     cdouble q_physical(double beta) const;
     /// beta_r = (sigma - 2 pi r) / (s/c).
     double beta_r(long r) const;
+    /// term(beta, q_physical(beta), wave).amp in real arithmetic (a cut-off harmonic, E > 0).
+    cdouble tail_amplitude(double beta, int wave) const;
 
     /// Kernel matrix K[m,l] = K(xp[m] - x[l]) and log-coefficient matrix D[m,l] = D(xp[m] - x[l]).
     /// No z may be 0.
