@@ -129,6 +129,72 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     }
 }
 
+void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
+    // tail_merged for every point with |z| < zh_min, one side (wave) at a time, vectorised over
+    // the points: 1 - exp(-t) from its Taylor series (|t| <= t_h <= 2.5: 34 terms reach 1e-19,
+    // no cancellation at small t), the exponentials by cexp_many, the power series by Horner
+    std::vector<double> zz, xr, xi, er, ei, pr, pi, ar, ai, br, bi;
+    std::vector<int> idx;
+    for (int wave = 1; wave <= 2; ++wave) {
+        const int wi = wave - 1;
+        idx.clear();
+        for (int i = 0; i < n; ++i)
+            if (std::abs(z[i]) < zh_min_ && (z[i] > 0) == (wave == 2)) idx.push_back(i);
+        const std::size_t m = idx.size();
+        if (m == 0) continue;
+        zz.resize(m);
+        for (std::size_t k = 0; k < m; ++k) zz[k] = z[idx[k]];
+        for (auto* v : {&xr, &xi, &er, &ei, &pr, &pi, &ar, &ai, &br, &bi}) v->assign(m, 0.0);
+        for (const Lattice& L : lat_) {
+            const cdouble tau = -L.kappa_lin[wi] * (kTwoPi / s_);  // t = tau z
+            const cdouble P0 = L.P[wi][0];
+            // numerator exp(-t a')
+            for (std::size_t k = 0; k < m; ++k) {
+                xr[k] = -tau.real() * L.a_tail * zz[k];
+                xi[k] = -tau.imag() * L.a_tail * zz[k];
+            }
+            cexp_many(xr.data(), xi.data(), m, er.data(), ei.data());
+            // 1 - exp(-t) = t (1 - t/2 (1 - t/3 (1 - ...)))
+            for (std::size_t k = 0; k < m; ++k) {
+                const double tr = tau.real() * zz[k], ti = tau.imag() * zz[k];
+                double hr = 1.0, hi = 0.0;
+                for (int j = 34; j >= 2; --j) {
+                    const double inv = -1.0 / j;
+                    const double nr = 1.0 + inv * (tr * hr - ti * hi), ni = inv * (tr * hi + ti * hr);
+                    hr = nr;
+                    hi = ni;
+                }
+                const double dr = tr * hr - ti * hi, di = tr * hi + ti * hr;  // 1 - exp(-t)
+                const cdouble q = P0 * cdouble(er[k], ei[k]) / cdouble(dr, di);
+                pr[k] += q.real();
+                pi[k] += q.imag();
+            }
+        }
+        // power series of both lattices' merged tails
+        const auto& c = merged_c_[wi];
+        const auto& d = merged_d_[wi];
+        for (std::size_t j = c.size(); j-- > 0;) {
+            const double cr = c[j].real(), ci = c[j].imag(), dr = d[j].real(), di = d[j].imag();
+            for (std::size_t k = 0; k < m; ++k) {
+                ar[k] = ar[k] * zz[k] + cr;
+                ai[k] = ai[k] * zz[k] + ci;
+                br[k] = br[k] * zz[k] + dr;
+                bi[k] = bi[k] * zz[k] + di;
+            }
+        }
+        for (std::size_t k = 0; k < m; ++k) {
+            xr[k] = kappa0_.real() * zz[k];
+            xi[k] = kappa0_.imag() * zz[k];
+        }
+        cexp_many(xr.data(), xi.data(), m, er.data(), ei.data());
+        for (std::size_t k = 0; k < m; ++k) {
+            const double lz = std::log(std::abs(zz[k]));
+            const cdouble v = cdouble(pr[k] + ar[k] + lz * br[k], pi[k] + ai[k] + lz * bi[k]);
+            out[idx[k]] += cdouble(er[k], ei[k]) * v;
+        }
+    }
+}
+
 cdouble SmithKernel::tail_merged(int wave, double z) const {
     const int wi = wave - 1;
     cdouble phi = 0.0;
@@ -801,8 +867,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
     const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
     std::vector<int> direct;
     std::vector<double> buf;
-    for (int i = 0; i < n; ++i)
-        if (std::abs(z[i]) < zh_min_) out[i] += tail_merged(z[i] > 0 ? 2 : 1, z[i]);
+    near_tail(z, n, out);
     for (const Lattice& L : lat_) {
         for (int j = 0; j < L.window; ++j) {
             const double beta = beta_r(L.r0 - L.g * j);

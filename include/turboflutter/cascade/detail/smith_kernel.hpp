@@ -126,6 +126,8 @@ private:
     std::vector<cdouble> merged_c_[2], merged_d_[2];
     double zh_min_ = 0.0;
     cdouble tail_merged(int wave, double z) const;
+    /// out[i] += tail_merged(side of z[i], z[i]) for every |z[i]| < zh_min (vectorised).
+    void near_tail(const double* z, int n, cdouble* out) const;
 };
 
 }  // namespace turboflutter::cascade::detail
