@@ -1193,6 +1193,17 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         }
         std::vector<cdouble> Kn(static_cast<std::size_t>(ntot));
         values(zn.data(), ntot, Kn.data(), terms);
+        // log coefficient at the nodes
+        std::vector<double> dnr(static_cast<std::size_t>(ntot), 0.0), dni(static_cast<std::size_t>(ntot), 0.0);
+        if (lambda_ != 0.0 && !rep.taylor.empty()) {
+            horner_many(rep.taylor, zn.data(), zn.size(), dnr.data(), dni.data());
+        } else if (lambda_ != 0.0) {
+            for (std::size_t j = 0; j < zn.size(); ++j) {
+                const cdouble d = logc(zn[j]);
+                dnr[j] = d.real();
+                dni[j] = d.imag();
+            }
+        }
         interp_err = 0.0;
         for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
             const int N = nc[si];
@@ -1202,7 +1213,7 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             double rmax = 0.0, dmax = 0.0;
             for (int j = 0; j < N; ++j) {
                 const double z = zn[static_cast<std::size_t>(o + j)];
-                const cdouble d = logc(z);
+                const cdouble d(dnr[static_cast<std::size_t>(o + j)], dni[static_cast<std::size_t>(o + j)]);
                 const cdouble r = Kn[static_cast<std::size_t>(o + j)] - C / z - d * std::log(std::abs(z));
                 v[static_cast<std::size_t>(4 * j)] = r.real();
                 v[static_cast<std::size_t>(4 * j + 1)] = r.imag();
