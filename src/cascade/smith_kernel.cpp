@@ -131,8 +131,7 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
 
 void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
     // tail_merged for every point with |z| < zh_min, one side (wave) at a time, vectorised over
-    // the points: 1 - exp(-t) from its Taylor series (|t| <= t_h <= 2.5: 34 terms reach 1e-19,
-    // no cancellation at small t), the exponentials by cexp_many, the power series by Horner
+    // the points: the exponentials by cexp_many, the power series by Horner
     std::vector<double> zz, xr, xi, er, ei, pr, pi, ar, ai, br, bi;
     std::vector<int> idx;
     for (int wave = 1; wave <= 2; ++wave) {
@@ -154,21 +153,39 @@ void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
                 xi[k] = -tau.imag() * L.a_tail * zz[k];
             }
             cexp_many(xr.data(), xi.data(), m, er.data(), ei.data());
-            // 1 - exp(-t) = t (1 - t/2 (1 - t/3 (1 - ...)))
+            // 1 - exp(-t): exp(-t) where |t| >= 1/2 (no cancellation), else the Taylor series
+            // t (1 - t/2 (1 - t/3 (1 - ...))) to t^17 (error < 1e-20)
             for (std::size_t k = 0; k < m; ++k) {
-                const double tr = tau.real() * zz[k], ti = tau.imag() * zz[k];
-                double hr = 1.0, hi = 0.0;
-                for (int j = 34; j >= 2; --j) {
-                    const double inv = -1.0 / j;
-                    const double nr = 1.0 + inv * (tr * hr - ti * hi), ni = inv * (tr * hi + ti * hr);
-                    hr = nr;
-                    hi = ni;
+                xr[k] = -tau.real() * zz[k];
+                xi[k] = -tau.imag() * zz[k];
+            }
+            cexp_many(xr.data(), xi.data(), m, br.data(), bi.data());  // br, bi: scratch here
+            for (std::size_t k = 0; k < m; ++k) {
+                ar[k] = 1.0;  // ar, ai: scratch here
+                ai[k] = 0.0;
+            }
+            for (int j = 17; j >= 2; --j) {
+                const double inv = 1.0 / j;
+                for (std::size_t k = 0; k < m; ++k) {  // t = -x
+                    const double nr = 1.0 + inv * (xr[k] * ar[k] - xi[k] * ai[k]);
+                    const double ni = inv * (xr[k] * ai[k] + xi[k] * ar[k]);
+                    ar[k] = nr;
+                    ai[k] = ni;
                 }
-                const double dr = tr * hr - ti * hi, di = tr * hi + ti * hr;  // 1 - exp(-t)
+            }
+            for (std::size_t k = 0; k < m; ++k) {
+                const double tr = -xr[k], ti = -xi[k];
+                const bool small = tr * tr + ti * ti < 0.25;
+                const double dr = small ? tr * ar[k] - ti * ai[k] : 1.0 - br[k];
+                const double di = small ? tr * ai[k] + ti * ar[k] : -bi[k];
                 const cdouble q = P0 * cdouble(er[k], ei[k]) / cdouble(dr, di);
                 pr[k] += q.real();
                 pi[k] += q.imag();
             }
+            std::fill(ar.begin(), ar.end(), 0.0);
+            std::fill(ai.begin(), ai.end(), 0.0);
+            std::fill(br.begin(), br.end(), 0.0);
+            std::fill(bi.begin(), bi.end(), 0.0);
         }
         // power series of both lattices' merged tails
         const auto& c = merged_c_[wi];
