@@ -1165,16 +1165,27 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         }
     // Bernstein parameter per side of the nearest image singularity z = n s (sin th +- i B cos th):
     // the Chebyshev coefficients of R decay like rho^-k (farther images have larger rho)
+    // (a property of the geometry: the last one is kept per thread)
     double rho[2] = {0.0, 0.0};
-    for (int si = 0; si < 2; ++si) {
-        if (count[si] == 0) continue;
-        const double sg = si == 1 ? 1.0 : -1.0;
-        rho[si] = 1e300;
-        for (int k = -2; k <= 2; ++k) {
-            if (k == 0) continue;
-            const cdouble zs(k * s_ * sin_, k * s_ * B_ * std::abs(cos_));
-            rho[si] = std::min(rho[si], bernstein_rho(2.0 * sg * zs / zlen[si] - 1.0));
+    thread_local double rho_key[5] = {-1, 0, 0, 0, 0}, rho_val[2] = {0, 0};
+    if (rho_key[0] == s_ && rho_key[1] == theta_ && rho_key[2] == mach_ && rho_key[3] == zlen[0] && rho_key[4] == zlen[1]) {
+        rho[0] = rho_val[0];
+        rho[1] = rho_val[1];
+    } else {
+        for (int si = 0; si < 2; ++si) {
+            if (count[si] == 0) continue;
+            const double sg = si == 1 ? 1.0 : -1.0;
+            rho[si] = 1e300;
+            for (int k = -2; k <= 2; ++k) {
+                if (k == 0) continue;
+                const cdouble zs(k * s_ * sin_, k * s_ * B_ * std::abs(cos_));
+                rho[si] = std::min(rho[si], bernstein_rho(2.0 * sg * zs / zlen[si] - 1.0));
+            }
         }
+        const double key[5] = {s_, theta_, mach_, zlen[0], zlen[1]};
+        std::copy(key, key + 5, rho_key);
+        rho_val[0] = rho[0];
+        rho_val[1] = rho[1];
     }
     const LogRep rep = log_rep(std::max(zlen[0], zlen[1]));
     auto logc = [&](double z) {
