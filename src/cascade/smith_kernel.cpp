@@ -81,6 +81,25 @@ TF_KERNEL_INLINE void hurwitz_products_body(const double* __restrict Pr, const d
         }
     }
 }
+// c[p + k] += mt[k] H[p][k] for k < min(KZ, K + 5 - p), split real/imaginary arrays
+TF_KERNEL_INLINE void hurwitz_assemble_body(const double* __restrict Hr, const double* __restrict Hi, const double* __restrict mtr,
+                                            const double* __restrict mti, int Ls, int KZ, int KZp, int K, double* __restrict cr,
+                                            double* __restrict ci) {
+    for (int p = 0; p < Ls; ++p) {
+        const int kend = std::min(KZ, K + 5 - p);
+        const double* hr = Hr + static_cast<std::size_t>(p) * KZp;
+        const double* hi = Hi + static_cast<std::size_t>(p) * KZp;
+        double* __restrict outr = cr + p;
+        double* __restrict outi = ci + p;
+        for (int k = 0; k < kend; ++k) {
+            outr[k] += mtr[k] * hr[k] - mti[k] * hi[k];
+            outi[k] += mtr[k] * hi[k] + mti[k] * hr[k];
+        }
+    }
+}
+TF_DISPATCH(hurwitz_assemble, (const double* Hr, const double* Hi, const double* mtr, const double* mti, int Ls, int KZ, int KZp, int K, double* cr, double* ci),
+            (Hr, Hi, mtr, mti, Ls, KZ, KZp, K, cr, ci))
+
 TF_DISPATCH(hurwitz_products, (const double* Pr, const double* Pi, const double* Z, int Ls, int KZp, int K, double* Hr, double* Hi), (Pr, Pi, Z, Ls, KZp, K, Hr, Hi))
 }  // namespace
 
@@ -472,9 +491,15 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // m = K + 4 is below the trimming threshold for |z| < z_h
         std::vector<double> Hr(static_cast<std::size_t>(Ls * KZp), 0.0), Hi(Hr.size(), 0.0);
         hurwitz_products(Pr.data(), Pi.data(), Z.data(), Ls, KZp, K, Hr.data(), Hi.data());
-        for (int p = 0; p < Ls; ++p)
-            for (int k = 0; k < std::min(KZ, K + 5 - p); ++k)
-                c[static_cast<std::size_t>(p + k)] += mt[k] * cdouble(Hr[static_cast<std::size_t>(p * KZp + k)], Hi[static_cast<std::size_t>(p * KZp + k)]);
+        {
+            std::vector<double> mtr(static_cast<std::size_t>(KZ)), mti(mtr.size()), cr(c.size(), 0.0), ci(c.size(), 0.0);
+            for (int k = 0; k < KZ; ++k) {
+                mtr[static_cast<std::size_t>(k)] = mt[static_cast<std::size_t>(k)].real();
+                mti[static_cast<std::size_t>(k)] = mt[static_cast<std::size_t>(k)].imag();
+            }
+            hurwitz_assemble(Hr.data(), Hi.data(), mtr.data(), mti.data(), Ls, KZ, KZp, K, cr.data(), ci.data());
+            for (std::size_t m = 0; m < c.size(); ++m) c[m] += cdouble(cr[m], ci[m]);
+        }
         if (wi == 1) L.hurwitz_error = std::sqrt(herr) * zh_pow_k;
         // drop trailing coefficients that cannot matter for |z| < z_h
         const double zh = L.t_h / std::abs(tau);
