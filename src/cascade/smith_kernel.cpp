@@ -1180,14 +1180,34 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
     const Eigen::Index nm = xp.size(), nl = x.size();
     double zlen[2] = {0.0, 0.0};  // [0]: z < 0 side extent, [1]: z > 0
     long count[2] = {0, 0};
-    for (Eigen::Index l = 0; l < nl; ++l)
-        for (Eigen::Index m = 0; m < nm; ++m) {
-            const double z = xp[m] - x[l];
-            if (z == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
-            const int si = z > 0 ? 1 : 0;
-            zlen[si] = std::max(zlen[si], std::abs(z));
-            ++count[si];
+    {
+        // extents and counts of the two sides (kept per thread for the last point sets)
+        thread_local std::uint64_t last_hash = 0;
+        thread_local Eigen::Index last_nm = -1, last_nl = -1;
+        thread_local double last_zlen[2] = {0, 0};
+        thread_local long last_count[2] = {0, 0};
+        const std::uint64_t h = hash_points(xp, x);
+        if (h == last_hash && nm == last_nm && nl == last_nl) {
+            zlen[0] = last_zlen[0];
+            zlen[1] = last_zlen[1];
+            count[0] = last_count[0];
+            count[1] = last_count[1];
+        } else {
+            for (Eigen::Index l = 0; l < nl; ++l)
+                for (Eigen::Index m = 0; m < nm; ++m) {
+                    const double z = xp[m] - x[l];
+                    if (z == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
+                    const int si = z > 0 ? 1 : 0;
+                    zlen[si] = std::max(zlen[si], std::abs(z));
+                    ++count[si];
+                }
+            last_hash = h;
+            last_nm = nm;
+            last_nl = nl;
+            std::copy(zlen, zlen + 2, last_zlen);
+            std::copy(count, count + 2, last_count);
         }
+    }
     // Bernstein parameter per side of the nearest image singularity z = n s (sin th +- i B cos th):
     // the Chebyshev coefficients of R decay like rho^-k (farther images have larger rho)
     // (a property of the geometry: the last one is kept per thread)
