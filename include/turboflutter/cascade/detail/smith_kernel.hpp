@@ -14,6 +14,13 @@
 /// the exponential decay is slow, or exactly term by term where it is fast.  The logarithmic
 /// singularity D(z) log|z| of the kernel is returned separately, computed independently from the
 /// branch-cut integral of the wave terms, so that the collocation can integrate it exactly.
+///
+/// Collocation matrices (`fill_interpolated`): K(z) = C/z + D(z) log|z| + R(z) on each side of
+/// z = 0 with R analytic on the closed half-interval; R and D are summed at Chebyshev nodes only
+/// and interpolated to the n^2 entries (node count from the Bernstein ellipse of the neighbouring
+/// blades' image singularities, checked by the coefficient tail).  The IBPA-independent parts
+/// (asymptotic coefficients, log-coefficient quadrature) and the interpolation matrices are kept
+/// in small per-thread caches; results do not depend on the cache state.
 
 #include <Eigen/Core>
 #include <complex>
