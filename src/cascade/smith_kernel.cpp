@@ -1034,6 +1034,7 @@ namespace {
 // point sets and node counts repeat from solve to solve).
 struct InterpPlan {
     Eigen::Index nm = 0, nl = 0;
+    Eigen::VectorXd xp, x;  // the point sets (compared exactly on lookup)
     int nc[2] = {0, 0};
     double zlen[2] = {0.0, 0.0};
     std::uint64_t hash = 0;
@@ -1061,11 +1062,13 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
     const std::uint64_t h = hash_points(xp, x);
     for (const InterpPlan& p : cache)
         if (p.hash == h && p.nm == xp.size() && p.nl == x.size() && p.nc[0] == nc[0] && p.nc[1] == nc[1] &&
-            p.zlen[0] == zlen[0] && p.zlen[1] == zlen[1])
+            p.zlen[0] == zlen[0] && p.zlen[1] == zlen[1] && p.xp == xp && p.x == x)
             return p;
     InterpPlan p;
     p.nm = xp.size();
     p.nl = x.size();
+    p.xp = xp;
+    p.x = x;
     p.hash = h;
     const std::size_t ne = static_cast<std::size_t>(p.nm * p.nl);
     p.logabs.resize(ne);
@@ -1182,12 +1185,10 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
     long count[2] = {0, 0};
     {
         // extents and counts of the two sides (kept per thread for the last point sets)
-        thread_local std::uint64_t last_hash = 0;
-        thread_local Eigen::Index last_nm = -1, last_nl = -1;
+        thread_local Eigen::VectorXd last_xp, last_x;
         thread_local double last_zlen[2] = {0, 0};
         thread_local long last_count[2] = {0, 0};
-        const std::uint64_t h = hash_points(xp, x);
-        if (h == last_hash && nm == last_nm && nl == last_nl) {
+        if (last_xp.size() == nm && last_x.size() == nl && last_xp == xp && last_x == x) {
             zlen[0] = last_zlen[0];
             zlen[1] = last_zlen[1];
             count[0] = last_count[0];
@@ -1201,9 +1202,8 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
                     zlen[si] = std::max(zlen[si], std::abs(z));
                     ++count[si];
                 }
-            last_hash = h;
-            last_nm = nm;
-            last_nl = nl;
+            last_xp = xp;
+            last_x = x;
             std::copy(zlen, zlen + 2, last_zlen);
             std::copy(count, count + 2, last_count);
         }

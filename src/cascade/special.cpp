@@ -265,9 +265,12 @@ TF_DISPATCH(cexp_many_dispatch, (const double* re, const double* im, std::size_t
 }  // namespace
 
 void cexp_many(const double* re, const double* im, std::size_t n, double* out_re, double* out_im) {
-    double ymax = 0.0;
-    for (std::size_t i = 0; i < n; ++i) ymax = std::max(ymax, std::abs(im[i]));
-    if (!(ymax <= 1e5)) {
+    double ymax = 0.0, xmax = -1e300;
+    for (std::size_t i = 0; i < n; ++i) {
+        ymax = std::max(ymax, std::abs(im[i]));
+        xmax = std::max(xmax, re[i]);
+    }
+    if (!(ymax <= 1e5) || !(xmax <= 709.0)) {  // outside the vectorised range (and NaN): std::exp
         for (std::size_t i = 0; i < n; ++i) {
             const std::complex<double> v = std::exp(std::complex<double>(re[i], im[i]));
             out_re[i] = v.real();
