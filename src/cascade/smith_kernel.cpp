@@ -151,8 +151,9 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
 void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
     // tail_merged for every point with |z| < zh_min, one side (wave) at a time, vectorised over
     // the points: the exponentials by cexp_many, the power series by Horner
-    std::vector<double> zz, xr, xi, er, ei, pr, pi, ar, ai, br, bi;
-    std::vector<int> idx;
+    // per-thread scratch (no reentrancy: this function calls nothing that uses it)
+    thread_local std::vector<double> zz, xr, xi, er, ei, pr, pi, ar, ai, br, bi;
+    thread_local std::vector<int> idx;
     for (int wave = 1; wave <= 2; ++wave) {
         const int wi = wave - 1;
         idx.clear();
@@ -432,10 +433,12 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     const int K = std::max(33, static_cast<int>(std::ceil(37.0 / std::log(kTwoPi / L.t_h))));
     // zeta(n-k, ap) for n-k in [-(K), na]
     const int zmin = -K, zmax = std::max(na, 2);
-    std::vector<double> zeta(static_cast<std::size_t>(zmax - zmin + 1), 0.0);
+    thread_local std::vector<double> zeta;  // per-thread scratch
+    zeta.assign(static_cast<std::size_t>(zmax - zmin + 1), 0.0);
     {
         // zeta(-k, a) = -B_{k+1}(a)/(k+1) for m = -k <= 0; m = 1 is the excluded term
-        std::vector<double> bp(static_cast<std::size_t>(K) + 2);
+        thread_local std::vector<double> bp;
+        bp.assign(static_cast<std::size_t>(K) + 2, 0.0);
         bernoulli_polynomials(K + 1, ap, bp.data());
         for (int m = zmin; m <= 0; ++m)
             zeta[static_cast<std::size_t>(m - zmin)] = -bp[static_cast<std::size_t>(1 - m)] / (1.0 - m);
@@ -445,7 +448,8 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     const double euler_gamma = 0.57721566490153286061;
     // Z[n][k] = zeta(n - k, a') (k != n - 1), psi(n) - psi(a') (k = n - 1); rows padded to KZp
     const int KZ = K + 1, KZp = (KZ + 7) / 8 * 8;
-    std::vector<double> Z(static_cast<std::size_t>(Ls * KZp), 0.0);
+    thread_local std::vector<double> Z;
+    Z.assign(static_cast<std::size_t>(Ls * KZp), 0.0);
     {
         double harmonic = 0.0;  // H_{n-1}
         for (int n = 1; n < Ls; ++n) {
@@ -465,7 +469,8 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         c.assign(static_cast<std::size_t>(MZ), 0.0);
         d.assign(static_cast<std::size_t>(MZ), 0.0);
         // (-tau)^k / k!
-        std::vector<cdouble> mt(static_cast<std::size_t>(K + Ls + 1));
+        thread_local std::vector<cdouble> mt;
+        mt.resize(static_cast<std::size_t>(K + Ls + 1));
         mt[0] = 1.0;
         for (std::size_t k = 1; k < mt.size(); ++k) mt[k] = mt[k - 1] * (-tau) * (1.0 / static_cast<double>(k));
         const double zh_pow_k = std::pow(L.t_h / std::abs(tau), K);
@@ -489,10 +494,16 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         }
         // H[p][k] = sum_{n >= max(p, 1)} P[n][p] Z[n][k] (P[n][p] = 0 for p > n); c[m] beyond
         // m = K + 4 is below the trimming threshold for |z| < z_h
-        std::vector<double> Hr(static_cast<std::size_t>(Ls * KZp), 0.0), Hi(Hr.size(), 0.0);
+        thread_local std::vector<double> Hr, Hi;
+        Hr.assign(static_cast<std::size_t>(Ls * KZp), 0.0);
+        Hi.assign(Hr.size(), 0.0);
         hurwitz_products(Pr.data(), Pi.data(), Z.data(), Ls, KZp, K, Hr.data(), Hi.data());
         {
-            std::vector<double> mtr(static_cast<std::size_t>(KZ)), mti(mtr.size()), cr(c.size(), 0.0), ci(c.size(), 0.0);
+            thread_local std::vector<double> mtr, mti, cr, ci;
+            mtr.resize(static_cast<std::size_t>(KZ));
+            mti.resize(mtr.size());
+            cr.assign(c.size(), 0.0);
+            ci.assign(c.size(), 0.0);
             for (int k = 0; k < KZ; ++k) {
                 mtr[static_cast<std::size_t>(k)] = mt[static_cast<std::size_t>(k)].real();
                 mti[static_cast<std::size_t>(k)] = mt[static_cast<std::size_t>(k)].imag();
@@ -895,7 +906,11 @@ TF_DISPATCH(direct_step, (std::size_t n, int mode, double dkr, double dki, doubl
 
 void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) const {
     const std::size_t nn = static_cast<std::size_t>(n);
-    std::vector<double> wr(nn), wi_(nn), vr(nn), vi(nn);  // exponents and exponentials, split
+    thread_local std::vector<double> wr, wi_, vr, vi;  // exponents and exponentials, split (scratch)
+    wr.resize(nn);
+    wi_.resize(nn);
+    vr.resize(nn);
+    vi.resize(nn);
     for (std::size_t i = 0; i < nn; ++i) {
         if (z[i] == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
         // shed vorticity wave (z > 0): wake_factor exp(-i lambda z)
@@ -907,8 +922,8 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
         out[i] = z[i] > 0.0 && wake_factor_ != 0.0 ? wake_factor_ * cdouble(vr[i], vi[i]) : cdouble(0.0);
     const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);
     const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
-    std::vector<int> direct;
-    std::vector<double> buf;
+    thread_local std::vector<int> direct;  // per-thread scratch
+    thread_local std::vector<double> buf;
     near_tail(z, n, out);
     for (const Lattice& L : lat_) {
         for (int j = 0; j < L.window; ++j) {
@@ -943,7 +958,8 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             // increasing |z| need decreasing numbers of terms
             std::sort(direct.begin(), direct.end(), [&](int a, int b) { return std::abs(z[a]) < std::abs(z[b]); });
             const std::size_t nd = direct.size();
-            std::vector<long> jend(nd);
+            thread_local std::vector<long> jend;
+            jend.resize(nd);
             const long j0 = L.window;
             for (std::size_t k = 0; k < nd; ++k) {
                 const double az = std::abs(z[direct[k]]);
@@ -1258,16 +1274,20 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             nc[si] = std::max(8, static_cast<int>(std::ceil(need)));
         }
         const int ntot = nc[0] + nc[1];
-        std::vector<double> zn(static_cast<std::size_t>(ntot));
+        thread_local std::vector<double> zn;  // per-thread scratch
+        zn.resize(static_cast<std::size_t>(ntot));
         for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
             const double sg = si == 1 ? 1.0 : -1.0;
             for (int j = 0; j < nc[si]; ++j)
                 zn[static_cast<std::size_t>(o + j)] = sg * 0.5 * zlen[si] * (1.0 + std::cos(kPi * (j + 0.5) / nc[si]));
         }
-        std::vector<cdouble> Kn(static_cast<std::size_t>(ntot));
+        thread_local std::vector<cdouble> Kn;
+        Kn.resize(static_cast<std::size_t>(ntot));
         values(zn.data(), ntot, Kn.data(), terms);
         // log coefficient at the nodes
-        std::vector<double> dnr(static_cast<std::size_t>(ntot), 0.0), dni(static_cast<std::size_t>(ntot), 0.0);
+        thread_local std::vector<double> dnr, dni;
+        dnr.assign(static_cast<std::size_t>(ntot), 0.0);
+        dni.assign(static_cast<std::size_t>(ntot), 0.0);
         if (lambda_ != 0.0 && !rep.taylor.empty()) {
             horner_many(rep.taylor, zn.data(), zn.size(), dnr.data(), dni.data());
         } else if (lambda_ != 0.0) {
@@ -1322,7 +1342,8 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
     D.resize(nm, nl);
     cdouble* Kd = K.data();
     cdouble* Dd = D.data();
-    std::vector<double> y(4 * static_cast<std::size_t>(std::max(plan.idx[0].size(), plan.idx[1].size())));
+    thread_local std::vector<double> y;
+    y.resize(4 * static_cast<std::size_t>(std::max(plan.idx[0].size(), plan.idx[1].size())));
     for (int si = 0; si < 2; ++si) {
         const std::size_t n = plan.idx[si].size();
         if (n == 0) continue;
