@@ -55,55 +55,48 @@ double bernoulli_polynomial(int n, double x) {
     return result;
 }
 
-double hurwitz_zeta(int s, double a) {
-    // Euler-Maclaurin with N direct terms and J Bernoulli corrections.
-    const int N = 12;
+namespace {
+// Euler-Maclaurin remainder of zeta(s, a) beyond x = a + N, given xs = x^(1-s) and ix = 1/x:
+// x^(1-s)/(s-1) + x^(-s)/2 + sum_j B_2j/(2j)! s (s+1) ... (s+2j-2) x^(-s-2j+1)
+double euler_maclaurin_tail(int s, double xs, double ix) {
     const auto& b = bernoulli_numbers();
-    double sum = 0.0;
-    for (int k = N - 1; k >= 0; --k) sum += std::pow(a + k, -s);
-    const double x = a + N;
-    sum += std::pow(x, 1.0 - s) / (s - 1.0) + 0.5 * std::pow(x, -s);
-    // + sum_j B_2j/(2j)! * s (s+1) ... (s+2j-2) x^(-s-2j+1)
+    const double ix2 = ix * ix;
+    double sum = xs / (s - 1.0) + 0.5 * xs * ix;
     double poch = static_cast<double>(s);  // (s)_(2j-1)
     double fact = 2.0;                      // (2j)!
-    double xp = std::pow(x, -s - 1.0);
+    double xp = xs * ix2;                   // x^(-s-2j+1)
     for (int j = 1; j <= 14; ++j) {
         const double term = b[2 * j] / fact * poch * xp;
         sum += term;
         if (std::abs(term) < 1e-18 * std::abs(sum)) break;
         poch *= (s + 2 * j - 1.0) * (s + 2 * j);
         fact *= (2.0 * j + 1.0) * (2.0 * j + 2.0);
-        xp /= x * x;
+        xp *= ix2;
     }
     return sum;
+}
+}  // namespace
+
+double hurwitz_zeta(int s, double a) {
+    // Euler-Maclaurin with N direct terms and the Bernoulli corrections.
+    const int N = 12;
+    double sum = 0.0;
+    for (int k = N - 1; k >= 0; --k) sum += std::pow(a + k, -s);
+    const double x = a + N;
+    return sum + euler_maclaurin_tail(s, std::pow(x, 1.0 - s), 1.0 / x);
 }
 
 void hurwitz_zeta_range(int s_max, double a, double* out) {
     const int N = 12;
-    const auto& b = bernoulli_numbers();
     for (int s = 2; s <= s_max; ++s) out[s - 2] = 0.0;
     for (int k = 0; k < N; ++k) {
         const double inv = 1.0 / (a + k);
         double p = inv * inv;
         for (int s = 2; s <= s_max; ++s, p *= inv) out[s - 2] += p;
     }
-    const double x = a + N, ix = 1.0 / x, ix2 = ix * ix;
-    double xs = ix;  // x^(-s+1) for s = 2
-    for (int s = 2; s <= s_max; ++s, xs *= ix) {
-        double sum = xs / (s - 1.0) + 0.5 * xs * ix;
-        double poch = static_cast<double>(s);  // (s)_(2j-1)
-        double fact = 2.0;                      // (2j)!
-        double xp = xs * ix2;                   // x^(-s-2j+1)
-        for (int j = 1; j <= 14; ++j) {
-            const double term = b[2 * j] / fact * poch * xp;
-            sum += term;
-            if (std::abs(term) < 1e-18 * std::abs(sum)) break;
-            poch *= (s + 2 * j - 1.0) * (s + 2 * j);
-            fact *= (2.0 * j + 1.0) * (2.0 * j + 2.0);
-            xp *= ix2;
-        }
-        out[s - 2] += sum;
-    }
+    const double x = a + N, ix = 1.0 / x;
+    double xs = ix;  // x^(1-s) for s = 2
+    for (int s = 2; s <= s_max; ++s, xs *= ix) out[s - 2] += euler_maclaurin_tail(s, xs, ix);
 }
 
 void bernoulli_polynomials(int n, double x, double* out) {
