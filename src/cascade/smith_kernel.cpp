@@ -1047,7 +1047,7 @@ const std::vector<double>& chebyshev_cos(int N) {
 namespace {
 // Barycentric interpolation from the first-kind Chebyshev nodes of each side to the entries of a
 // collocation matrix, with log|z| and 1/z of the entries; cached per thread (the collocation
-// point sets and node counts repeat from solve to solve).
+// point sets and node counts repeat from solve to solve; see interp_plan for the bounds).
 struct InterpPlan {
     Eigen::Index nm = 0, nl = 0;
     Eigen::VectorXd xp, x;  // the point sets (compared exactly on lookup)
@@ -1133,7 +1133,14 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
                 M[static_cast<std::size_t>(j) * n + k] = hit >= 0 ? (j == hit ? 1.0 : 0.0) : t[static_cast<std::size_t>(j)] / sum;
         }
     }
-    if (cache.size() < 8) {
+    // at most four plans of at most 512k weights (4 MB) each are kept; a larger plan (hundreds
+    // of collocation points) lives in one slot that the next large plan overwrites
+    if (p.M[0].size() + p.M[1].size() > (1u << 19)) {
+        thread_local InterpPlan large;
+        large = std::move(p);
+        return large;
+    }
+    if (cache.size() < 4) {
         cache.push_back(std::move(p));
         return cache.back();
     }
