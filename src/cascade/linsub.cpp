@@ -8,6 +8,7 @@
 #include "turboflutter/cascade/detail/collocation.hpp"
 #include "turboflutter/cascade/detail/dispatch.hpp"
 #include "turboflutter/cascade/detail/smith_kernel.hpp"
+#include "turboflutter/cascade/detail/special.hpp"
 #include "turboflutter/cascade/detail/whitehead_kernel.hpp"
 #include "turboflutter/core/error.hpp"
 
@@ -288,26 +289,41 @@ CascadeResult linsub(const CascadeParams& params) {
         }
     }
     const int ncol = res.waves_propagate ? 5 : 3;
+    // the exponentials of the right-hand sides and of the row weights in one vectorised call:
+    // exp(-i lam x'), exp(i lam x), and for propagating waves exp(i kx_j x'), exp(-i kx_j x)
+    const int nexp = res.waves_propagate ? 6 : 2;
+    std::vector<double> ere(static_cast<std::size_t>(nexp) * n), eim(ere.size()), vre(ere.size()), vim(ere.size());
+    for (int m = 0; m < n; ++m) {
+        const double xm = col.xp[m], xl = col.x[m];
+        const cdouble e[6] = {-kI * lam * xm, kI * lam * xl,
+                              res.waves_propagate ? kI * kx[0] * xm : 0.0, res.waves_propagate ? kI * kx[1] * xm : 0.0,
+                              res.waves_propagate ? -kI * kx[0] * xl : 0.0, res.waves_propagate ? -kI * kx[1] * xl : 0.0};
+        for (int q = 0; q < nexp; ++q) {
+            ere[static_cast<std::size_t>(q) * n + m] = e[q].real();
+            eim[static_cast<std::size_t>(q) * n + m] = e[q].imag();
+        }
+    }
+    detail::cexp_many(ere.data(), eim.data(), ere.size(), vre.data(), vim.data());
+    auto ex = [&](int q, int m) { return cdouble(vre[static_cast<std::size_t>(q) * n + m], vim[static_cast<std::size_t>(q) * n + m]); };
     Eigen::MatrixXcd U = Eigen::MatrixXcd::Zero(n, ncol);
     for (int m = 0; m < n; ++m) {
         const double xm = col.xp[m];
         U(m, 0) = 1.0;
         U(m, 1) = 1.0 + kI * lam * xm;
-        U(m, 2) = -std::exp(-kI * lam * xm);
+        U(m, 2) = -ex(0, m);
         if (res.waves_propagate)
             for (int j = 0; j < 2; ++j)
-                U(m, 3 + j) = (beta0 * std::cos(th) - alpha[j] * std::sin(th)) / omega[j] * std::exp(kI * kx[j] * xm);
+                U(m, 3 + j) = (beta0 * std::cos(th) - alpha[j] * std::sin(th)) / omega[j] * ex(2 + j, m);
     }
     const Eigen::MatrixXcd G = lu_solve(A, U);
     Coeff5 C = Coeff5::Zero();
     // row weights of the vortex strengths (independent of the column)
     Eigen::VectorXcd w_shed(n), w_up(n), w_down(n);
     for (int l = 0; l < n; ++l) {
-        const double xl = col.x[l];
-        w_shed[l] = -kI * lam * std::exp(kI * lam * xl);
+        w_shed[l] = -kI * lam * ex(1, l);
         if (res.waves_propagate) {
-            w_up[l] = std::exp(-kI * kx[0] * xl);
-            w_down[l] = std::exp(-kI * kx[1] * xl);
+            w_up[l] = ex(4, l);
+            w_down[l] = ex(5, l);
         }
     }
     for (int c = 0; c < ncol; ++c) {

@@ -1284,9 +1284,10 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         thread_local std::vector<double> zn;  // per-thread scratch
         zn.resize(static_cast<std::size_t>(ntot));
         for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
+            if (nc[si] == 0) continue;
             const double sg = si == 1 ? 1.0 : -1.0;
-            for (int j = 0; j < nc[si]; ++j)
-                zn[static_cast<std::size_t>(o + j)] = sg * 0.5 * zlen[si] * (1.0 + std::cos(kPi * (j + 0.5) / nc[si]));
+            const double* node = &chebyshev_cos(nc[si])[static_cast<std::size_t>(nc[si])];  // row 1: cos(pi (j + 1/2) / N)
+            for (int j = 0; j < nc[si]; ++j) zn[static_cast<std::size_t>(o + j)] = sg * 0.5 * zlen[si] * (1.0 + node[j]);
         }
         thread_local std::vector<cdouble> Kn;
         Kn.resize(static_cast<std::size_t>(ntot));

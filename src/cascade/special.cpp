@@ -100,15 +100,17 @@ void hurwitz_zeta_range(int s_max, double a, double* out) {
 }
 
 void bernoulli_polynomials(int n, double x, double* out) {
-    const auto& b = bernoulli_numbers();
-    // Pascal's triangle once
-    static const std::vector<double> pascal = [] {
-        std::vector<double> t(96 * 96, 0.0);
+    // B_m(x) = sum_j T[m][j] x^j with T[m][j] = C(m, j) B_(m-j), tabulated once
+    static const std::vector<double> table = [] {
+        const auto& b = bernoulli_numbers();
+        std::vector<double> t(96 * 96, 0.0), pascal(96 * 96, 0.0);
         for (int i = 0; i < 96; ++i) {
-            t[static_cast<std::size_t>(i) * 96] = 1.0;
+            pascal[static_cast<std::size_t>(i) * 96] = 1.0;
             for (int j = 1; j <= i; ++j)
-                t[static_cast<std::size_t>(i) * 96 + j] =
-                    t[static_cast<std::size_t>(i - 1) * 96 + j - 1] + (j < i ? t[static_cast<std::size_t>(i - 1) * 96 + j] : 0.0);
+                pascal[static_cast<std::size_t>(i) * 96 + j] =
+                    pascal[static_cast<std::size_t>(i - 1) * 96 + j - 1] + (j < i ? pascal[static_cast<std::size_t>(i - 1) * 96 + j] : 0.0);
+            for (int j = 0; j <= i; ++j)
+                t[static_cast<std::size_t>(i) * 96 + j] = pascal[static_cast<std::size_t>(i) * 96 + j] * b[static_cast<std::size_t>(i - j)];
         }
         return t;
     }();
@@ -116,9 +118,9 @@ void bernoulli_polynomials(int n, double x, double* out) {
     xp[0] = 1.0;
     for (int j = 1; j <= n; ++j) xp[j] = xp[j - 1] * x;
     for (int m = 0; m <= n; ++m) {
-        const double* row = &pascal[static_cast<std::size_t>(m) * 96];
+        const double* row = &table[static_cast<std::size_t>(m) * 96];
         double acc = 0.0;
-        for (int j = 0; j <= m; ++j) acc += row[j] * b[m - j] * xp[j];
+        for (int j = 0; j <= m; ++j) acc += row[j] * xp[j];
         out[m] = acc;
     }
 }
