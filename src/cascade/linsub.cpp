@@ -111,98 +111,85 @@ void CascadeParams::validate() const {
 
 namespace {
 
-// Gaussian elimination with partial pivoting on split real/imaginary column-major arrays
-// (ld = n): A (n x n) is overwritten by its factors, U (n x nc) by the solution of A G = U.
-// Returns false for a singular matrix.  Column-oriented and vectorised over the rows.
-TF_KERNEL_INLINE bool lu_solve_split_body(int n, int nc, double* __restrict ar, double* __restrict ai, double* __restrict ur,
-                                          double* __restrict ui) {
+// Gaussian elimination with partial pivoting on the augmented system [A | U] (n rows, w = n + nc
+// columns), row-major split real/imaginary arrays: on return columns n..w-1 hold the solution of
+// A G = U.  Returns false for a singular matrix.  The row operations are contiguous and
+// vectorised.
+TF_KERNEL_INLINE bool lu_solve_split_body(int n, int w, double* __restrict ar, double* __restrict ai) {
     for (int k = 0; k < n; ++k) {
         int p = k;
-        double best = ar[k * n + k] * ar[k * n + k] + ai[k * n + k] * ai[k * n + k];
+        double best = ar[k * w + k] * ar[k * w + k] + ai[k * w + k] * ai[k * w + k];
         for (int i = k + 1; i < n; ++i) {
-            const double v = ar[k * n + i] * ar[k * n + i] + ai[k * n + i] * ai[k * n + i];
+            const double v = ar[i * w + k] * ar[i * w + k] + ai[i * w + k] * ai[i * w + k];
             if (v > best) {
                 best = v;
                 p = i;
             }
         }
         if (!(best > 0.0)) return false;
-        if (p != k) {
-            for (int j = 0; j < n; ++j) {
-                std::swap(ar[j * n + k], ar[j * n + p]);
-                std::swap(ai[j * n + k], ai[j * n + p]);
+        if (p != k)
+            for (int j = k; j < w; ++j) {
+                std::swap(ar[k * w + j], ar[p * w + j]);
+                std::swap(ai[k * w + j], ai[p * w + j]);
             }
-            for (int c = 0; c < nc; ++c) {
-                std::swap(ur[c * n + k], ur[c * n + p]);
-                std::swap(ui[c * n + k], ui[c * n + p]);
-            }
-        }
-        const double dr = ar[k * n + k] / best, di = -ai[k * n + k] / best;  // 1 / A(k, k)
-        double* __restrict lr = ar + k * n;
-        double* __restrict li = ai + k * n;
+        const double dr = ar[k * w + k] / best, di = -ai[k * w + k] / best;  // 1 / A(k, k)
+        const double* __restrict rkr = ar + k * w;
+        const double* __restrict rki = ai + k * w;
         for (int i = k + 1; i < n; ++i) {
-            const double r = lr[i] * dr - li[i] * di, m = lr[i] * di + li[i] * dr;
-            lr[i] = r;
-            li[i] = m;
-        }
-        for (int j = k + 1; j < n + nc; ++j) {
-            double* __restrict cr = j < n ? ar + j * n : ur + (j - n) * n;
-            double* __restrict ci = j < n ? ai + j * n : ui + (j - n) * n;
-            const double xr = cr[k], xi = ci[k];
-            for (int i = k + 1; i < n; ++i) {
-                cr[i] -= lr[i] * xr - li[i] * xi;
-                ci[i] -= lr[i] * xi + li[i] * xr;
+            double* __restrict rir = ar + i * w;
+            double* __restrict rii = ai + i * w;
+            const double lr = rir[k] * dr - rii[k] * di, li = rir[k] * di + rii[k] * dr;  // multiplier
+            for (int j = k + 1; j < w; ++j) {
+                rir[j] -= lr * rkr[j] - li * rki[j];
+                rii[j] -= lr * rki[j] + li * rkr[j];
             }
         }
     }
-    for (int c = 0; c < nc; ++c) {
-        double* __restrict cr = ur + c * n;
-        double* __restrict ci = ui + c * n;
-        for (int k = n; k-- > 0;) {
-            const double pr = ar[k * n + k], pi = ai[k * n + k], q = pr * pr + pi * pi;
-            const double xr = (cr[k] * pr + ci[k] * pi) / q, xi = (ci[k] * pr - cr[k] * pi) / q;
-            cr[k] = xr;
-            ci[k] = xi;
-            const double* __restrict lr = ar + k * n;
-            const double* __restrict li = ai + k * n;
-            for (int i = 0; i < k; ++i) {
-                cr[i] -= lr[i] * xr - li[i] * xi;
-                ci[i] -= lr[i] * xi + li[i] * xr;
+    for (int k = n; k-- > 0;) {
+        const double pr = ar[k * w + k], pi = ai[k * w + k], q = pr * pr + pi * pi;
+        for (int c = n; c < w; ++c) {
+            const double xr = (ar[k * w + c] * pr + ai[k * w + c] * pi) / q, xi = (ai[k * w + c] * pr - ar[k * w + c] * pi) / q;
+            ar[k * w + c] = xr;
+            ai[k * w + c] = xi;
+        }
+        for (int i = 0; i < k; ++i) {
+            const double mr = ar[i * w + k], mi = ai[i * w + k];
+            for (int c = n; c < w; ++c) {
+                ar[i * w + c] -= mr * ar[k * w + c] - mi * ai[k * w + c];
+                ai[i * w + c] -= mr * ai[k * w + c] + mi * ar[k * w + c];
             }
         }
     }
     return true;
 }
-TF_KERNEL_INLINE void lu_solve_split_call_body(int n, int nc, double* ar, double* ai, double* ur, double* ui, bool* ok) {
-    *ok = lu_solve_split_body(n, nc, ar, ai, ur, ui);
+TF_KERNEL_INLINE void lu_solve_split_call_body(int n, int w, double* ar, double* ai, bool* ok) {
+    *ok = lu_solve_split_body(n, w, ar, ai);
 }
-TF_DISPATCH(lu_solve_split_call, (int n, int nc, double* ar, double* ai, double* ur, double* ui, bool* ok),
-            (n, nc, ar, ai, ur, ui, ok))
+TF_DISPATCH(lu_solve_split_call, (int n, int w, double* ar, double* ai, bool* ok), (n, w, ar, ai, ok))
 
 // Solves A G = U (A n x n, U n x nc) for the small dense collocation systems.
 Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& U) {
-    const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols());
-    std::vector<double> buf(2 * static_cast<std::size_t>(n) * (n + nc));
+    const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols()), w = n + nc;
+    thread_local std::vector<double> buf;  // per-thread scratch
+    buf.resize(2 * static_cast<std::size_t>(n) * w);
     double* ar = buf.data();
-    double* ai = ar + static_cast<std::size_t>(n) * n;
-    double* ur = ai + static_cast<std::size_t>(n) * n;
-    double* ui = ur + static_cast<std::size_t>(n) * nc;
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            ar[j * n + i] = A(i, j).real();
-            ai[j * n + i] = A(i, j).imag();
+    double* ai = ar + static_cast<std::size_t>(n) * w;
+    for (int i = 0; i < n; ++i) {
+        for (int j = 0; j < n; ++j) {
+            ar[i * w + j] = A(i, j).real();
+            ai[i * w + j] = A(i, j).imag();
         }
-    for (int j = 0; j < nc; ++j)
-        for (int i = 0; i < n; ++i) {
-            ur[j * n + i] = U(i, j).real();
-            ui[j * n + i] = U(i, j).imag();
+        for (int c = 0; c < nc; ++c) {
+            ar[i * w + n + c] = U(i, c).real();
+            ai[i * w + n + c] = U(i, c).imag();
         }
+    }
     bool ok = false;
-    lu_solve_split_call(n, nc, ar, ai, ur, ui, &ok);
+    lu_solve_split_call(n, w, ar, ai, &ok);
     if (!ok) throw std::runtime_error("linsub: singular collocation matrix (internal error); please report the inputs");
     Eigen::MatrixXcd G(n, nc);
-    for (int j = 0; j < nc; ++j)
-        for (int i = 0; i < n; ++i) G(i, j) = cdouble(ur[j * n + i], ui[j * n + i]);
+    for (int c = 0; c < nc; ++c)
+        for (int i = 0; i < n; ++i) G(i, c) = cdouble(ar[i * w + n + c], ai[i * w + n + c]);
     return G;
 }
 
@@ -259,7 +246,9 @@ CascadeResult linsub(const CascadeParams& params) {
     const double th = p.stagger, s = p.gap_chord, M = p.mach;
 
     KernelMatrices km = kernel_matrices(p, sigma, col);
-    Eigen::MatrixXcd A = km.K + km.D.cwiseProduct(col.log_correction.cast<cdouble>());
+    Eigen::MatrixXcd A(n, n);
+    for (int l = 0; l < n; ++l)
+        for (int m = 0; m < n; ++m) A(m, l) = km.K(m, l) + km.D(m, l) * col.log_correction(m, l);
 
     CascadeResult res;
     res.n_points = n;
