@@ -495,8 +495,8 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         // H[p][k] = sum_{n >= max(p, 1)} P[n][p] Z[n][k] (P[n][p] = 0 for p > n); c[m] beyond
         // m = K + 4 is below the trimming threshold for |z| < z_h
         thread_local std::vector<double> Hr, Hi;
-        Hr.assign(static_cast<std::size_t>(Ls * KZp), 0.0);
-        Hi.assign(Hr.size(), 0.0);
+        Hr.resize(static_cast<std::size_t>(Ls * KZp));  // every entry that is read is written
+        Hi.resize(Hr.size());
         hurwitz_products(Pr.data(), Pi.data(), Z.data(), Ls, KZp, K, Hr.data(), Hi.data());
         {
             thread_local std::vector<double> mtr, mti, cr, ci;
@@ -973,7 +973,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             const double rho0 = (kTwoPi / s_) * (L.a + j0);
             const cdouble k0 = L.kappa_lin[wi] * rho0 + kappa0_ + kappa_c(1.0 / rho0);
             // split real/imaginary arrays: [z | e_re | e_im | es_re | es_im | acc_re | acc_im]
-            buf.assign(7 * nd, 0.0);
+            buf.resize(7 * nd);  // every array is written before it is read
             double* zd = buf.data();
             double *er = zd + nd, *ei = er + nd, *esr = ei + nd, *esi = esr + nd, *ar = esi + nd, *ai = ar + nd;
             double zmax = 0.0;
