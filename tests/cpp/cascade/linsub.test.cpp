@@ -3,6 +3,8 @@
 // kernel, symmetries, convergence and the resonance condition.
 #include <catch2/catch.hpp>
 
+#include "../closed_forms.hpp"
+
 #include <cmath>
 #include <complex>
 #include <random>
@@ -31,12 +33,7 @@ CascadeParams sc1(double ibpa_deg, int np = 0) {
 template <class A, class B>
 double maxdiff(const A& a, const B& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
-// Theodorsen C(k) = H1/(H1 + i H0), Hankel functions of the second kind (std special functions).
-cd theodorsen(double k) {
-    const cd H1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
-    const cd H0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
-    return H1 / (H1 + I * H0);
-}
+using turboflutter_test::theodorsen;  // Theodorsen C(k) (closed_forms.hpp)
 }  // namespace
 
 TEST_CASE("SC1 at sigma = 0 reproduces the reference LINSUB matrix", "[cascade][reference]") {

@@ -12,6 +12,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../closed_forms.hpp"
+
 #include "turboflutter/cascade/linsub.hpp"
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/energy.hpp"
@@ -30,19 +32,8 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
 const cd I(0.0, 1.0);
 
-cd theodorsen(double k) {
-    const cd h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
-    const cd h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
-    return h1 / (h1 + I * h0);
-}
-
-double theodorsen_plunge_damping(double lambda) { return 2.0 * kPi * lambda * theodorsen(lambda / 2.0).real(); }
-
-double theodorsen_pitch_damping(double lambda, double x) {
-    const double k = lambda / 2.0, a = 2.0 * x - 1.0;
-    const cd C = theodorsen(k);
-    return -(kPi / 2.0) * (-k * (0.5 - a) + 2.0 * (a + 0.5) * (C.imag() + C.real() * k * (0.5 - a)));
-}
+using turboflutter_test::theodorsen_pitch_damping;
+using turboflutter_test::theodorsen_plunge_damping;
 
 tc::CascadeParams isolated(double lambda, double axis) {
     tc::CascadeParams p;

@@ -17,6 +17,8 @@
 
 #include <catch2/catch.hpp>
 
+#include "../closed_forms.hpp"
+
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/energy.hpp"
 
@@ -33,11 +35,7 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 const cd I(0.0, 1.0);
 
-cd theodorsen(double k) {
-    const cd h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
-    const cd h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
-    return h1 / (h1 + I * h0);
-}
+using turboflutter_test::theodorsen;
 
 // Isolated flat plate, LINSUB normalisation, about the leading edge (README closed forms).
 Eigen::Matrix2cd isolated_plate_le(double lambda) {
@@ -50,16 +48,8 @@ Eigen::Matrix2cd isolated_plate_le(double lambda) {
     return m;
 }
 
-double theodorsen_plunge_damping(double lambda) {
-    return 2.0 * kPi * lambda * theodorsen(lambda / 2.0).real();
-}
-
-double theodorsen_pitch_damping(double lambda, double x) {
-    const double k = lambda / 2.0;
-    const double a = 2.0 * x - 1.0;
-    const cd C = theodorsen(k);
-    return -(kPi / 2.0) * (-k * (0.5 - a) + 2.0 * (a + 0.5) * (C.imag() + C.real() * k * (0.5 - a)));
-}
+using turboflutter_test::theodorsen_pitch_damping;
+using turboflutter_test::theodorsen_plunge_damping;
 
 // Eq. 4.5, 4.7, 4.10-4.13 literally: coefficients about the leading edge, C_L = 2 f/(rho U^2 c) etc.
 double work_eq45(const Eigen::Matrix2cd& c_le, double lambda, cd ybar, cd thbar, double x, int n) {

@@ -1,5 +1,7 @@
 #include <catch2/catch.hpp>
 
+#include "../closed_forms.hpp"
+
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
@@ -32,11 +34,7 @@ struct Section {
     double m() const { return mu * M_PI * rho * b * b; }
 };
 
-cd theodorsen_c(double k) {
-    const cd h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
-    const cd h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
-    return h1 / (h1 + cd(0, 1) * h0);
-}
+cd theodorsen_c(double k) { return turboflutter_test::theodorsen(k); }
 
 // Z(w, U) / w^2 = K/w^2 - M + aero/w^2 with unit-amplitude harmonic h, alpha
 Eigen::Matrix2cd section_b(const Section& s, double k) {
