@@ -149,8 +149,9 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
 }
 
 void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
-    // tail_merged for every point with |z| < zh_min, one side (wave) at a time, vectorised over
-    // the points: the exponentials by cexp_many, the power series by Horner
+    // both lattices' Hurwitz tails for every point with |z| < zh_min, one side (wave) at a time,
+    // vectorised over the points: exp(z kappa0) (sum_L P0 exp(-t a') / (1 - exp(-t)) + reg(z) +
+    // log|z| lg(z)) with the merged regular and log power series; the exponentials by cexp_many
     // per-thread scratch (no reentrancy: this function calls nothing that uses it)
     thread_local std::vector<double> zz, xr, xi, er, ei, pr, pi, ar, ai, br, bi;
     thread_local std::vector<int> idx;
@@ -232,22 +233,6 @@ void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
     }
 }
 
-cdouble SmithKernel::tail_merged(int wave, double z) const {
-    const int wi = wave - 1;
-    cdouble phi = 0.0;
-    for (const Lattice& L : lat_) {
-        const cdouble t = -L.kappa_lin[wi] * (kTwoPi / s_) * z;
-        phi += L.P[wi][0] * std::exp(-t * L.a_tail) / (-cexpm1(-t));
-    }
-    cdouble reg = 0.0, lg = 0.0;
-    const auto& c = merged_c_[wi];
-    const auto& d = merged_d_[wi];
-    for (std::size_t m = c.size(); m-- > 0;) {
-        reg = reg * z + c[m];
-        lg = lg * z + d[m];
-    }
-    return std::exp(z * kappa0_) * (phi + reg + std::log(std::abs(z)) * lg);
-}
 
 double SmithKernel::beta_r(long r) const { return (sigma_ - kTwoPi * static_cast<double>(r)) / s_; }
 
@@ -596,11 +581,21 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
     double err = 0.0;
     std::vector<std::pair<int, int>> direct;  // entries summed term by term
     // entries close to the diagonal: both lattices' tails from the merged Hurwitz series
-    for (Eigen::Index l = 0; l < nl; ++l)
-        for (Eigen::Index m = 0; m < nm; ++m) {
-            const double z = xp[m] - x[l];
-            if (std::abs(z) < zh_min_) K(m, l) += tail_merged(side(m, l), z);
-        }
+    {
+        std::vector<double> zs;
+        std::vector<Eigen::Index> at;
+        for (Eigen::Index l = 0; l < nl; ++l)
+            for (Eigen::Index m = 0; m < nm; ++m) {
+                const double z = xp[m] - x[l];
+                if (std::abs(z) < zh_min_) {
+                    zs.push_back(z);
+                    at.push_back(l * nm + m);
+                }
+            }
+        std::vector<cdouble> near(zs.size(), 0.0);
+        near_tail(zs.data(), static_cast<int>(zs.size()), near.data());
+        for (std::size_t i = 0; i < zs.size(); ++i) K.data()[at[i]] += near[i];
+    }
     for (int li = 0; li < 2; ++li) {
         const Lattice& L = lat_[li];
         err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
@@ -835,6 +830,28 @@ void horner_many(const std::vector<cdouble>& c, const double* z, std::size_t n, 
 }
 }  // namespace
 
+void SmithKernel::log_values(const LogRep& rep, const double* z, std::size_t n, double* re, double* im) const {
+    for (std::size_t i = 0; i < n; ++i) re[i] = im[i] = 0.0;
+    if (lambda_ == 0.0) return;
+    if (!rep.taylor.empty()) {
+        horner_many(rep.taylor, z, n, re, im);
+        return;
+    }
+    std::vector<double> xr(n), xi(n), er(n), ei(n);
+    for (std::size_t t = 0; t < rep.w.size(); ++t) {
+        for (std::size_t i = 0; i < n; ++i) {
+            xr[i] = rep.k[t].real() * z[i];
+            xi[i] = rep.k[t].imag() * z[i];
+        }
+        cexp_many(xr.data(), xi.data(), n, er.data(), ei.data());
+        const double wr = rep.w[t].real(), wi = rep.w[t].imag();
+        for (std::size_t i = 0; i < n; ++i) {
+            re[i] += wr * er[i] - wi * ei[i];
+            im[i] += wr * ei[i] + wi * er[i];
+        }
+    }
+}
+
 void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                            Eigen::MatrixXcd& D, double& err) const {
     const Eigen::Index nm = xp.size(), nl = x.size();
@@ -850,7 +867,7 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
         std::vector<double> z(ne), re(ne), im(ne);
         for (Eigen::Index l = 0; l < nl; ++l)
             for (Eigen::Index m = 0; m < nm; ++m) z[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
-        horner_many(rep.taylor, z.data(), ne, re.data(), im.data());
+        log_values(rep, z.data(), ne, re.data(), im.data());
         for (Eigen::Index l = 0; l < nl; ++l)
             for (Eigen::Index m = 0; m < nm; ++m) {
                 const std::size_t i = static_cast<std::size_t>(l * nm + m);
@@ -1106,10 +1123,10 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
         const std::size_t n = p.idx[si].size();
         if (N == 0 || n == 0) continue;
         std::vector<double> node(static_cast<std::size_t>(N)), bw(static_cast<std::size_t>(N));
+        const double* cosrow = &chebyshev_cos(N)[static_cast<std::size_t>(N)];  // the nodes' own table
         for (int j = 0; j < N; ++j) {
-            const double th = kPi * (j + 0.5) / N;
-            node[static_cast<std::size_t>(j)] = std::cos(th);
-            bw[static_cast<std::size_t>(j)] = (j % 2 == 0 ? 1.0 : -1.0) * std::sin(th);
+            node[static_cast<std::size_t>(j)] = cosrow[j];
+            bw[static_cast<std::size_t>(j)] = (j % 2 == 0 ? 1.0 : -1.0) * std::sin(kPi * (j + 0.5) / N);
         }
         auto& M = p.M[si];
         M.assign(static_cast<std::size_t>(N) * n, 0.0);
@@ -1256,16 +1273,6 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         rho_val[1] = rho[1];
     }
     const LogRep rep = log_rep(std::max(zlen[0], zlen[1]));
-    auto logc = [&](double z) {
-        if (lambda_ == 0.0) return cdouble(0.0);
-        cdouble acc = 0.0;
-        if (!rep.taylor.empty()) {
-            for (std::size_t k = rep.taylor.size(); k-- > 0;) acc = acc * z + rep.taylor[k];
-        } else {
-            for (std::size_t i = 0; i < rep.w.size(); ++i) acc += rep.w[i] * std::exp(rep.k[i] * z);
-        }
-        return acc;
-    };
     const double C = cauchy_coefficient();
     std::vector<double> nodev[2];  // per node: R re, R im, D re, D im
     int nc[2] = {0, 0};
@@ -1294,17 +1301,9 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         values(zn.data(), ntot, Kn.data(), terms);
         // log coefficient at the nodes
         thread_local std::vector<double> dnr, dni;
-        dnr.assign(static_cast<std::size_t>(ntot), 0.0);
-        dni.assign(static_cast<std::size_t>(ntot), 0.0);
-        if (lambda_ != 0.0 && !rep.taylor.empty()) {
-            horner_many(rep.taylor, zn.data(), zn.size(), dnr.data(), dni.data());
-        } else if (lambda_ != 0.0) {
-            for (std::size_t j = 0; j < zn.size(); ++j) {
-                const cdouble d = logc(zn[j]);
-                dnr[j] = d.real();
-                dni[j] = d.imag();
-            }
-        }
+        dnr.resize(static_cast<std::size_t>(ntot));
+        dni.resize(static_cast<std::size_t>(ntot));
+        log_values(rep, zn.data(), zn.size(), dnr.data(), dni.data());
         interp_err = 0.0;
         for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
             const int N = nc[si];

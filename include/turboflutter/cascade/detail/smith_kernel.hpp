@@ -121,6 +121,8 @@ private:
     };
     LogRep log_rep(double zext) const;  // cached per thread (independent of sigma)
     LogRep log_rep_uncached(double zext) const;
+    /// D(z[i]) from a representation (Taylor series or exponentials), split into re, im.
+    void log_values(const LogRep& rep, const double* z, std::size_t n, double* re, double* im) const;
     /// Kernel K(z) (without D(z) log|z| removed) at n points z[i] != 0, term by term per point.
     void values(const double* z, int n, cdouble* out, long& terms) const;
 
@@ -132,8 +134,8 @@ private:
     // both lattices' Hurwitz tails merged, per wave, for |z| < min(z_h): regular and log|z| series
     std::vector<cdouble> merged_c_[2], merged_d_[2];
     double zh_min_ = 0.0;
-    cdouble tail_merged(int wave, double z) const;
-    /// out[i] += tail_merged(side of z[i], z[i]) for every |z[i]| < zh_min (vectorised).
+    /// out[i] += both lattices' merged Hurwitz tails at z[i] (on its side) for every
+    /// |z[i]| < zh_min (vectorised).
     void near_tail(const double* z, int n, cdouble* out) const;
 };
 
