@@ -1,6 +1,6 @@
 // SC1 (Standard Configuration 1) at IBPA = 0: prints LINSUB's 5x5 coefficient matrix.
 // C++ twin of examples/python/01_sc1_coefficients.py.
-#include <turboflutter/cascade/linsub.hpp>
+#include <turboflutter/cascade.hpp>
 #include <turboflutter/core/version.hpp>
 
 #include <cmath>

@@ -6,7 +6,7 @@
 // Usage: example_04_sc10_bending_ibpa [output_dir | file.png]   (default: current directory)
 #include "02_png_plot.hpp"
 
-#include <turboflutter/cascade/linsub.hpp>
+#include <turboflutter/cascade.hpp>
 #include <turboflutter/energy.hpp>
 
 #include <cmath>

@@ -9,7 +9,7 @@
 // program prints what this rotor does.
 //
 // Usage: example_05_mistuned_rotor [output.png | output-directory]   (default: ./05_mistuned_rotor.png)
-#include <turboflutter/cascade/linsub.hpp>
+#include <turboflutter/cascade.hpp>
 #include <turboflutter/rotor.hpp>
 
 #include "02_png_plot.hpp"
