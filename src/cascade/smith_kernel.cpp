@@ -1090,8 +1090,7 @@ std::uint64_t hash_points(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eig
 
 const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                               const int nc[2], const double zlen[2]) {
-    thread_local std::vector<InterpPlan> cache;
-    thread_local std::size_t next = 0;
+    thread_local std::vector<InterpPlan> cache;  // oldest first
     const std::uint64_t h = hash_points(xp, x);
     for (const InterpPlan& p : cache)
         if (p.hash == h && p.nm == xp.size() && p.nl == x.size() && p.nc[0] == nc[0] && p.nc[1] == nc[1] &&
@@ -1150,21 +1149,24 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
                 M[static_cast<std::size_t>(j) * n + k] = hit >= 0 ? (j == hit ? 1.0 : 0.0) : t[static_cast<std::size_t>(j)] / sum;
         }
     }
-    // at most four plans of at most 512k weights (4 MB) each are kept; a larger plan (hundreds
-    // of collocation points) lives in one slot that the next large plan overwrites
-    if (p.M[0].size() + p.M[1].size() > (1u << 19)) {
+    // at most 16 plans and 512k weights (4 MB) in all are kept, the oldest dropped first (a
+    // blade row's strips cycle through a dozen geometries, and so node counts); a larger plan
+    // (hundreds of collocation points) lives in one slot that the next large plan overwrites
+    constexpr std::size_t kMaxWeights = std::size_t(1) << 19;
+    const std::size_t weights = p.M[0].size() + p.M[1].size();
+    if (weights > kMaxWeights) {
         thread_local InterpPlan large;
         large = std::move(p);
         return large;
     }
-    if (cache.size() < 4) {
-        cache.push_back(std::move(p));
-        return cache.back();
-    }
-    cache[next] = std::move(p);
-    const InterpPlan& r = cache[next];
-    next = (next + 1) % cache.size();
-    return r;
+    auto total = [&] {
+        std::size_t t = 0;
+        for (const InterpPlan& q : cache) t += q.M[0].size() + q.M[1].size();
+        return t;
+    };
+    while (!cache.empty() && (cache.size() >= 16 || total() + weights > kMaxWeights)) cache.erase(cache.begin());
+    cache.push_back(std::move(p));
+    return cache.back();
 }
 
 // y_c[k] = sum_j M[j n + k] v_c[j] for four node vectors at once, vectorised over the entries
@@ -1217,6 +1219,9 @@ TF_KERNEL_INLINE void interp_apply_body(const double* __restrict M, int N, std::
 TF_DISPATCH(interp_apply, (const double* M, int N, std::size_t n, const double* v, double* y0, double* y1, double* y2, double* y3), (M, N, n, v, y0, y1, y2, y3))
 }  // namespace
 
+// interpolation pays when a side needs fewer nodes than about 0.9 times its entries (measured:
+// a node costs as much as an entry of fill_direct, plus the node-to-entry products)
+constexpr double kInterpShare = 0.9;
 bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
                                     const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::MatrixXcd& K,
                                     Eigen::MatrixXcd& D, KernelStats& stats) const {
@@ -1284,7 +1289,7 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             nc[si] = 0;
             if (count[si] == 0) continue;
             const double need = (attempt == 0 ? 30.0 : 37.0) / std::log(rho[si]) + (attempt == 0 ? 3.0 : 6.0);
-            if (!(need <= 0.5 * static_cast<double>(count[si]) && need <= 160.0)) return false;
+            if (!(need <= kInterpShare * static_cast<double>(count[si]) && need <= 160.0)) return false;
             nc[si] = std::max(8, static_cast<int>(std::ceil(need)));
         }
         const int ntot = nc[0] + nc[1];
@@ -1368,6 +1373,34 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
     for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
     stats.truncation_error = std::max(stats.truncation_error, err);
     return true;
+}
+
+void SmithKernel::fill_direct(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                              Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const {
+    const Eigen::Index nm = xp.size(), nl = x.size();
+    const std::size_t ne = static_cast<std::size_t>(nm * nl);
+    thread_local std::vector<double> zs, dr, di;  // per-thread scratch, column-major entries
+    zs.resize(ne);
+    dr.resize(ne);
+    di.resize(ne);
+    double zext = 0.0;
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) {
+            const double z = xp[m] - x[l];
+            zs[static_cast<std::size_t>(l * nm + m)] = z;
+            zext = std::max(zext, std::abs(z));
+        }
+    K.resize(nm, nl);
+    D.resize(nm, nl);
+    long terms = 0;
+    values(zs.data(), static_cast<int>(ne), K.data(), terms);
+    const LogRep rep = log_rep(zext);
+    log_values(rep, zs.data(), ne, dr.data(), di.data());
+    for (std::size_t i = 0; i < ne; ++i) D.data()[i] = cdouble(dr[i], di[i]);
+    stats.terms += terms;
+    double err = rep.err;
+    for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
+    stats.truncation_error = std::max(stats.truncation_error, err);
 }
 
 cdouble SmithKernel::value(double z) const {

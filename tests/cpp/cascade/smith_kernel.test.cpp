@@ -104,3 +104,27 @@ TEST_CASE("interpolated kernel matrix equals the entry-by-entry sum", "[cascade]
     turboflutter::cascade::detail::KernelStats st;
     CHECK_FALSE(tight.fill_interpolated(xp, x, K, D, st));
 }
+
+TEST_CASE("kernel matrix summed per point equals the entry-by-entry sum", "[cascade][kernel][direct]") {
+    // fill_direct evaluates every entry with the vectorised per-point evaluator (the one the
+    // Chebyshev nodes use); fill sums separable exponentials per entry: two implementations of
+    // the same series, same matrices to 1e-13 of the largest entry.
+    struct Case { double s, th, M, lam, sig; int n; };
+    for (const Case& c : {Case{0.75, 55, 0.18, 0.244, 72.0, 10}, Case{0.9, 42, 0.67, 1.3, -15.0, 12},
+                          Case{0.3, 75, 0.9, 1.0, 28.6, 16}, Case{1.0, -30, 0.7, 1.5, -120.0, 8},
+                          Case{0.75, 55, 0.18, 0.0, 40.0, 12}, Case{20.0, 0, 0.4, 1.0, 180.0, 6}}) {
+        const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
+        Eigen::VectorXd x(c.n), xp(c.n);
+        for (int l = 0; l < c.n; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / c.n));
+        for (int m = 0; m < c.n; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / (2.0 * c.n)));
+        Eigen::MatrixXcd K1, D1, K2, D2;
+        turboflutter::cascade::detail::KernelStats s1, s2;
+        k.fill(xp, x, K1, D1, s1);
+        k.fill_direct(xp, x, K2, D2, s2);
+        INFO("case s=" << c.s << " th=" << c.th << " M=" << c.M << " lam=" << c.lam << " sig=" << c.sig);
+        const double scale = K1.cwiseAbs().maxCoeff();
+        CHECK((K1 - K2).cwiseAbs().maxCoeff() <= 1e-13 * scale);
+        CHECK((D1 - D2).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1e-3, D1.cwiseAbs().maxCoeff()));
+        CHECK(s2.truncation_error < 1e-11);
+    }
+}

@@ -74,6 +74,13 @@ public:
     bool fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                            Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const;
 
+    /// Same matrices as `fill`, every entry summed by the per-point evaluator of the Chebyshev
+    /// nodes (window harmonics, Hurwitz and direct tails vectorised over the entries): the
+    /// choice when interpolation would not save work (few collocation points, or tight, highly
+    /// staggered cascades).
+    void fill_direct(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                     Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const;
+
     /// Kernel at one point (same algorithm as fill).
     cdouble value(double z) const;
     /// Coefficient D(z) of log|z| in K(z), as an analytic function of z (branch-cut integral).
