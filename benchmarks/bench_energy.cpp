@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
         std::printf("360-point damping curve, %s:\n"
                     "  curve min %.3f ms, median %.3f ms (%.1f us per IBPA; n_points %d) -> target <= 10 ms: %s\n"
                     "  the 360 cascade::linsub solves alone: min %.3f ms, median %.3f ms\n",
-                    c.name, t.first, t.second, 1e3 * t.first / 360.0, tc::default_n_points(c.lambda),
+                    c.name, t.first, t.second, 1e3 * t.first / 360.0, tc::default_n_points_for(p),
                     t.first <= 10.0 ? "met" : "NOT met", ts.first, ts.second);
     }
 

@@ -46,8 +46,10 @@ void bind_cascade(py::module_& m) {
     m.def("parse_kernel", &tc::parse_kernel, py::arg("name"),
           "Kernel from 'auto' | 'smith' | 'whitehead'; ValueError otherwise.");
     m.def("kernel_name", &tc::kernel_name, py::arg("kernel"), "Lower-case name of a kernel.");
-    m.def("default_n_points", &tc::default_n_points, py::arg("reduced_frequency"),
-          "Default (converged) number of collocation points for a reduced frequency.");
+    m.def("default_n_points", &tc::default_n_points, py::arg("reduced_frequency"), py::arg("mach") = 0.0,
+          "Collocation points of an open cascade: ceil(9 + 1.25 lambda / (1 - M^2)), in [8, 256].");
+    m.def("default_n_points_for", &tc::default_n_points_for, py::arg("params"),
+          "Collocation points used when n_points = 0: default_n_points(lambda, M), raised for tight cascades.");
     m.def("wrap_ibpa", &tc::wrap_ibpa, py::arg("sigma"), "Wrap an angle [rad] to (-pi, pi].");
 
     py::class_<tc::CascadeParams>(m, "CascadeParams", "Inputs of one cascade solve (angles in radians).")

@@ -37,20 +37,27 @@ std::string kernel_name(Kernel k) {
     return "auto";
 }
 
-int default_n_points(double reduced_frequency) {
-    if (!(reduced_frequency <= 2.0)) return 40;
-    return 24;
+int default_n_points(double reduced_frequency, double mach) {
+    // The solution varies along the chord on the scale of the acoustic wavenumbers, about
+    // lambda / (1 - M^2), and the collocation error falls super-geometrically once n_points
+    // resolves it.  Calibrated on open cascades (s/c 3 and 10, stagger 0-60 deg, M 0-0.95,
+    // lambda 0.5-5): n = 9 + 1.25 lambda / (1 - M^2) gives <= 1e-11 relative error, one to
+    // three points above the smallest n that does.
+    if (!(reduced_frequency >= 0.0) || !(mach >= 0.0 && mach < 1.0)) return 8;
+    const double k = reduced_frequency / (1.0 - mach * mach);
+    return static_cast<int>(std::min(256.0, std::max(8.0, std::ceil(9.0 + 1.25 * k))));
 }
 
 int default_n_points_for(const CascadeParams& p) {
-    const int base = default_n_points(p.reduced_frequency);
-    // distance of the nearest neighbouring-blade singularity from the z-range [-1, 1]
+    const int base = default_n_points(p.reduced_frequency, p.mach);
+    // distance d of the nearest neighbouring-blade singularity z = s sin(th) +- i B s cos(th)
+    // from the chord [0, 1]: the error falls like exp(-4.3 d n); n = 2.5 + 6.5 / d gives
+    // <= 1e-11 (calibrated on 30 geometries with d from 0.034 to 0.68, M 0.3-0.9)
     const double B = std::sqrt(1.0 - p.mach * p.mach);
     const double re = std::abs(p.gap_chord * std::sin(p.stagger));
     const double im = B * p.gap_chord * std::abs(std::cos(p.stagger));
     const double d = re <= 1.0 ? im : std::hypot(re - 1.0, im);
-    // collocation error ~ exp(-4.3 d n) (measured): n = 5.5 / d gives ~1e-10
-    const double need = 5.5 / std::max(d, 1e-3);
+    const double need = 2.5 + 6.5 / std::max(d, 1e-3);
     return static_cast<int>(std::min(256.0, std::max(static_cast<double>(base), std::ceil(need))));
 }
 
@@ -209,7 +216,7 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     if (k == Kernel::Smith) {
         detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma);
         detail::KernelStats st;
-        if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill(col.xp, col.x, km.K, km.D, st);
+        if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill_direct(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;
         km.err = st.truncation_error;
     } else {

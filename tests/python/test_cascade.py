@@ -110,7 +110,8 @@ def test_convergence_default_points_tight_cascade():
     kw = dict(gap_chord=0.361, stagger_deg=-63.7, mach=0.782, reduced_frequency=0.667, ibpa_deg=-65.25)
     d = tf.linsub(**kw)
     fine = tf.linsub(**kw, n_points=2 * d.n_points).coefficients
-    assert d.n_points > 24
+    # the neighbouring blades come close to the chord: more points than an open cascade needs
+    assert d.n_points > tf._core.cascade.default_n_points(0.667, 0.782)
     assert np.abs(d.coefficients - fine).max() <= 1e-8 * np.abs(fine).max()
 
 

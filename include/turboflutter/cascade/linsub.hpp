@@ -44,14 +44,18 @@ Kernel parse_kernel(const std::string& name);
 /// Lower-case name of a kernel.
 std::string kernel_name(Kernel k);
 
-/// Baseline number of collocation points for a well-spaced cascade (24 for lambda <= 2, else 40).
-int default_n_points(double reduced_frequency);
+/// Number of collocation points for an open cascade (neighbouring blades far from the chord):
+/// ceil(9 + 1.25 lambda / (1 - M^2)), at least 8, at most 256 — the chordwise acoustic
+/// wavenumber scale lambda / (1 - M^2) sets the resolution; calibrated for <= 1e-11 relative
+/// error of the coefficient matrix (the requirement is 1e-8 for lambda <= 2, 1e-6 up to 5).
+int default_n_points(double reduced_frequency, double mach = 0.0);
 
 struct CascadeParams;
-/// Number of collocation points used when `n_points` = 0: the baseline, raised for tight
-/// cascades, where the neighbouring blades' vortices (at z = +-s sin(theta) +- i B s cos(theta),
-/// B = sqrt(1 - M^2)) come close to the chord and slow the convergence; aims at <= 1e-8 relative
-/// error for lambda <= 2 and <= 1e-6 up to lambda = 5.  At most 256.
+/// Number of collocation points used when `n_points` = 0: default_n_points(lambda, M), raised
+/// for tight cascades, where the neighbouring blades' vortices (at z = +-s sin(theta) +-
+/// i B s cos(theta), B = sqrt(1 - M^2)) come close to the chord [0, 1] at a distance d and the
+/// error falls like exp(-4.3 d n): at least 2.5 + 6.5 / d.  Aims at <= 1e-11 relative error
+/// (measured); at most 256.
 int default_n_points_for(const CascadeParams& params);
 
 /// Inputs of one cascade solve.  Angles in radians.

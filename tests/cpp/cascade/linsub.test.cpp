@@ -170,7 +170,7 @@ TEST_CASE("convergence in the number of collocation points", "[cascade][converge
         p.n_points = 2 * d.n_points;
         const Coeff5 fine = linsub(p).coefficients;
         INFO("tight cascade s=" << t.s << " n_points=" << d.n_points);
-        CHECK(d.n_points > default_n_points(t.lam));
+        CHECK(d.n_points > default_n_points(t.lam, t.M));
         CHECK(maxdiff(d.coefficients, fine) <= 1e-8 * fine.cwiseAbs().maxCoeff());
     }
     for (double lam : {3.0, 5.0}) {
@@ -190,6 +190,37 @@ TEST_CASE("convergence in the number of collocation points", "[cascade][converge
         const double e = maxdiff(linsub(p).coefficients, fine);
         CHECK(e < 0.2 * prev);
         prev = e;
+    }
+}
+
+TEST_CASE("default n_points meets the accuracy targets on random cascades", "[cascade][convergence]") {
+    // seeded random geometries, Mach numbers and frequencies: the default against a reference
+    // with twice the points plus 16 (<= 1e-8 relative for lambda <= 2, <= 1e-6 up to lambda = 5;
+    // the rule aims at 1e-11)
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    while (checked < 40) {
+        CascadeParams p;
+        p.gap_chord = 0.4 + 2.6 * u(rng);
+        p.stagger = (-70.0 + 140.0 * u(rng)) * kDeg;
+        p.mach = 0.95 * u(rng);
+        p.reduced_frequency = 5.0 * u(rng);
+        p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+        CascadeResult d;
+        try {
+            d = linsub(p);
+        } catch (const turboflutter::InvalidArgument&) {
+            continue;  // an exact resonance (practically never)
+        }
+        if (d.n_points > 100) continue;  // keep the references affordable
+        p.n_points = 2 * d.n_points + 16;
+        const Coeff5 fine = linsub(p).coefficients;
+        const double tol = p.reduced_frequency <= 2.0 ? 1e-8 : 1e-6;
+        INFO("s=" << p.gap_chord << " th=" << p.stagger / kDeg << " M=" << p.mach << " lam=" << p.reduced_frequency
+                  << " sig=" << p.ibpa / kDeg << " n=" << d.n_points);
+        CHECK(maxdiff(d.coefficients, fine) <= 1e-2 * tol * fine.cwiseAbs().maxCoeff());
+        ++checked;
     }
 }
 
