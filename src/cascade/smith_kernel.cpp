@@ -167,7 +167,7 @@ void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
         for (auto* v : {&xr, &xi, &er, &ei, &pr, &pi, &ar, &ai, &br, &bi}) v->assign(m, 0.0);
         for (const Lattice& L : lat_) {
             const cdouble tau = -L.kappa_lin[wi] * (kTwoPi / s_);  // t = tau z
-            const cdouble P0 = L.P[wi][0];
+            const cdouble P0 = L.P0[wi];
             // numerator exp(-t a')
             for (std::size_t k = 0; k < m; ++k) {
                 xr[k] = -tau.real() * L.a_tail * zz[k];
@@ -397,10 +397,12 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
         const double sw = wave == 1 ? -1.0 : 1.0;
         const int wi = wave - 1;
         L.kappa_lin[wi] = (kI * (g * sin_) - sw * B_ * cos_) / (1.0 - mx2_);
-        L.P[wi] = hit->P[wi];
+        L.P0[wi] = hit->P[wi][0];
     }
+    // (hit stays valid to the end of this function: no other cache lookup happens before)
+    const std::vector<cdouble>* Pc = hit->P;
     {
-        const std::vector<cdouble>& P = L.P[1];
+        const std::vector<cdouble>& P = Pc[1];
         // estimate of the truncation of the asymptotic expansion (relative to |A0|)
         {
             double last = 0.0;
@@ -469,7 +471,7 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
             sfac *= s_ / kTwoPi;
             double pmax = 0.0;
             for (int p = 0; p <= n; ++p) {
-                const cdouble Pnp = L.P[wi][n * Ls + p] * sfac;
+                const cdouble Pnp = Pc[wi][n * Ls + p] * sfac;
                 Pr[static_cast<std::size_t>(n * Ls + p)] = Pnp.real();
                 Pi[static_cast<std::size_t>(n * Ls + p)] = Pnp.imag();
                 pmax = std::max(pmax, std::norm(Pnp));
@@ -523,7 +525,7 @@ cdouble SmithKernel::tail_hurwitz(const Lattice& L, int wave, double z) const {
     const int wi = wave - 1;
     const cdouble tau = -L.kappa_lin[wi] * (kTwoPi / s_);
     const cdouble t = tau * z;
-    const cdouble A0 = L.P[wi][0];
+    const cdouble A0 = L.P0[wi];
     // n = 0: sum_j exp(-t (j + a')) = exp(-t a') / (1 - exp(-t))
     const cdouble phi0 = std::exp(-t * L.a_tail) / (-cexpm1(-t));
     cdouble reg = 0.0, lg = 0.0;
@@ -801,12 +803,29 @@ SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
             term *= kz / nk;
             ++nk;
         }
+        // taylor[k] = sum_i w_i k_i^k / k!, the terms' powers advanced together (split arrays,
+        // vectorised over the terms)
+        const std::size_t m = rep.w.size();
+        std::vector<double> pr(m), pi(m), kr(m), ki(m);
+        for (std::size_t i = 0; i < m; ++i) {
+            pr[i] = rep.w[i].real();
+            pi[i] = rep.w[i].imag();
+            kr[i] = rep.k[i].real();
+            ki[i] = rep.k[i].imag();
+        }
         rep.taylor.assign(static_cast<std::size_t>(nk), 0.0);
-        for (std::size_t i = 0; i < rep.w.size(); ++i) {
-            cdouble pk = rep.w[i];
-            for (int k = 0; k < nk; ++k) {
-                rep.taylor[static_cast<std::size_t>(k)] += pk;
-                pk *= rep.k[i] / static_cast<double>(k + 1);
+        for (int k = 0; k < nk; ++k) {
+            double sr = 0.0, si = 0.0;
+            for (std::size_t i = 0; i < m; ++i) {
+                sr += pr[i];
+                si += pi[i];
+            }
+            rep.taylor[static_cast<std::size_t>(k)] = cdouble(sr, si);
+            const double inv = 1.0 / (k + 1);
+            for (std::size_t i = 0; i < m; ++i) {
+                const double a = (pr[i] * kr[i] - pi[i] * ki[i]) * inv, b = (pr[i] * ki[i] + pi[i] * kr[i]) * inv;
+                pr[i] = a;
+                pi[i] = b;
             }
         }
     }
@@ -885,8 +904,8 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
 
 namespace {
 // One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2,
-// |dk z| < 1e-3: Taylor series to sixth order), then acc += amp e.  Split real/imaginary arrays,
-// vectorised.
+// |dk z| < 1e-2: Taylor series to sixth order, remainder below (1e-2)^7 / 7! ~ 2e-18), then
+// acc += amp e.  Split real/imaginary arrays, vectorised.
 TF_KERNEL_INLINE void direct_step_body(std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
                  double* __restrict er, double* __restrict ei, const double* __restrict esr, const double* __restrict esi,
                  double* __restrict ar, double* __restrict ai) {
@@ -1019,7 +1038,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
                     const cdouble kcv = kappa_c(1.0 / rho);
                     dk = kcv - kcv_prev;
                     kcv_prev = kcv;
-                    if ((std::abs(dk.real()) + std::abs(dk.imag())) * zmax > 1e-3) {  // rare: exact step
+                    if ((std::abs(dk.real()) + std::abs(dk.imag())) * zmax > 1e-2) {  // rare: exact step
                         for (std::size_t k = 0; k < active; ++k) {
                             const cdouble v = cdouble(er[k], ei[k]) * cdouble(esr[k], esi[k]) * std::exp(dk * zd[k]);
                             er[k] = v.real();

@@ -104,7 +104,7 @@ private:
         double asym_error = 0.0;
         // per wave (index 0: wave 1, 1: wave 2)
         cdouble kappa_lin[2];
-        std::vector<cdouble> P[2];  // P[(n)*(n_asym+1) + p]
+        cdouble P0[2];              // leading asymptotic coefficient A_0 per wave
         std::vector<cdouble> c[2];  // regular power series in z of the Hurwitz tail
         std::vector<cdouble> d[2];  // log power series
         double t_h = 1.0;           // |t| below which the Hurwitz series is used
