@@ -13,7 +13,10 @@
 ///      frequency; RootSelection::Mac: the root given to structural mode k by the one-to-one
 ///      MAC assignment of the P roots to the P structural modes (tracking.hpp);
 ///   5. w_k <- Im s (eq. 6.12), accelerated by a secant step on r(w) = Im s(w) - w after the
-///      second solve; stop when |Im s - w| <= tol * w.
+///      second solve; once two solves bracket the root of r (opposite signs), a step that leaves
+///      the bracket or does not halve |r| is replaced by the Illinois regula falsi step (near an
+///      acoustic resonance the coefficients vary like a square root of lambda and the plain
+///      steps can cycle); stop when |Im s - w| <= tol * w.
 /// Branch k starts from the k-th structural root (aero off, sorted by frequency).  When fewer than
 /// P roots of the state matrix are oscillatory (a root went real, e.g. a heavily damped plunge
 /// branch far above the flutter speed) the branch stops with converged = false and a message.

@@ -5,6 +5,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
+#include "../../../examples/cpp/06_rotor_model.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -338,4 +339,32 @@ TEST_CASE("invalid models and options name the strip and field", "[flutter][pk][
     o.tol = 0.0;
     REQUIRE_THROWS_WITH(pk(m, {0.0}, o, aero), Catch::Contains("tol must be in (0, 1)"));
     REQUIRE_THROWS_WITH(pk(m, {NAN}, PkOptions{}, aero), Catch::Contains("ibpa[0]"));
+}
+
+TEST_CASE("p-k converges where the frequency steps cycle near an acoustic resonance", "[flutter][pk]") {
+    // Table 6.1 rotor at 19959 rpm, IBPA -150 deg, torsion branch: the strips' reduced
+    // frequencies sit next to an acoustic resonance, where the coefficients vary like a square
+    // root of lambda; plain fixed-point and secant steps cycled there (50 eigen-solves, residual
+    // 1.3 %).  The bracketed (Illinois) safeguard must converge, and the root must be a fixed
+    // point: the frozen-frequency roots at the returned frequency contain it.
+    const BladeModel model = table61::model(19959.183673469386);
+    Eigen::VectorXcd s0;
+    Eigen::MatrixXcd v0;
+    structural_roots(model.structure, s0, v0);
+    const AeroProvider aero = linsub_aero();
+    const PkOptions o;
+    const double ibpa = -150.0 * table61::kDeg;
+    const PkRoot r = pk_root(model, ibpa, 1, s0, v0, o, aero);
+    INFO(r.message);
+    REQUIRE(r.converged);
+    CHECK(r.iterations < 20);
+    CHECK(r.residual <= o.tol);
+    const double omega = r.reduced_frequency(0) * model.strips[0].velocity / model.strips[0].chord;
+    Eigen::VectorXcd ev;
+    Eigen::MatrixXcd vec;
+    frozen_roots(model.structure, generalized_aero_force(model, omega, ibpa, aero), omega, ev, vec);
+    double best = 1e300;
+    for (Eigen::Index j = 0; j < ev.size(); ++j) best = std::min(best, std::abs(ev(j) - r.eigenvalue));
+    CHECK(best <= 1e-12 * std::abs(r.eigenvalue));
+    CHECK(std::abs(r.eigenvalue.imag() - omega) <= 1e-8 * omega);
 }
