@@ -218,7 +218,10 @@ def linsub(
     ibpa_deg : float
         Inter-blade phase angle in degrees, any finite value (wrapped to (-180, 180]).
     n_points : int or None, optional
-        Number of collocation points (>= 2).  None (default) selects the converged default.
+        Number of collocation points (>= 2).  None (default) selects the converged default:
+        ceil(9 + 1.25 lambda / (1 - M^2)), raised for tight cascades whose neighbouring blades
+        come close to the chord (``_core.cascade.default_n_points_for``); it aims at 1e-11
+        relative error.
     pitch_axis : float, optional
         Pitch and moment axis as a chord fraction from the leading edge (LINSUB: 0).
     kernel : {"auto", "smith", "whitehead"}, optional

@@ -65,7 +65,7 @@ struct CascadeParams {
     double mach = 0.0;               ///< 0 <= M < 1
     double reduced_frequency = 0.0;  ///< lambda = w c / U, in [0, 100]
     double ibpa = 0.0;               ///< sigma [rad], any finite value, wrapped to (-pi, pi]
-    int n_points = 0;                ///< collocation points in [2, 1024]; 0 selects default_n_points()
+    int n_points = 0;                ///< collocation points in [2, 1024]; 0 selects default_n_points_for()
     double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE (finite)
     Kernel kernel = Kernel::Auto;
 

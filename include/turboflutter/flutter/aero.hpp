@@ -35,7 +35,7 @@ using AeroProvider =
 
 /// Options of the default provider (the cascade solver turboflutter::cascade::linsub).
 struct LinsubAeroOptions {
-    int n_points = 0;         ///< collocation points, 0 = cascade::default_n_points(lambda)
+    int n_points = 0;         ///< collocation points, 0 = cascade::default_n_points_for (the converged default)
     std::string kernel = "auto";  ///< "auto" | "smith" | "whitehead"
     void validate() const;
 };
