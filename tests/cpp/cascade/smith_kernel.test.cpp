@@ -12,6 +12,15 @@ using cd = std::complex<double>;
 static const double kPi = 3.14159265358979323846;
 static const double kDeg = kPi / 180.0;
 
+// LINSUB's interlaced point sets: vortices x_l = (1 - cos(pi l / n)) / 2, collocation points
+// xp_m = (1 - cos(pi (2m + 1) / (2n))) / 2
+static void point_sets(int n, Eigen::VectorXd& x, Eigen::VectorXd& xp) {
+    x.resize(n);
+    xp.resize(n);
+    for (int l = 0; l < n; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / n));
+    for (int m = 0; m < n; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / (2.0 * n)));
+}
+
 TEST_CASE("kernel equals a brute-force sum of 1e6 harmonics", "[cascade][kernel]") {
     struct Case { double s, th, M, lam, sig; };
     for (const Case& c : {Case{0.75, 55, 0.18, 0.244, 0.0}, Case{0.75, 55, 0.18, 0.244, 72.0},
@@ -71,35 +80,41 @@ TEST_CASE("kernel constructor rejects the singular and resonant cases", "[cascad
     CHECK_THROWS_AS(SmithKernel(s, th, M, lam, sig).value(0.1), turboflutter::InvalidArgument);
 }
 
+struct KernelCase { double s, th, M, lam, sig; int n; };
+
+// The entry-by-entry sum (`fill`) against another path to the same matrices: K within
+// tol of its largest entry, D within 1e-12 of its own; `path` returns false when it declines.
+template <class Path>
+static void check_against_entry_sum(const KernelCase& c, double tol, Path path) {
+    const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
+    Eigen::VectorXd x, xp;
+    point_sets(c.n, x, xp);
+    Eigen::MatrixXcd K1, D1, K2, D2;
+    turboflutter::cascade::detail::KernelStats s1, s2;
+    k.fill(xp, x, K1, D1, s1);
+    INFO("case s=" << c.s << " th=" << c.th << " M=" << c.M << " lam=" << c.lam << " sig=" << c.sig << " n=" << c.n);
+    REQUIRE(path(k, xp, x, K2, D2, s2));
+    CHECK((K1 - K2).cwiseAbs().maxCoeff() <= tol * K1.cwiseAbs().maxCoeff());
+    CHECK((D1 - D2).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1e-3, D1.cwiseAbs().maxCoeff()));
+    CHECK(s2.truncation_error < 1e-11);
+}
+
 TEST_CASE("interpolated kernel matrix equals the entry-by-entry sum", "[cascade][kernel][interpolation]") {
     // The regular part of each side is interpolated from Chebyshev nodes; the entry-by-entry
     // path sums every entry's series.  Same matrices to 1e-12 of the largest entry, and the
     // interpolation declines (returns false) where it would not save work.
-    struct Case { double s, th, M, lam, sig; int n; };
-    for (const Case& c : {Case{0.75, 55, 0.18, 0.244, 72.0, 20}, Case{0.75, 55, 0.18, 2.0, -100.0, 24},
-                          Case{1.0, -30, 0.7, 1.5, -120.0, 24}, Case{0.5, 10, 0.5, 3.0, 170.0, 40},
-                          Case{2.0, 70, 0.3, 0.6, 20.0, 24}, Case{0.9, 42, 0.67, 0.55, 15.0, 24},
-                          Case{1.0, 45, 0.95, 0.8, 60.0, 32}, Case{0.75, 55, 0.18, 0.0, 40.0, 24},
-                          Case{20.0, 0, 0.4, 1.0, 180.0, 24}}) {
-        const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
-        Eigen::VectorXd x(c.n), xp(c.n);
-        for (int l = 0; l < c.n; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / c.n));
-        for (int m = 0; m < c.n; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / (2.0 * c.n)));
-        Eigen::MatrixXcd K1, D1, K2, D2;
-        turboflutter::cascade::detail::KernelStats s1, s2;
-        k.fill(xp, x, K1, D1, s1);
-        INFO("case s=" << c.s << " th=" << c.th << " M=" << c.M << " lam=" << c.lam << " sig=" << c.sig);
-        REQUIRE(k.fill_interpolated(xp, x, K2, D2, s2));
-        const double scale = K1.cwiseAbs().maxCoeff();
-        CHECK((K1 - K2).cwiseAbs().maxCoeff() <= 1e-12 * scale);
-        CHECK((D1 - D2).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1e-3, D1.cwiseAbs().maxCoeff()));
-        CHECK(s2.truncation_error < 1e-11);
-    }
+    for (const KernelCase& c : {KernelCase{0.75, 55, 0.18, 0.244, 72.0, 20}, KernelCase{0.75, 55, 0.18, 2.0, -100.0, 24},
+                                KernelCase{1.0, -30, 0.7, 1.5, -120.0, 24}, KernelCase{0.5, 10, 0.5, 3.0, 170.0, 40},
+                                KernelCase{2.0, 70, 0.3, 0.6, 20.0, 24}, KernelCase{0.9, 42, 0.67, 0.55, 15.0, 24},
+                                KernelCase{1.0, 45, 0.95, 0.8, 60.0, 32}, KernelCase{0.75, 55, 0.18, 0.0, 40.0, 24},
+                                KernelCase{20.0, 0, 0.4, 1.0, 180.0, 24}})
+        check_against_entry_sum(c, 1e-12, [](const SmithKernel& k, const auto& xp, const auto& x, auto& K, auto& D, auto& st) {
+            return k.fill_interpolated(xp, x, K, D, st);
+        });
     // a tight, highly staggered cascade at high Mach: its image singularities hug the chord
     const SmithKernel tight(0.3, 75 * kDeg, 0.9, 1.0, 0.5);
-    Eigen::VectorXd x(16), xp(16);
-    for (int l = 0; l < 16; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / 16));
-    for (int m = 0; m < 16; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / 32.0));
+    Eigen::VectorXd x, xp;
+    point_sets(16, x, xp);
     Eigen::MatrixXcd K, D;
     turboflutter::cascade::detail::KernelStats st;
     CHECK_FALSE(tight.fill_interpolated(xp, x, K, D, st));
@@ -109,22 +124,11 @@ TEST_CASE("kernel matrix summed per point equals the entry-by-entry sum", "[casc
     // fill_direct evaluates every entry with the vectorised per-point evaluator (the one the
     // Chebyshev nodes use); fill sums separable exponentials per entry: two implementations of
     // the same series, same matrices to 1e-13 of the largest entry.
-    struct Case { double s, th, M, lam, sig; int n; };
-    for (const Case& c : {Case{0.75, 55, 0.18, 0.244, 72.0, 10}, Case{0.9, 42, 0.67, 1.3, -15.0, 12},
-                          Case{0.3, 75, 0.9, 1.0, 28.6, 16}, Case{1.0, -30, 0.7, 1.5, -120.0, 8},
-                          Case{0.75, 55, 0.18, 0.0, 40.0, 12}, Case{20.0, 0, 0.4, 1.0, 180.0, 6}}) {
-        const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
-        Eigen::VectorXd x(c.n), xp(c.n);
-        for (int l = 0; l < c.n; ++l) x[l] = 0.5 * (1.0 - std::cos(kPi * l / c.n));
-        for (int m = 0; m < c.n; ++m) xp[m] = 0.5 * (1.0 - std::cos(kPi * (2.0 * m + 1.0) / (2.0 * c.n)));
-        Eigen::MatrixXcd K1, D1, K2, D2;
-        turboflutter::cascade::detail::KernelStats s1, s2;
-        k.fill(xp, x, K1, D1, s1);
-        k.fill_direct(xp, x, K2, D2, s2);
-        INFO("case s=" << c.s << " th=" << c.th << " M=" << c.M << " lam=" << c.lam << " sig=" << c.sig);
-        const double scale = K1.cwiseAbs().maxCoeff();
-        CHECK((K1 - K2).cwiseAbs().maxCoeff() <= 1e-13 * scale);
-        CHECK((D1 - D2).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1e-3, D1.cwiseAbs().maxCoeff()));
-        CHECK(s2.truncation_error < 1e-11);
-    }
+    for (const KernelCase& c : {KernelCase{0.75, 55, 0.18, 0.244, 72.0, 10}, KernelCase{0.9, 42, 0.67, 1.3, -15.0, 12},
+                                KernelCase{0.3, 75, 0.9, 1.0, 28.6, 16}, KernelCase{1.0, -30, 0.7, 1.5, -120.0, 8},
+                                KernelCase{0.75, 55, 0.18, 0.0, 40.0, 12}, KernelCase{20.0, 0, 0.4, 1.0, 180.0, 6}})
+        check_against_entry_sum(c, 1e-13, [](const SmithKernel& k, const auto& xp, const auto& x, auto& K, auto& D, auto& st) {
+            k.fill_direct(xp, x, K, D, st);
+            return true;
+        });
 }
