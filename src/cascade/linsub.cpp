@@ -43,7 +43,10 @@ int default_n_points(double reduced_frequency, double mach) {
     // resolves it.  Calibrated on open cascades (s/c 3 and 10, stagger 0-60 deg, M 0-0.95,
     // lambda 0.5-5): n = 9 + 1.25 lambda / (1 - M^2) gives <= 1e-11 relative error, one to
     // three points above the smallest n that does.
-    if (!(reduced_frequency >= 0.0) || !(mach >= 0.0 && mach < 1.0)) return 8;
+    require_finite(reduced_frequency, "reduced_frequency");
+    require(reduced_frequency >= 0.0, "reduced_frequency", ">= 0", reduced_frequency);
+    require_finite(mach, "mach");
+    require(mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
     const double k = reduced_frequency / (1.0 - mach * mach);
     return static_cast<int>(std::min(256.0, std::max(8.0, std::ceil(9.0 + 1.25 * k))));
 }

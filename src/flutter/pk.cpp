@@ -195,7 +195,7 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
         // safeguard (near an acoustic resonance Q(lambda) varies like a square root and the
         // fixed-point and secant steps can cycle): once the root is bracketed, a step that
         // leaves the bracket or does not halve |r| is replaced by the Illinois regula falsi step
-        if (have_pos && have_neg) {
+        if (options.secant && have_pos && have_neg) {
             const double lo = std::min(w_pos, w_neg), hi = std::max(w_pos, w_neg);
             const bool stalled = it >= 2 && std::abs(r) > 0.5 * std::abs(r_old);
             if (!(w_next > lo && w_next < hi) || stalled) {

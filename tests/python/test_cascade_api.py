@@ -292,6 +292,12 @@ def test_core_radian_api():
     np.testing.assert_allclose(r.coefficients, tf.linsub(**sc1()).coefficients, rtol=1e-12, atol=1e-15)
     assert _core.cascade.kernel_name(r.kernel_used) in ("smith", "whitehead")
     assert _core.cascade.default_n_points(0.244) >= 2
+    # more points at high Mach (the chordwise acoustic wavenumber scale lambda / (1 - M^2))
+    assert _core.cascade.default_n_points(2.0, 0.95) > _core.cascade.default_n_points(2.0, 0.0)
+    with pytest.raises(ValueError, match="mach"):
+        _core.cascade.default_n_points(1.0, 1.0)
+    with pytest.raises(ValueError, match="reduced_frequency"):
+        _core.cascade.default_n_points(float("nan"))
     assert _core.cascade.wrap_ibpa(3 * math.pi) == pytest.approx(math.pi)
 
 

@@ -47,7 +47,7 @@ struct PkOptions {
     double tol = 1e-8;     ///< relative frequency tolerance, 0 < tol < 1
     int max_iter = 50;     ///< eigen-solves per root, >= 1
     int threads = 1;       ///< worker threads over (IBPA, mode) pairs, >= 1
-    bool secant = true;    ///< secant acceleration (false: plain fixed-point iteration of eq. 6.12)
+    bool secant = true;    ///< secant acceleration with the bracket safeguard (false: plain fixed-point iteration of eq. 6.12)
     bool track = true;     ///< relabel modes along the sorted IBPAs by MAC (tracking.hpp)
     RootSelection selection = RootSelection::Frequency;  ///< branch rule (file comment, step 4)
     void validate() const;

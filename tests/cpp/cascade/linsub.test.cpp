@@ -193,6 +193,14 @@ TEST_CASE("convergence in the number of collocation points", "[cascade][converge
     }
 }
 
+TEST_CASE("default_n_points grows with the acoustic wavenumber scale and rejects bad input", "[cascade][convergence][errors]") {
+    CHECK(default_n_points(2.0, 0.95) > default_n_points(2.0, 0.5));
+    CHECK(default_n_points(2.0, 0.5) > default_n_points(0.1, 0.5));
+    CHECK(default_n_points(0.0) >= 8);
+    REQUIRE_THROWS_WITH(default_n_points(1.0, 1.0), Catch::Contains("mach"));
+    REQUIRE_THROWS_WITH(default_n_points(-1.0), Catch::Contains("reduced_frequency"));
+}
+
 TEST_CASE("default n_points meets the accuracy targets on random cascades", "[cascade][convergence]") {
     // seeded random geometries, Mach numbers and frequencies: the default against a reference
     // with twice the points plus 16 (<= 1e-8 relative for lambda <= 2, <= 1e-6 up to lambda = 5;
