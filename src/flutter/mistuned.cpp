@@ -136,7 +136,7 @@ MistunedPkResult mistuned_pk(const MistunedRotor& rotor, const PkOptions& option
         PkRoot root;
         root.start_mode = r;
         double omega = ev0[static_cast<size_t>(r)].imag();
-        double w_old = NAN, r_old = NAN;
+        detail::FrequencyIteration step(options.secant);
         std::vector<std::complex<double>> ev;
         std::vector<Eigen::VectorXcd> vec;
         for (int it = 1; it <= options.max_iter; ++it) {
@@ -175,14 +175,7 @@ MistunedPkResult mistuned_pk(const MistunedRotor& rotor, const PkOptions& option
                 root.converged = true;
                 return root;
             }
-            double w_next = g;
-            if (options.secant && it >= 2 && res_w != r_old) {
-                const double w_sec = omega - res_w * (omega - w_old) / (res_w - r_old);
-                if (std::isfinite(w_sec) && w_sec > 0.5 * omega && w_sec < 2.0 * omega) w_next = w_sec;
-            }
-            w_old = omega;
-            r_old = res_w;
-            omega = w_next;
+            omega = step.next(omega, g);
         }
         root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +
                        " eigen-solves (relative frequency residual " + to_string_prec(root.residual) + ")";

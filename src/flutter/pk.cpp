@@ -121,11 +121,7 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
         root.message = "starting root is not oscillatory (Im s = " + to_string_prec(omega) + ")";
         return root;
     }
-    double w_old = NAN, r_old = NAN;
-    // bracket of the root of r(w) = Im s(w) - w (Illinois counters: how often each end was kept)
-    double w_pos = NAN, r_pos = NAN, w_neg = NAN, r_neg = NAN;
-    bool have_pos = false, have_neg = false;
-    int pos_kept = 0, neg_kept = 0;
+    detail::FrequencyIteration step(options.secant);
     Eigen::VectorXcd ev;
     Eigen::MatrixXcd vec;
     for (int it = 1; it <= options.max_iter; ++it) {
@@ -175,37 +171,7 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
             root.message.clear();
             return root;
         }
-        // keep a bracket of the root of r(w): the latest points with r > 0 and with r < 0
-        if (r > 0) {
-            if (neg_kept >= 1 && have_neg) r_neg *= 0.5;  // Illinois: w_neg kept twice in a row
-            w_pos = omega, r_pos = r, have_pos = true;
-            ++neg_kept;
-            pos_kept = 0;
-        } else {
-            if (pos_kept >= 1 && have_pos) r_pos *= 0.5;  // Illinois: w_pos kept twice in a row
-            w_neg = omega, r_neg = r, have_neg = true;
-            ++pos_kept;
-            neg_kept = 0;
-        }
-        double w_next = g;  // fixed point of eq. 6.12
-        if (options.secant && it >= 2 && r != r_old) {
-            const double w_sec = omega - r * (omega - w_old) / (r - r_old);
-            if (std::isfinite(w_sec) && w_sec > 0.5 * omega && w_sec < 2.0 * omega) w_next = w_sec;
-        }
-        // safeguard (near an acoustic resonance Q(lambda) varies like a square root and the
-        // fixed-point and secant steps can cycle): once the root is bracketed, a step that
-        // leaves the bracket or does not halve |r| is replaced by the Illinois regula falsi step
-        if (options.secant && have_pos && have_neg) {
-            const double lo = std::min(w_pos, w_neg), hi = std::max(w_pos, w_neg);
-            const bool stalled = it >= 2 && std::abs(r) > 0.5 * std::abs(r_old);
-            if (!(w_next > lo && w_next < hi) || stalled) {
-                w_next = w_pos - r_pos * (w_neg - w_pos) / (r_neg - r_pos);
-                if (!(w_next > lo && w_next < hi)) w_next = 0.5 * (lo + hi);
-            }
-        }
-        w_old = omega;
-        r_old = r;
-        omega = w_next;
+        omega = step.next(omega, g);
     }
     root.converged = false;
     root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <complex>
 #include <cstddef>
 #include <exception>
@@ -54,5 +55,58 @@ inline Eigen::VectorXcd normalise(const Eigen::VectorXcd& v) {
     Eigen::VectorXcd out = v * (std::conj(v(imax)) / a);
     return out / out.norm();
 }
+
+/// Step rule of the p-k frequency iteration (eq. 6.12) on the residual r(w) = Im s(w) - w:
+/// the fixed point w <- Im s; with `secant`, a secant step on r after the second solve and, once
+/// two solves bracket the root of r (opposite signs), the Illinois regula falsi step whenever
+/// the other step leaves the bracket or does not halve |r| (near an acoustic resonance the
+/// coefficients vary like a square root of lambda and the plain steps can cycle).
+class FrequencyIteration {
+public:
+    explicit FrequencyIteration(bool secant) : secant_(secant) {}
+
+    /// The next frequency after a solve at w gave Im s = g (w > 0).
+    double next(double w, double g) {
+        const double r = g - w;
+        // the bracket: the latest points with r > 0 and with r < 0 (Illinois: the value of an
+        // end kept twice in a row is halved)
+        if (r > 0) {
+            if (neg_kept_ >= 1 && have_neg_) r_neg_ *= 0.5;
+            w_pos_ = w, r_pos_ = r, have_pos_ = true;
+            ++neg_kept_;
+            pos_kept_ = 0;
+        } else {
+            if (pos_kept_ >= 1 && have_pos_) r_pos_ *= 0.5;
+            w_neg_ = w, r_neg_ = r, have_neg_ = true;
+            ++pos_kept_;
+            neg_kept_ = 0;
+        }
+        double w_next = g;
+        if (secant_ && n_ >= 1 && r != r_old_) {
+            const double w_sec = w - r * (w - w_old_) / (r - r_old_);
+            if (std::isfinite(w_sec) && w_sec > 0.5 * w && w_sec < 2.0 * w) w_next = w_sec;
+        }
+        if (secant_ && have_pos_ && have_neg_) {
+            const double lo = std::min(w_pos_, w_neg_), hi = std::max(w_pos_, w_neg_);
+            const bool stalled = n_ >= 1 && std::abs(r) > 0.5 * std::abs(r_old_);
+            if (!(w_next > lo && w_next < hi) || stalled) {
+                w_next = w_pos_ - r_pos_ * (w_neg_ - w_pos_) / (r_neg_ - r_pos_);
+                if (!(w_next > lo && w_next < hi)) w_next = 0.5 * (lo + hi);
+            }
+        }
+        w_old_ = w;
+        r_old_ = r;
+        ++n_;
+        return w_next;
+    }
+
+private:
+    bool secant_;
+    int n_ = 0;  // solves so far
+    double w_old_ = NAN, r_old_ = NAN;
+    double w_pos_ = NAN, r_pos_ = NAN, w_neg_ = NAN, r_neg_ = NAN;
+    bool have_pos_ = false, have_neg_ = false;
+    int pos_kept_ = 0, neg_kept_ = 0;
+};
 
 }  // namespace turboflutter::flutter::detail
