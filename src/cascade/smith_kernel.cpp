@@ -762,8 +762,8 @@ SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
         for (std::size_t i = 0; i < m; ++i) acc += ex.w[i] * cdouble(er[i], ei[i]);
         return acc;
     };
-    // choose the cut resolution by doubling until the extreme |z| agree
-    int nphi = 4;
+    // choose the cut resolution by doubling (from 16 nodes) until the extreme |z| agree
+    int nphi = 16;
     LogRep ex2;
     add_cut(nphi, rep);
     double diff = 0.0;
