@@ -9,3 +9,4 @@
 #include "turboflutter/energy.hpp"
 #include "turboflutter/flutter.hpp"
 #include "turboflutter/rotor.hpp"
+#include "turboflutter/statespace.hpp"

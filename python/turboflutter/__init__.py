@@ -1,7 +1,7 @@
 """turboflutter: linearized flutter analysis of turbomachine blade rows.
 
 Cascade aerodynamics (Smith's theory as in Whitehead's LINSUB), the energy method, rotor
-formulations and p-k flutter, with a compiled C++17 core.  Angles are in degrees in this Python
+formulations, p-k flutter and state-space models, with a compiled C++17 core.  Angles are in degrees in this Python
 API.
 
 Examples
@@ -14,7 +14,7 @@ Examples
 """
 
 from ._core import __version__, have_suitesparse
-from . import cascade, energy, flutter, rotor  # noqa: F401  (tf.energy.*, tf.rotor.*, tf.flutter.*)
+from . import cascade, energy, flutter, rotor, statespace  # noqa: F401  (tf.energy.*, tf.rotor.*, ...)
 from .cascade import (
     CascadeResult,
     aero_matrix,
@@ -30,6 +30,7 @@ __all__ = [
     "energy",
     "flutter",
     "rotor",
+    "statespace",
     "have_suitesparse",
     "CascadeResult",
     "aero_matrix",

@@ -1,0 +1,69 @@
+// Shared by the bind files (internal): a Python callable shared between C++ threads, and the
+// `aero` argument of the flutter and state-space functions as a turboflutter::flutter::AeroProvider.
+#pragma once
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <turboflutter/core/error.hpp>
+#include <turboflutter/flutter/aero.hpp>
+
+#include <complex>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+namespace turboflutter_py {
+
+namespace py = pybind11;
+
+// A Python callable shared between C++ threads: copies only touch the shared_ptr; the callable is
+// released with the GIL held.
+inline std::shared_ptr<py::function> share(py::function f) {
+    return std::shared_ptr<py::function>(new py::function(std::move(f)), [](py::function* p) {
+        py::gil_scoped_acquire gil;
+        delete p;
+    });
+}
+
+// aero: None -> LINSUB; "linsub" | "theodorsen" | "none"; or callable(strip_index, lambda, sigma_rad)
+inline turboflutter::flutter::AeroProvider make_aero(const py::object& aero, int n_points, const std::string& kernel) {
+    if (aero.is_none()) {
+        turboflutter::flutter::LinsubAeroOptions o;
+        o.n_points = n_points;
+        o.kernel = kernel;
+        return turboflutter::flutter::linsub_aero(o);
+    }
+    if (py::isinstance<py::str>(aero)) {
+        const std::string name = aero.cast<std::string>();
+        if (name == "linsub") {
+            turboflutter::flutter::LinsubAeroOptions o;
+            o.n_points = n_points;
+            o.kernel = kernel;
+            return turboflutter::flutter::linsub_aero(o);
+        }
+        if (name == "theodorsen") return turboflutter::flutter::theodorsen_aero();
+        if (name == "none") return turboflutter::flutter::no_aero();
+        throw turboflutter::InvalidArgument("aero must be None, 'linsub', 'theodorsen', 'none' or a callable, got '" +
+                                            name + "'");
+    }
+    if (!PyCallable_Check(aero.ptr()))
+        throw turboflutter::InvalidArgument("aero must be None, 'linsub', 'theodorsen', 'none' or a callable");
+    auto fn = share(aero.cast<py::function>());
+    return [fn](const turboflutter::flutter::Strip&, int index, double lambda, double sigma) -> Eigen::Matrix2cd {
+        py::gil_scoped_acquire gil;
+        try {
+            py::object r = (*fn)(index, lambda, sigma);
+            auto a = py::array_t<std::complex<double>, py::array::c_style | py::array::forcecast>::ensure(r);
+            if (!a || a.ndim() != 2 || a.shape(0) != 2 || a.shape(1) != 2)
+                throw std::runtime_error("aero callable must return a (2, 2) complex array");
+            Eigen::Matrix2cd m;
+            m << a.at(0, 0), a.at(0, 1), a.at(1, 0), a.at(1, 1);
+            return m;
+        } catch (py::error_already_set& e) {
+            throw std::runtime_error(std::string("aero callable raised: ") + e.what());
+        }
+    };
+}
+
+}  // namespace turboflutter_py
