@@ -72,3 +72,53 @@ class _CascadeModule(ModuleType):
     ) -> npt.NDArray[np.complex128]: ...
 
 cascade: _CascadeModule
+
+
+class _StatespaceModule(ModuleType):
+    """turboflutter._core.statespace (radians; see turboflutter.statespace for the public API)."""
+
+    class RogerFit:
+        D0: npt.NDArray[np.float64]
+        D1: npt.NDArray[np.float64]
+        D2: npt.NDArray[np.float64]
+        A: List[npt.NDArray[np.float64]]
+        lags: npt.NDArray[np.float64]
+        residual: float
+        max_error: float
+        iterations: int
+        converged: bool
+        message: str
+        size: int
+        def evaluate(self, reduced_frequency: float) -> npt.NDArray[np.complex128]: ...
+
+    class StateSpaceModel:
+        A: npt.NDArray[np.float64]
+        M_ae: npt.NDArray[np.float64]
+        C_ae: npt.NDArray[np.float64]
+        K_ae: npt.NDArray[np.float64]
+        n_modes: int
+        n_aero_states: int
+        n_states: int
+        structural_eigenvalues: npt.NDArray[np.complex128]
+
+    @staticmethod
+    def roger_fit(reduced_frequency: npt.ArrayLike, samples: List[npt.ArrayLike], n_lags: int = 2,
+                  lags: List[float] = ..., fit_lags: bool = True, zero_weight: float = 10.0, tol: float = 1e-10,
+                  max_iter: int = 200) -> "_StatespaceModule.RogerFit": ...
+    @staticmethod
+    def strip_transfer(linsub_block: npt.ArrayLike, reduced_frequency: float) -> npt.NDArray[np.complex128]: ...
+    @staticmethod
+    def fit_strips(model: object, ibpa: float, reduced_frequency: npt.ArrayLike, n_lags: int = 2,
+                   lags: List[float] = ..., fit_lags: bool = True, zero_weight: float = 10.0, tol: float = 1e-10,
+                   max_iter: int = 200, aero: object = None, n_points: int = 0,
+                   kernel: str = "auto") -> List["_StatespaceModule.RogerFit"]: ...
+    @staticmethod
+    def state_space(model: object, fits: List["_StatespaceModule.RogerFit"]) -> "_StatespaceModule.StateSpaceModel": ...
+    @staticmethod
+    def state_space_roots(model: "_StatespaceModule.StateSpaceModel") -> dict: ...
+    @staticmethod
+    def free_response(model: "_StatespaceModule.StateSpaceModel", z0: npt.ArrayLike,
+                      times: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
+
+
+statespace: _StatespaceModule

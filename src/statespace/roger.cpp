@@ -13,6 +13,10 @@ using turboflutter::detail::require;
 using turboflutter::detail::require_finite;
 using cdouble = std::complex<double>;
 
+namespace {
+constexpr double kSep = 1.5;  // smallest ratio of two neighbouring lags
+}
+
 void RogerOptions::validate() const {
     require(n_lags >= 0 && n_lags <= 12, "n_lags", "in [0, 12]", n_lags);
     if (!lags.empty()) {
@@ -135,6 +139,15 @@ RogerFit roger_fit(const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
         }
     }
 
+    // every entry's residual relative to that entry's size, so that the small entries (the lift
+    // due to plunge, which carries the bending mode's aerodynamic damping) weigh as much in the
+    // choice of the lags as the large ones; the coefficients of each entry do not depend on it
+    Eigen::VectorXd scale(ne);
+    for (Eigen::Index e = 0; e < ne; ++e) {
+        scale(e) = pb.Y.col(e).cwiseAbs().maxCoeff();
+        if (!(scale(e) > 0.0)) scale(e) = 1.0;
+        pb.Y.col(e) /= scale(e);
+    }
     // starting lags: the given ones, or spread geometrically over the sampled frequencies
     const double lmax = std::max(reduced_frequency.maxCoeff(), 1e-6);
     double lmin = lmax;
@@ -155,7 +168,20 @@ RogerFit roger_fit(const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
         // lags kept within the sampled band (a lag far outside it is indistinguishable from D0 or
         // D1 there, and the nearly cancelling coefficients make a useless time-domain model)
         const double umin = std::log(0.01 * lmax), umax = std::log(2.0 * lmax);
-        Eigen::VectorXd u = lags.array().log().matrix();
+        // the lags, sorted, stay a factor kSep apart: two coalescing lags would let the linear
+        // fit build a derivative from a huge difference of two terms (cancelling coefficients of
+        // 1e7 in an otherwise well fitted matrix, useless in the time domain)
+        const double lsep = std::log(kSep);
+        auto project = [&](Eigen::VectorXd v) {
+            std::sort(v.data(), v.data() + v.size());
+            for (int j = 0; j < nl; ++j) {
+                v(j) = std::min(umax - (nl - 1 - j) * lsep, std::max(umin + j * lsep, v(j)));
+                if (j > 0) v(j) = std::max(v(j), v(j - 1) + lsep);
+            }
+            return v;
+        };
+        Eigen::VectorXd u = project(lags.array().log().matrix());
+        lin = pb.solve(u.array().exp().matrix());
         double mu = 1e-3;
         fit.converged = false;
         for (int it = 1; it <= options.max_iter; ++it) {
@@ -174,8 +200,7 @@ RogerFit roger_fit(const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
             for (int tries = 0; tries < 30 && !accepted; ++tries) {
                 Eigen::MatrixXd Mm = JtJ;
                 for (int j = 0; j < nl; ++j) Mm(j, j) += mu * std::max(JtJ(j, j), 1e-300);
-                Eigen::VectorXd un = u - Mm.ldlt().solve(g);
-                for (int j = 0; j < nl; ++j) un(j) = std::min(umax, std::max(umin, un(j)));
+                Eigen::VectorXd un = project(u - Mm.ldlt().solve(g));
                 if (!un.allFinite()) {
                     mu *= 10.0;
                     continue;
@@ -209,7 +234,7 @@ RogerFit roger_fit(const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
     std::sort(order.begin(), order.end(), [&](int a, int b) { return lags(a) < lags(b); });
     auto entry_matrix = [&](Eigen::Index row) {
         Eigen::MatrixXd m(nh, nh);
-        for (Eigen::Index e = 0; e < ne; ++e) m(e % nh, e / nh) = lin.X(row, e);
+        for (Eigen::Index e = 0; e < ne; ++e) m(e % nh, e / nh) = lin.X(row, e) * scale(e);
         return m;
     };
     fit.D0 = entry_matrix(0);

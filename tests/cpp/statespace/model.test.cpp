@@ -2,6 +2,7 @@
 
 #include "../closed_forms.hpp"
 #include "../typical_section.hpp"
+#include "../../../examples/cpp/06_rotor_model.hpp"
 
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter.hpp"
@@ -132,5 +133,34 @@ TEST_CASE("state space of a cascade strip agrees with p-k at IBPA 0", "[statespa
         INFO("mode " << j << ": p-k " << a << ", state space " << b << ", damping ratio " << zeta);
         CHECK(std::abs(a.imag() - b.imag()) <= 2e-3 * a.imag());
         CHECK(std::abs(a.real() - b.real()) <= std::max(0.6 * zeta, 0.02) * std::abs(a.real()));
+    }
+}
+
+TEST_CASE("state space of the Table 6.1 rotor at IBPA 0 agrees with p-k (theory table 7.1)", "[statespace][model]") {
+    // Ten strips, two lags each.  The fits must not build derivatives out of coalescing lags
+    // (cancelling coefficients far above the data), and the roots agree with p-k in frequency
+    // closely and in damping to first order in the damping ratio.
+    const fl::BladeModel model = table61::model();
+    double lam_t = 0.0;
+    for (const fl::Strip& s : model.strips) lam_t = std::max(lam_t, 2.0 * M_PI * table61::kFt * s.chord / s.velocity);
+    const Eigen::VectorXd lam = Eigen::VectorXd::LinSpaced(40, 0.02, 1.25 * lam_t);
+    RogerOptions o;
+    o.n_lags = 2;
+    const std::vector<RogerFit> fits = fit_strips(model, 0.0, lam, o);
+    for (const RogerFit& f : fits) {
+        CHECK(f.residual < 1e-2);
+        CHECK(f.lags(1) >= 1.5 * f.lags(0) * (1.0 - 1e-12));
+        for (const Eigen::MatrixXd& a : f.A) CHECK(a.cwiseAbs().maxCoeff() < 1e3);
+    }
+    const StateSpaceRoots r = state_space_roots(state_space(model, fits));
+    REQUIRE(r.complete);
+    const fl::PkResult pk = fl::pk(model, {0.0});
+    REQUIRE(pk.converged);
+    for (int j = 0; j < 2; ++j) {
+        const cd a = pk.root(0, j).eigenvalue, b = r.aeroelastic(j);
+        const double zeta = -a.real() / std::abs(a);
+        INFO("mode " << j << ": p-k " << a << ", state space " << b);
+        CHECK(std::abs(a.imag() - b.imag()) <= 1e-3 * a.imag());
+        CHECK(std::abs(a.real() - b.real()) <= 0.6 * zeta * std::abs(a.real()));
     }
 }
