@@ -8,5 +8,6 @@
 #include "turboflutter/cascade.hpp"
 #include "turboflutter/energy.hpp"
 #include "turboflutter/flutter.hpp"
+#include "turboflutter/identification.hpp"
 #include "turboflutter/rotor.hpp"
 #include "turboflutter/statespace.hpp"

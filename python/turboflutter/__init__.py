@@ -1,8 +1,8 @@
 """turboflutter: linearized flutter analysis of turbomachine blade rows.
 
 Cascade aerodynamics (Smith's theory as in Whitehead's LINSUB), the energy method, rotor
-formulations, p-k flutter and state-space models, with a compiled C++17 core.  Angles are in degrees in this Python
-API.
+formulations, p-k flutter, state-space models and identification from signals, with a compiled
+C++17 core.  Angles are in degrees in this Python API.
 
 Examples
 --------
@@ -14,7 +14,7 @@ Examples
 """
 
 from ._core import __version__, have_suitesparse
-from . import cascade, energy, flutter, rotor, statespace  # noqa: F401  (tf.energy.*, tf.rotor.*, ...)
+from . import cascade, energy, flutter, identification, rotor, statespace  # noqa: F401  (tf.energy.*, ...)
 from .cascade import (
     CascadeResult,
     aero_matrix,
@@ -29,6 +29,7 @@ __all__ = [
     "cascade",
     "energy",
     "flutter",
+    "identification",
     "rotor",
     "statespace",
     "have_suitesparse",

@@ -122,3 +122,30 @@ class _StatespaceModule(ModuleType):
 
 
 statespace: _StatespaceModule
+
+
+class _IdentificationModule(ModuleType):
+    """turboflutter._core.identification (see turboflutter.identification for the public API)."""
+
+    class HarmonicFit:
+        amplitude: complex
+        mean: float
+        harmonics: List[complex]
+        distortion: float
+        residual: float
+        periods: int
+        samples: int
+
+    @staticmethod
+    def harmonic_fit(t: npt.ArrayLike, y: npt.ArrayLike, omega: float, periods: int = 0,
+                     n_harmonics: int = 3) -> "_IdentificationModule.HarmonicFit": ...
+    @staticmethod
+    def frequency_response(t: npt.ArrayLike, q: npt.ArrayLike, y: npt.ArrayLike,
+                           omega: npt.ArrayLike) -> npt.NDArray[np.complex128]: ...
+    @staticmethod
+    def work_per_cycle(t: npt.ArrayLike, q: npt.ArrayLike, y: npt.ArrayLike, omega: float, periods: int = 0) -> float: ...
+    @staticmethod
+    def step_motion(t: float, amplitude: float, t0: float, tau: float) -> float: ...
+
+
+identification: _IdentificationModule

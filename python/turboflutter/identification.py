@@ -1,0 +1,98 @@
+"""Identification of aerodynamic responses from sampled signals (theory chapter 8).
+
+For CFD or test records: the amplitude and phase of a periodic load at the motion's frequency
+(eq. 8.1-8.3), the work per cycle and hence the aerodynamic damping, and the frequency response
+of a load to a transient (step) motion (eq. 8.5-8.6).  Time factor ``exp(+i w t)``: a harmonic
+signal is ``y(t) = Re(Y exp(i w t))``; ``omega`` in rad/s, times in s.
+
+Examples
+--------
+>>> import numpy as np, turboflutter as tf
+>>> w = 100.0
+>>> t = np.linspace(0.0, 10 * 2 * np.pi / w, 2001)
+>>> y = 0.5 + 0.2 * np.cos(w * t) + 0.1 * np.sin(w * t)
+>>> fit = tf.identification.harmonic_fit(t, y, w)
+>>> complex(round(fit.amplitude.real, 9), round(fit.amplitude.imag, 9))
+(0.2-0.1j)
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from . import _core
+
+_c = _core.identification
+
+HarmonicFit = _c.HarmonicFit
+
+__all__ = ["HarmonicFit", "harmonic_fit", "work_per_cycle", "frequency_response", "step_motion", "coefficient"]
+
+
+def _vec(x) -> np.ndarray:
+    return np.asarray(x, dtype=float).ravel()
+
+
+def harmonic_fit(t, y, omega: float, periods: int = 0, n_harmonics: int = 3) -> HarmonicFit:
+    """Mean, fundamental and harmonics of a periodic signal over its last whole periods.
+
+    Parameters
+    ----------
+    t, y : array_like
+        Strictly increasing sample times [s] and the signal.
+    omega : float
+        Angular frequency of the motion [rad/s], > 0.
+    periods : int
+        Whole periods fitted, ending at the last sample (0: every whole period of the record);
+        leave the transient out.
+    n_harmonics : int
+        Harmonics fitted besides the mean (1: the fundamental only), in [1, 50].
+
+    Returns
+    -------
+    HarmonicFit
+        ``amplitude`` (complex Y of the fundamental), ``mean``, ``harmonics`` (Y_2, Y_3, ...),
+        ``distortion`` (largest harmonic / fundamental), ``residual`` (rms misfit relative),
+        ``periods``, ``samples``.
+    """
+    return _c.harmonic_fit(_vec(t), _vec(y), float(omega), int(periods), int(n_harmonics))
+
+
+def coefficient(t, motion, load, omega: float, periods: int = 0, n_harmonics: int = 3) -> complex:
+    """Complex ratio of the load to the motion at the fundamental (e.g. a lift coefficient per unit
+    plunge from a CFD record), ``Y_load / Y_motion``."""
+    m = harmonic_fit(t, motion, omega, periods, n_harmonics)
+    if m.amplitude == 0:
+        raise ValueError("motion has no component at omega")
+    return complex(harmonic_fit(t, load, omega, periods, n_harmonics).amplitude / m.amplitude)
+
+
+def work_per_cycle(t, q, y, omega: float, periods: int = 0) -> float:
+    """Work of the load ``y`` on the motion ``q`` per period, ``(1/periods) * integral y dq`` over the
+    last whole periods (positive: energy fed into the motion; ``pi |Q|^2 Im C`` for harmonic
+    signals ``y = Re(C Q exp(i w t))``)."""
+    return float(_c.work_per_cycle(_vec(t), _vec(q), _vec(y), float(omega), int(periods)))
+
+
+def frequency_response(t, q, y, omega) -> np.ndarray:
+    """Transfer function ``H(w) = F{y'}(w) / F{q'}(w)`` from transient signals (eq. 8.5).
+
+    Parameters
+    ----------
+    t, q, y : array_like
+        Sample times, the motion (a step, e.g. :func:`step_motion`) and the load, both at rest at
+        ``t[0]`` and settled at the end of the record.
+    omega : array_like
+        Angular frequencies [rad/s], > 0, where the motion's spectrum does not vanish (a ramp
+        shorter than ``1 / max(omega)``).
+
+    Returns
+    -------
+    ndarray of complex, shape (len(omega),)
+    """
+    return np.asarray(_c.frequency_response(_vec(t), _vec(q), _vec(y), _vec(omega)))
+
+
+def step_motion(t, amplitude: float, t0: float, tau: float) -> np.ndarray:
+    """The step of eq. 8.6 with a cosine ramp of duration ``tau`` starting at ``t0``, at times ``t``."""
+    return np.array([_c.step_motion(float(x), float(amplitude), float(t0), float(tau)) for x in np.atleast_1d(t)])
