@@ -516,6 +516,12 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     }
 }
 
+double SmithKernel::series_error() const {
+    double err = 0.0;
+    for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
+    return err;
+}
+
 cdouble SmithKernel::wake(double z) const {
     if (z <= 0.0 || wake_factor_ == 0.0) return 0.0;
     return wake_factor_ * std::exp(-kI * lambda_ * z);
@@ -598,9 +604,9 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
         near_tail(zs.data(), static_cast<int>(zs.size()), near.data());
         for (std::size_t i = 0; i < zs.size(); ++i) K.data()[at[i]] += near[i];
     }
+    err = series_error();
     for (int li = 0; li < 2; ++li) {
         const Lattice& L = lat_[li];
-        err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
         // window: exact terms, every entry on its side
         for (int j = 0; j < L.window; ++j) {
             const double beta = beta_r(L.r0 - L.g * j);
@@ -1388,9 +1394,7 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         }
     }
     stats.terms += terms;
-    double err = std::max(rep.err, interp_err);
-    for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
-    stats.truncation_error = std::max(stats.truncation_error, err);
+    stats.truncation_error = std::max(stats.truncation_error, std::max({rep.err, interp_err, series_error()}));
     return true;
 }
 
@@ -1417,9 +1421,7 @@ void SmithKernel::fill_direct(const Eigen::Ref<const Eigen::VectorXd>& xp, const
     log_values(rep, zs.data(), ne, dr.data(), di.data());
     for (std::size_t i = 0; i < ne; ++i) D.data()[i] = cdouble(dr[i], di[i]);
     stats.terms += terms;
-    double err = rep.err;
-    for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
-    stats.truncation_error = std::max(stats.truncation_error, err);
+    stats.truncation_error = std::max(stats.truncation_error, std::max(rep.err, series_error()));
 }
 
 cdouble SmithKernel::value(double z) const {

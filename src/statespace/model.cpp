@@ -33,16 +33,16 @@ std::vector<RogerFit> fit_strips(const flutter::BladeModel& model, double ibpa,
                                  const RogerOptions& options, const flutter::AeroProvider& aero_in) {
     model.validate();
     require_finite(ibpa, "ibpa");
+    for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k)
+        require(std::isfinite(reduced_frequency(k)) && reduced_frequency(k) >= 0.0,
+                "reduced_frequency[" + std::to_string(k) + "]", ">= 0 and finite", reduced_frequency(k));
     const flutter::AeroProvider aero = aero_in ? aero_in : flutter::linsub_aero();
     std::vector<RogerFit> fits;
     for (int m = 0; m < model.n_strips(); ++m) {
         const flutter::Strip& s = model.strips[static_cast<std::size_t>(m)];
         std::vector<Eigen::MatrixXcd> h;
-        for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k) {
-            const double l = reduced_frequency(k);
-            require(std::isfinite(l) && l >= 0.0, "reduced_frequency[" + std::to_string(k) + "]", ">= 0 and finite", l);
-            h.push_back(strip_transfer(aero(s, m, l, ibpa), l));
-        }
+        for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k)
+            h.push_back(strip_transfer(aero(s, m, reduced_frequency(k), ibpa), reduced_frequency(k)));
         fits.push_back(roger_fit(reduced_frequency, h, options));
     }
     return fits;

@@ -160,9 +160,11 @@ RogerFit roger_fit(const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
                                        : options.lags[static_cast<std::size_t>(j)];
 
     RogerFit fit;
-    Linear lin = pb.solve(lags);
+    Linear lin;
     fit.converged = true;
-    if (options.fit_lags && nl > 0) {
+    if (!options.fit_lags || nl == 0) {
+        lin = pb.solve(lags);
+    } else {
         // Levenberg-Marquardt on u = log p (variable projection: the coefficients are re-solved
         // for every trial); forward-difference Jacobian of the residual vector
         // lags kept within the sampled band (a lag far outside it is indistinguishable from D0 or

@@ -111,6 +111,8 @@ private:
         double hurwitz_error = 0.0;
     };
     void setup_lattice(Lattice& L, int g) const;
+    /// Estimated relative truncation of the asymptotic tails (both lattices' series and Hurwitz sums).
+    double series_error() const;
     /// P[wave][n (na+1) + p] = [u^n z^p] A(u) exp(kappa_c(u) z) on the side g (independent of sigma).
     void asymptotic_series(int g, int na, std::vector<cdouble> P[2]) const;
     cdouble wake(double z) const;
