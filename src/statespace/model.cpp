@@ -22,6 +22,8 @@ constexpr double kPi = 3.14159265358979323846;
 }
 
 Eigen::Matrix2cd strip_transfer(const Eigen::Matrix2cd& c, double reduced_frequency) {
+    require_finite(reduced_frequency, "reduced_frequency");
+    require(c.allFinite(), "linsub_block", "finite entries", NAN);
     const cdouble il(0.0, reduced_frequency);
     Eigen::Matrix2cd h;
     h << il * c(0, 0), c(0, 1), il * c(1, 0), c(1, 1);

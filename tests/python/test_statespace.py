@@ -107,3 +107,7 @@ def test_state_space_errors():
         tf.statespace.state_space(model, [])
     with pytest.raises(ValueError, match="BladeModel"):
         tf.statespace.state_space("not a model", [])
+    with pytest.raises(ValueError, match=r"reduced_frequency\[0\]"):
+        tf.statespace.fit_strips(model, 0.0, [-0.5, 1.0, 2.0], n_lags=0, aero="none")
+    with pytest.raises(ValueError, match="reduced_frequency"):
+        tf.statespace.strip_transfer(np.eye(2), float("nan"))

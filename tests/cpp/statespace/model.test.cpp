@@ -57,6 +57,11 @@ TEST_CASE("state space without aerodynamics: the structural free response", "[st
     }
     REQUIRE_THROWS_WITH(free_response(ss, Eigen::VectorXd::Zero(3), t), Catch::Contains("z0.size"));
     REQUIRE_THROWS_WITH(state_space(m, {}), Catch::Contains("fits.size"));
+    REQUIRE_THROWS_WITH(free_response(ss, z0, Eigen::VectorXd::Constant(1, -1.0)), Catch::Contains("times[0]"));
+    REQUIRE_THROWS_WITH(strip_transfer(Eigen::Matrix2cd::Identity(), NAN), Catch::Contains("reduced_frequency"));
+    REQUIRE_THROWS_WITH(fit_strips(m, 0.0, Eigen::VectorXd::Constant(5, -0.5), RogerOptions{}, fl::no_aero()),
+                        Catch::Contains("reduced_frequency[0]"));
+    REQUIRE_THROWS_WITH(zero.evaluate(NAN), Catch::Contains("reduced_frequency"));
 }
 
 TEST_CASE("state space of the typical section reproduces the classical Theodorsen flutter point", "[statespace][model]") {
