@@ -26,6 +26,19 @@ cdouble cexpm1(cdouble z) {
     return {std::expm1(x) * std::cos(y) - 2.0 * sh * sh, std::exp(x) * std::sin(y)};
 }
 
+// cos(pi k (j + 1/2) / N) at [k N + j] = T_k at the Chebyshev nodes of the first kind (per thread)
+const std::vector<double>& chebyshev_cos(int N) {
+    thread_local std::vector<std::vector<double>> cache;
+    if (static_cast<int>(cache.size()) <= N) cache.resize(static_cast<std::size_t>(N) + 1);
+    auto& c = cache[static_cast<std::size_t>(N)];
+    if (c.empty()) {
+        c.resize(static_cast<std::size_t>(N) * N);
+        for (int k = 0; k < N; ++k)
+            for (int j = 0; j < N; ++j) c[static_cast<std::size_t>(k) * N + j] = std::cos(kPi * k * (j + 0.5) / N);
+    }
+    return c;
+}
+
 Series mul(const Series& a, const Series& b) {
     const std::size_t L = a.size();
     Series r(L, 0.0);
@@ -105,6 +118,10 @@ TF_DISPATCH(hurwitz_products, (const double* Pr, const double* Pi, const double*
 
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
                          double sigma)
+    : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, true) {}
+
+SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
+                         double sigma, bool with_lattices)
     : s_(gap_chord), theta_(stagger), mach_(mach), lambda_(reduced_frequency), sigma_(sigma) {
     sin_ = std::sin(theta_);
     cos_ = std::cos(theta_);
@@ -115,6 +132,7 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     delta_ = mach_ * lambda_ * std::sqrt(1.0 - mx2_) / b2;
     r_sing_ = std::max(delta_, std::hypot(beta_c_ + lambda_ * sin_, lambda_ * cos_));
     kappa0_ = kI * (mx2_ * lambda_ + beta_c_ * sin_) / (1.0 - mx2_);
+    if (!with_lattices) return;  // the scalars only (unit_kernel)
     if (mach_ == 0.0 && std::fmod(std::abs(sigma_), kTwoPi) == 0.0)
         throw InvalidArgument(
             "kernel: Smith's series is singular at mach = 0 with ibpa = 0; use kernel 'whitehead' "
@@ -332,6 +350,48 @@ void SmithKernel::asymptotic_series(int g, int na, std::vector<cdouble> Pout[2])
     }
 }
 
+void SmithKernel::scaled_asymptotic_series(int g, int na, std::vector<cdouble> Pout[2]) const {
+    // the lambda = 1 series per geometry and side (to order >= 14, the largest order the window
+    // of 16 acoustic radii needs), cached per thread; P[n][p](lambda) = lambda^(n+p) P[n][p](1)
+    struct Entry {
+        double s = 0, th = 0, M = -1;
+        int g = 0, na = -1;
+        std::vector<cdouble> P[2];
+    };
+    constexpr int kEntries = 32;
+    thread_local Entry cache[kEntries];
+    thread_local int next = 0;
+    const Entry* hit = nullptr;
+    const int na_hat = std::max(na, 14);  // (a function of the request: results independent of the cache state)
+    for (const Entry& e : cache)
+        if (e.na == na_hat && e.g == g && e.s == s_ && e.th == theta_ && e.M == mach_) {
+            hit = &e;
+            break;
+        }
+    if (hit == nullptr) {
+        Entry& e = cache[next];
+        next = (next + 1) % kEntries;
+        const SmithKernel unit(s_, theta_, mach_, 1.0, 0.0, false);
+        e.na = na_hat;
+        unit.asymptotic_series(g, e.na, e.P);
+        e.s = s_;
+        e.th = theta_;
+        e.M = mach_;
+        e.g = g;
+        hit = &e;
+    }
+    const int Ls = na + 1, Lh = hit->na + 1;
+    double lp[2 * 41];  // lambda^k, k <= 2 na (na <= 40)
+    lp[0] = 1.0;
+    for (int k = 1; k < 2 * Ls; ++k) lp[k] = lp[k - 1] * lambda_;
+    for (int wi = 0; wi < 2; ++wi) {
+        Pout[wi].assign(static_cast<std::size_t>(Ls * Ls), 0.0);
+        for (int n = 0; n < Ls; ++n)
+            for (int p = 0; p <= n; ++p)  // A kc^p starts at u^p: P[n][p] = 0 for p > n
+                Pout[wi][static_cast<std::size_t>(n * Ls + p)] = hit->P[wi][static_cast<std::size_t>(n * Lh + p)] * lp[n + p];
+    }
+}
+
 cdouble SmithKernel::tail_amplitude(double beta, int wave) const {
     // term(beta, q, wave).amp in real arithmetic for a cut-off harmonic (E > 0, q = i sqrt(E))
     const double N = lambda_ * lambda_ + 2.0 * lambda_ * beta * sin_ + beta * beta;
@@ -371,36 +431,16 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-38.0 / std::log(ratio)))));
     L.n_asym = na;
     const int Ls = na + 1;
-    // the asymptotic coefficients do not depend on sigma: cached per thread for the IBPA sweeps
-    struct AsymEntry {
-        double s = 0, th = 0, M = -1, lam = 0;
-        int g = 0, na = -1;
-        std::vector<cdouble> P[2];
-    };
-    thread_local AsymEntry cache[8];
-    thread_local int next = 0;
-    AsymEntry* hit = nullptr;
-    for (AsymEntry& e : cache)
-        if (e.na == na && e.g == g && e.s == s_ && e.th == theta_ && e.M == mach_ && e.lam == lambda_) hit = &e;
-    if (hit == nullptr) {
-        hit = &cache[next];
-        next = (next + 1) % 8;
-        asymptotic_series(g, na, hit->P);
-        hit->s = s_;
-        hit->th = theta_;
-        hit->M = mach_;
-        hit->lam = lambda_;
-        hit->g = g;
-        hit->na = na;
-    }
+    // the asymptotic coefficients (independent of sigma, scaled from lambda = 1)
+    thread_local std::vector<cdouble> Pl[2];  // per-thread scratch, used within this function only
+    scaled_asymptotic_series(g, na, Pl);
     for (int wave = 1; wave <= 2; ++wave) {
         const double sw = wave == 1 ? -1.0 : 1.0;
         const int wi = wave - 1;
         L.kappa_lin[wi] = (kI * (g * sin_) - sw * B_ * cos_) / (1.0 - mx2_);
-        L.P0[wi] = hit->P[wi][0];
+        L.P0[wi] = Pl[wi][0];
     }
-    // (hit stays valid to the end of this function: no other cache lookup happens before)
-    const std::vector<cdouble>* Pc = hit->P;
+    const std::vector<cdouble>* Pc = Pl;
     {
         const std::vector<cdouble>& P = Pc[1];
         // estimate of the truncation of the asymptotic expansion (relative to |A0|)
@@ -690,24 +730,49 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
 }
 
 SmithKernel::LogRep SmithKernel::log_rep(double zext) const {
-    // independent of sigma: cached per thread for the IBPA sweeps
+    // independent of sigma, and D(z; lambda) = lambda Dhat(lambda z): the lambda = 1
+    // representation for |z| <= zc, zc = lambda zext rounded up to a power of 2^(1/4) (so that the
+    // result does not depend on the cache state), is cached per thread and geometry, then scaled
+    LogRep rep;
+    if (lambda_ == 0.0) return rep;
+    const double zhat = lambda_ * std::max(zext, 1e-3);  // (a single point at z = 0: any interval)
+    const double zc = std::exp2(std::ceil(4.0 * std::log2(zhat)) / 4.0);
     struct Entry {
-        double s = 0, th = 0, M = -1, lam = 0, zext = 0;
+        double s = 0, th = 0, M = -1, zc = -1;
         LogRep rep;
     };
-    thread_local Entry cache[4];
+    constexpr int kEntries = 32;
+    thread_local Entry cache[kEntries];
     thread_local int next = 0;
+    const Entry* hit = nullptr;
     for (const Entry& e : cache)
-        if (e.zext == zext && e.s == s_ && e.th == theta_ && e.M == mach_ && e.lam == lambda_) return e.rep;
-    Entry& e = cache[next];
-    next = (next + 1) % 4;
-    e.rep = log_rep_uncached(zext);
-    e.s = s_;
-    e.th = theta_;
-    e.M = mach_;
-    e.lam = lambda_;
-    e.zext = zext;
-    return e.rep;
+        if (e.zc == zc && e.s == s_ && e.th == theta_ && e.M == mach_) {
+            hit = &e;
+            break;
+        }
+    if (hit == nullptr) {
+        Entry& e = cache[next];
+        next = (next + 1) % kEntries;
+        const SmithKernel unit(s_, theta_, mach_, 1.0, 0.0, false);
+        e.zc = zc;
+        e.rep = unit.log_rep_uncached(std::max(zc, zhat));
+        e.s = s_;
+        e.th = theta_;
+        e.M = mach_;
+        hit = &e;
+    }
+    const LogRep& u = hit->rep;
+    rep.err = u.err;
+    rep.w.resize(u.w.size());
+    rep.k.resize(u.k.size());
+    for (std::size_t i = 0; i < u.w.size(); ++i) {
+        rep.w[i] = lambda_ * u.w[i];
+        rep.k[i] = lambda_ * u.k[i];
+    }
+    rep.cheb.resize(u.cheb.size());
+    for (std::size_t k = 0; k < u.cheb.size(); ++k) rep.cheb[k] = lambda_ * u.cheb[k];
+    rep.cheb_half = u.cheb_half / lambda_;
+    return rep;
 }
 
 SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
@@ -798,59 +863,66 @@ SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
         }
     }
     rep.err = diff;
-    // when every |k_i z| is small, the Taylor series is the cheapest exact evaluation
+    // D is entire (a finite sum of exponentials): its Chebyshev series on [-zext, zext] is the
+    // cheapest evaluation at many points; degree doubled until the coefficients reach the rounding
+    // level of the exponential sums (about 1e-14 of the largest), the trailing ones below 1e-15
+    // dropped (and counted in the error)
     double kmax = 0.0;
     for (const auto& k : rep.k) kmax = std::max(kmax, std::abs(k));
-    const double kz = kmax * zext;
-    if (kz <= 3.0) {
-        int nk = 1;
-        double term = 1.0;
-        while (term > 1e-18 && nk < 60) {
-            term *= kz / nk;
-            ++nk;
+    int N = std::max(16, static_cast<int>(std::ceil(1.5 * kmax * zext)) + 16);
+    for (int attempt = 0; attempt < 5; ++attempt, N *= 2) {
+        const auto& ct = chebyshev_cos(N);
+        std::vector<cdouble> f(static_cast<std::size_t>(N));
+        for (int j = 0; j < N; ++j) f[static_cast<std::size_t>(j)] = eval(rep, zext * ct[static_cast<std::size_t>(N + j)]);
+        std::vector<cdouble> c(static_cast<std::size_t>(N), 0.0);
+        double cmax = 0.0;
+        for (int k = 0; k < N; ++k) {
+            cdouble acc = 0.0;
+            for (int j = 0; j < N; ++j) acc += f[static_cast<std::size_t>(j)] * ct[static_cast<std::size_t>(k * N + j)];
+            c[static_cast<std::size_t>(k)] = acc * ((k == 0 ? 1.0 : 2.0) / N);
+            cmax = std::max(cmax, std::abs(c[static_cast<std::size_t>(k)]));
         }
-        // taylor[k] = sum_i w_i k_i^k / k!, the terms' powers advanced together (split arrays,
-        // vectorised over the terms)
-        const std::size_t m = rep.w.size();
-        std::vector<double> pr(m), pi(m), kr(m), ki(m);
-        for (std::size_t i = 0; i < m; ++i) {
-            pr[i] = rep.w[i].real();
-            pi[i] = rep.w[i].imag();
-            kr[i] = rep.k[i].real();
-            ki[i] = rep.k[i].imag();
-        }
-        rep.taylor.assign(static_cast<std::size_t>(nk), 0.0);
-        for (int k = 0; k < nk; ++k) {
-            double sr = 0.0, si = 0.0;
-            for (std::size_t i = 0; i < m; ++i) {
-                sr += pr[i];
-                si += pi[i];
-            }
-            rep.taylor[static_cast<std::size_t>(k)] = cdouble(sr, si);
-            const double inv = 1.0 / (k + 1);
-            for (std::size_t i = 0; i < m; ++i) {
-                const double a = (pr[i] * kr[i] - pi[i] * ki[i]) * inv, b = (pr[i] * ki[i] + pi[i] * kr[i]) * inv;
-                pr[i] = a;
-                pi[i] = b;
-            }
+        const double tail = std::max(std::abs(c[static_cast<std::size_t>(N - 1)]), std::abs(c[static_cast<std::size_t>(N - 2)]));
+        if (tail <= 1e-13 * cmax || attempt == 4) {
+            std::size_t keep = c.size();
+            double dropped = 0.0;
+            while (keep > 1 && std::abs(c[keep - 1]) <= 1e-15 * cmax) dropped += std::abs(c[--keep]);
+            c.resize(keep);
+            rep.cheb = std::move(c);
+            rep.cheb_half = zext;
+            rep.err = std::max(rep.err, (dropped + (keep == static_cast<std::size_t>(N) ? tail : 0.0)) / cmax);
+            break;
         }
     }
     return rep;
 }
 
 namespace {
-// out[i] = sum_k c[k] z[i]^k, vectorisable over i
-void horner_many(const std::vector<cdouble>& c, const double* z, std::size_t n, double* re, double* im) {
+// re + i im = sum_k c[k] T_k(z[i] / half) (Clenshaw), vectorisable over i; |z[i]| <= half
+void clenshaw_many(const std::vector<cdouble>& c, double half, const double* z, std::size_t n, double* re, double* im) {
+    thread_local std::vector<double> x, b2r, b2i;  // per-thread scratch
+    x.resize(n);
+    b2r.assign(n, 0.0);
+    b2i.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
-        re[i] = 0.0;
+        x[i] = z[i] / half;
+        re[i] = 0.0;  // b1
         im[i] = 0.0;
     }
-    for (std::size_t k = c.size(); k-- > 0;) {
+    for (std::size_t k = c.size(); k-- > 1;) {
         const double cr = c[k].real(), ci = c[k].imag();
         for (std::size_t i = 0; i < n; ++i) {
-            re[i] = re[i] * z[i] + cr;
-            im[i] = im[i] * z[i] + ci;
+            const double br = 2.0 * x[i] * re[i] - b2r[i] + cr, bi = 2.0 * x[i] * im[i] - b2i[i] + ci;
+            b2r[i] = re[i];
+            b2i[i] = im[i];
+            re[i] = br;
+            im[i] = bi;
         }
+    }
+    const double cr = c[0].real(), ci = c[0].imag();
+    for (std::size_t i = 0; i < n; ++i) {
+        re[i] = x[i] * re[i] - b2r[i] + cr;
+        im[i] = x[i] * im[i] - b2i[i] + ci;
     }
 }
 }  // namespace
@@ -858,8 +930,8 @@ void horner_many(const std::vector<cdouble>& c, const double* z, std::size_t n, 
 void SmithKernel::log_values(const LogRep& rep, const double* z, std::size_t n, double* re, double* im) const {
     for (std::size_t i = 0; i < n; ++i) re[i] = im[i] = 0.0;
     if (lambda_ == 0.0) return;
-    if (!rep.taylor.empty()) {
-        horner_many(rep.taylor, z, n, re, im);
+    if (!rep.cheb.empty()) {
+        clenshaw_many(rep.cheb, rep.cheb_half, z, n, re, im);
         return;
     }
     std::vector<double> xr(n), xi(n), er(n), ei(n);
@@ -887,7 +959,7 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
         for (Eigen::Index l = 0; l < nl; ++l) zext = std::max(zext, std::abs(xp[m] - x[l]));
     const LogRep rep = log_rep(zext);
     err = std::max(err, rep.err);
-    if (!rep.taylor.empty()) {
+    if (!rep.cheb.empty()) {
         const std::size_t ne = static_cast<std::size_t>(nm * nl);
         std::vector<double> z(ne), re(ne), im(ne);
         for (Eigen::Index l = 0; l < nl; ++l)
@@ -1073,17 +1145,6 @@ double bernstein_rho(cdouble w) {
 }
 
 // cos(pi k (j + 1/2) / N), k, j < N (row k), cached per thread
-const std::vector<double>& chebyshev_cos(int N) {
-    thread_local std::vector<std::vector<double>> cache;
-    if (static_cast<int>(cache.size()) <= N) cache.resize(static_cast<std::size_t>(N) + 1);
-    auto& c = cache[static_cast<std::size_t>(N)];
-    if (c.empty()) {
-        c.resize(static_cast<std::size_t>(N) * N);
-        for (int k = 0; k < N; ++k)
-            for (int j = 0; j < N; ++j) c[static_cast<std::size_t>(k) * N + j] = std::cos(kPi * k * (j + 0.5) / N);
-    }
-    return c;
-}
 }  // namespace
 
 namespace {

@@ -94,6 +94,10 @@ public:
     cdouble partial_sum(double z, long n_half) const;
 
 private:
+    /// with_lattices = false: the scalar parameters only (no resonance checks, no tails), for the
+    /// reduced-frequency-independent series evaluated at lambda = 1 (see `asymptotic_series`).
+    SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
+                bool with_lattices);
     struct Lattice {
         int g = 1;          // side: rho = beta - beta_c has sign g
         double a = 0.0;     // offset: |rho_j| = (2 pi / s) (j + a), j >= 0
@@ -114,7 +118,12 @@ private:
     /// Estimated relative truncation of the asymptotic tails (both lattices' series and Hurwitz sums).
     double series_error() const;
     /// P[wave][n (na+1) + p] = [u^n z^p] A(u) exp(kappa_c(u) z) on the side g (independent of sigma).
+    /// The wave terms are homogeneous in (beta, lambda) (amplitude of degree 0, exponent of degree
+    /// 1), so P[n][p](lambda) = lambda^(n+p) P[n][p](1): `scaled_asymptotic_series` keeps the
+    /// lambda = 1 series per geometry and scales them.
     void asymptotic_series(int g, int na, std::vector<cdouble> P[2]) const;
+    /// The same as asymptotic_series, from a per-thread cache of the lambda = 1 series.
+    void scaled_asymptotic_series(int g, int na, std::vector<cdouble> P[2]) const;
     cdouble wake(double z) const;
     cdouble tail_hurwitz(const Lattice& L, int wave, double z) const;
     void add_separable(double beta, int wave, const Eigen::Ref<const Eigen::VectorXd>& xp,
@@ -123,12 +132,16 @@ private:
     void fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                   Eigen::MatrixXcd& D, double& err) const;
     /// D(z) = sum_i w_i exp(k_i z) (branch-cut quadrature converged for |z| <= zext, plus the
-    /// pole residues); `taylor` holds its Taylor coefficients when every |k_i| zext <= 3.
+    /// pole residues); `cheb` holds its Chebyshev series on [-cheb_half, cheb_half].
     struct LogRep {
-        std::vector<cdouble> w, k, taylor;
+        std::vector<cdouble> w, k, cheb;
+        double cheb_half = 0.0;
         double err = 0.0;
     };
-    LogRep log_rep(double zext) const;  // cached per thread (independent of sigma)
+    /// Cached per thread (independent of sigma).  By the same homogeneity D(z; lambda) =
+    /// lambda Dhat(lambda z): the lambda = 1 representation for |z| <= zhat >= lambda zext is kept
+    /// per geometry and scaled (weights and exponents by lambda).
+    LogRep log_rep(double zext) const;
     LogRep log_rep_uncached(double zext) const;
     /// D(z[i]) from a representation (Taylor series or exponentials), split into re, im.
     void log_values(const LogRep& rep, const double* z, std::size_t n, double* re, double* im) const;
@@ -138,7 +151,7 @@ private:
     double s_, theta_, mach_, lambda_, sigma_;
     double sin_, cos_, B_, mx2_, beta_c_, delta_, r_sing_;
     cdouble kappa0_;
-    double wake_factor_;
+    double wake_factor_ = 0.0;
     Lattice lat_[2];  // g = +1, g = -1
     // both lattices' Hurwitz tails merged, per wave, for |z| < min(z_h): regular and log|z| series
     std::vector<cdouble> merged_c_[2], merged_d_[2];
