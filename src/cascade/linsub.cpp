@@ -3,6 +3,9 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <atomic>
+#include <exception>
+#include <memory>
 #include <thread>
 
 #include "turboflutter/cascade/detail/collocation.hpp"
@@ -19,6 +22,37 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr cdouble kI(0.0, 1.0);
 using turboflutter::detail::require;
 using turboflutter::detail::require_finite;
+
+// Run f(0) .. f(n-1) on up to `threads` threads (dynamic scheduling; each task writes its own
+// results); the first exception is rethrown after all threads have joined.
+template <class F>
+void run_tasks(std::size_t n, int threads, F&& f) {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(threads, 1)));
+    auto worker = [&](int t) {
+        try {
+            for (std::size_t k = next.fetch_add(1); k < n; k = next.fetch_add(1)) f(k);
+        } catch (...) {
+            errors[static_cast<std::size_t>(t)] = std::current_exception();
+            next.store(n);
+        }
+    };
+    const int nt = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), std::max<std::size_t>(n, 1)));
+    if (nt <= 1) {
+        worker(0);
+    } else {
+        std::vector<std::thread> pool;
+        for (int t = 0; t < nt; ++t) pool.emplace_back(worker, t);
+        for (auto& th : pool) th.join();
+    }
+    for (auto& e : errors)
+        if (e) std::rethrow_exception(e);
+}
+
+Kernel resolved_kernel(const CascadeParams& p) {
+    return p.kernel == Kernel::Auto ? (p.mach == 0.0 ? Kernel::Whitehead : Kernel::Smith) : p.kernel;
+}
+
 }  // namespace
 
 Kernel parse_kernel(const std::string& name) {
@@ -145,11 +179,14 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int w, double* __restrict ar, d
         const double dr = ar[k * w + k] / best, di = -ai[k * w + k] / best;  // 1 / A(k, k)
         const double* __restrict rkr = ar + k * w;
         const double* __restrict rki = ai + k * w;
+        // columns j <= k of the rows below are never read again (the multipliers are not kept), so
+        // the update starts at the multiple of 4 below k + 1: whole vectors (w is a multiple of 4)
+        const int j0 = (k + 1) & ~3;
         for (int i = k + 1; i < n; ++i) {
             double* __restrict rir = ar + i * w;
             double* __restrict rii = ai + i * w;
             const double lr = rir[k] * dr - rii[k] * di, li = rir[k] * di + rii[k] * dr;  // multiplier
-            for (int j = k + 1; j < w; ++j) {
+            for (int j = j0; j < w; ++j) {
                 rir[j] -= lr * rkr[j] - li * rki[j];
                 rii[j] -= lr * rki[j] + li * rkr[j];
             }
@@ -179,9 +216,9 @@ TF_DISPATCH(lu_solve_split_call, (int n, int w, double* ar, double* ai, bool* ok
 
 // Solves A G = U (A n x n, U n x nc) for the small dense collocation systems.
 Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& U) {
-    const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols()), w = n + nc;
-    thread_local std::vector<double> buf;  // per-thread scratch
-    buf.resize(2 * static_cast<std::size_t>(n) * w);
+    const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols()), w = (n + nc + 3) / 4 * 4;
+    thread_local std::vector<double> buf;  // per-thread scratch; the padding columns stay zero
+    buf.assign(2 * static_cast<std::size_t>(n) * w, 0.0);
     double* ar = buf.data();
     double* ai = ar + static_cast<std::size_t>(n) * w;
     for (int i = 0; i < n; ++i) {
@@ -210,14 +247,14 @@ struct KernelMatrices {
     Kernel used = Kernel::Smith;
 };
 
-KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detail::Collocation& col) {
+KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detail::Collocation& col,
+                               const detail::SweepTable* table) {
     KernelMatrices km;
-    Kernel k = p.kernel;
-    if (k == Kernel::Auto) k = p.mach == 0.0 ? Kernel::Whitehead : Kernel::Smith;
+    const Kernel k = resolved_kernel(p);
     km.used = k;
     const int n = col.n_points;
     if (k == Kernel::Smith) {
-        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma);
+        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma, table);
         detail::KernelStats st;
         if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill_direct(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;
@@ -243,9 +280,25 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     return km;
 }
 
+CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table);
+
+// The sweep table of a geometry and reduced frequency (Smith kernel only), or null.
+std::unique_ptr<detail::SweepTable> make_sweep_table(const CascadeParams& p) {
+    if (resolved_kernel(p) != Kernel::Smith) return nullptr;
+    const int n = p.n_points == 0 ? default_n_points_for(p) : p.n_points;
+    const auto colp = detail::collocation(n);
+    const std::vector<double> z =
+        detail::SmithKernel::sweep_points(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, colp->xp, colp->x);
+    return std::make_unique<detail::SweepTable>(
+        detail::SmithKernel::build_sweep_table(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, z));
+}
+
 }  // namespace
 
-CascadeResult linsub(const CascadeParams& params) {
+CascadeResult linsub(const CascadeParams& params) { return solve(params, nullptr); }
+
+namespace {
+CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table) {
     params.validate();
     CascadeParams p = params;
     const double sigma = wrap_ibpa(p.ibpa);
@@ -255,7 +308,7 @@ CascadeResult linsub(const CascadeParams& params) {
     const double lam = p.reduced_frequency;
     const double th = p.stagger, s = p.gap_chord, M = p.mach;
 
-    KernelMatrices km = kernel_matrices(p, sigma, col);
+    KernelMatrices km = kernel_matrices(p, sigma, col, table);
     Eigen::MatrixXcd A(n, n);
     for (int l = 0; l < n; ++l)
         for (int m = 0; m < n; ++m) A(m, l) = km.K(m, l) + km.D(m, l) * col.log_correction(m, l);
@@ -359,6 +412,7 @@ CascadeResult linsub(const CascadeParams& params) {
     res.coefficients = C;
     return res;
 }
+}  // namespace
 
 Eigen::Matrix2cd aero_matrix(const CascadeParams& params) {
     CascadeParams p = params;
@@ -370,6 +424,25 @@ Eigen::Matrix2cd aero_matrix(const CascadeParams& params) {
     D << kI * p.reduced_frequency, 0.0, 0.0, 1.0;
     T2 << 1.0, x, 0.0, -1.0;
     return 2.0 * T1 * r.coefficients.topLeftCorner<2, 2>() * D * T2;
+}
+
+std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const std::vector<double>& ibpa,
+                                             int threads) {
+    require(threads >= 1 && threads <= 256, "threads", "in [1, 256]", threads);
+    for (std::size_t i = 0; i < ibpa.size(); ++i) {
+        CascadeParams p = base;
+        p.ibpa = ibpa[i];
+        p.validate();
+    }
+    std::unique_ptr<detail::SweepTable> table;
+    if (ibpa.size() >= kSweepTableMin) table = make_sweep_table(base);
+    std::vector<CascadeResult> out(ibpa.size());
+    run_tasks(ibpa.size(), threads, [&](std::size_t i) {
+        CascadeParams p = base;
+        p.ibpa = ibpa[i];
+        out[i] = solve(p, table.get());
+    });
+    return out;
 }
 
 std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<double>& ibpa,
@@ -385,33 +458,36 @@ std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<dou
             p.validate();
         }
     std::vector<Coeff5> out(ni * nl);
-    const std::size_t total = ni * nl;
-    const int nt = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), std::max<std::size_t>(total, 1)));
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(nt));
-    auto work = [&](int t) {
-        try {
-            // frequency-major order: consecutive solves of a thread share the reduced frequency,
-            // so the kernel's IBPA-independent series are reused (thread-local caches)
-            for (std::size_t k = static_cast<std::size_t>(t); k < total; k += static_cast<std::size_t>(nt)) {
-                const std::size_t i = k % ni, j = k / ni;
-                CascadeParams p = base;
-                p.ibpa = ibpa[i];
-                p.reduced_frequency = reduced_frequency[j];
-                out[i * nl + j] = linsub(p).coefficients;
-            }
-        } catch (...) {
-            errors[static_cast<std::size_t>(t)] = std::current_exception();
+    const bool tables = ni >= kSweepTableMin;
+    auto solve_row = [&](std::size_t j, const detail::SweepTable* table, std::size_t i0, std::size_t step) {
+        for (std::size_t i = i0; i < ni; i += step) {
+            CascadeParams p = base;
+            p.ibpa = ibpa[i];
+            p.reduced_frequency = reduced_frequency[j];
+            out[i * nl + j] = solve(p, table).coefficients;
         }
     };
-    if (nt <= 1) {
-        work(0);
+    if (nl >= static_cast<std::size_t>(threads) || !tables) {
+        // one reduced frequency per task: its table (if any) built and used by one thread
+        run_tasks(nl, threads, [&](std::size_t j) {
+            std::unique_ptr<detail::SweepTable> table;
+            if (tables) {
+                CascadeParams p = base;
+                p.reduced_frequency = reduced_frequency[j];
+                table = make_sweep_table(p);
+            }
+            solve_row(j, table.get(), 0, 1);
+        });
     } else {
-        std::vector<std::thread> pool;
-        for (int t = 0; t < nt; ++t) pool.emplace_back(work, t);
-        for (auto& th : pool) th.join();
+        // fewer reduced frequencies than threads: each table built once, its IBPAs shared out
+        for (std::size_t j = 0; j < nl; ++j) {
+            CascadeParams p = base;
+            p.reduced_frequency = reduced_frequency[j];
+            const std::unique_ptr<detail::SweepTable> table = make_sweep_table(p);
+            run_tasks(static_cast<std::size_t>(threads), threads,
+                      [&](std::size_t t) { solve_row(j, table.get(), t, static_cast<std::size_t>(threads)); });
+        }
     }
-    for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
     return out;
 }
 

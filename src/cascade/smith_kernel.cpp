@@ -121,6 +121,17 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, true) {}
 
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
+                         double sigma, const SweepTable* table)
+    : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, table == nullptr) {
+    if (table == nullptr) return;
+    if (!table->matches_geometry(s_, theta_, mach_, lambda_))
+        throw std::logic_error("SmithKernel: sweep table of another geometry or reduced frequency");
+    table_ = table;
+    lattice_offsets(lat_[0], +1);  // the tails come from the table (or, on demand, ensure_tails)
+    lattice_offsets(lat_[1], -1);
+}
+
+SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
                          double sigma, bool with_lattices)
     : s_(gap_chord), theta_(stagger), mach_(mach), lambda_(reduced_frequency), sigma_(sigma) {
     sin_ = std::sin(theta_);
@@ -132,7 +143,6 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     delta_ = mach_ * lambda_ * std::sqrt(1.0 - mx2_) / b2;
     r_sing_ = std::max(delta_, std::hypot(beta_c_ + lambda_ * sin_, lambda_ * cos_));
     kappa0_ = kI * (mx2_ * lambda_ + beta_c_ * sin_) / (1.0 - mx2_);
-    if (!with_lattices) return;  // the scalars only (unit_kernel)
     if (mach_ == 0.0 && std::fmod(std::abs(sigma_), kTwoPi) == 0.0)
         throw InvalidArgument(
             "kernel: Smith's series is singular at mach = 0 with ibpa = 0; use kernel 'whitehead' "
@@ -146,8 +156,17 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     } else {
         wake_factor_ = 0.0;
     }
-    setup_lattice(lat_[0], +1);
-    setup_lattice(lat_[1], -1);
+    if (!with_lattices) return;  // the scalars only (the lambda = 1 series, sweep tables)
+    lattice_offsets(lat_[0], +1);
+    lattice_offsets(lat_[1], -1);
+    ensure_tails();
+}
+
+void SmithKernel::ensure_tails() const {
+    if (tails_ready_) return;
+    tails_ready_ = true;
+    setup_tail(lat_[0]);
+    setup_tail(lat_[1]);
     const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
     zh_min_ = std::min(lat_[0].t_h, lat_[1].t_h) / tau_abs;
     for (int wi = 0; wi < 2; ++wi) {
@@ -371,7 +390,7 @@ void SmithKernel::scaled_asymptotic_series(int g, int na, std::vector<cdouble> P
     if (hit == nullptr) {
         Entry& e = cache[next];
         next = (next + 1) % kEntries;
-        const SmithKernel unit(s_, theta_, mach_, 1.0, 0.0, false);
+        const SmithKernel unit(s_, theta_, mach_, 1.0, 1.0, false);
         e.na = na_hat;
         unit.asymptotic_series(g, e.na, e.P);
         e.s = s_;
@@ -406,7 +425,7 @@ cdouble SmithKernel::tail_amplitude(double beta, int wave) const {
     return cdouble(cre * fre - cim * fim, cre * fim + cim * fre) / s_;
 }
 
-void SmithKernel::setup_lattice(Lattice& L, int g) const {
+void SmithKernel::lattice_offsets(Lattice& L, int g) const {
     L.g = g;
     const double a0 = (sigma_ - beta_c_ * s_) / kTwoPi;
     const double fl = std::floor(a0);
@@ -425,6 +444,16 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
     while ((kTwoPi / s_) * (L.a + window) < rho_w) ++window;
     L.window = window;
     L.a_tail = L.a + window;
+}
+
+double SmithKernel::tail_start() const {
+    // a' = a + window lies in [a_lo, a_lo + 1] (lattice_offsets: the window reaches 16 acoustic
+    // radii and holds at least one harmonic)
+    return std::max(1.0, 16.0 * r_sing_ * s_ / kTwoPi);
+}
+
+void SmithKernel::setup_tail(Lattice& L) const {
+    const int g = L.g;
     const double rho_first = (kTwoPi / s_) * L.a_tail;
     const double ratio = r_sing_ / rho_first;  // <= 1/16
     int na = 0;
@@ -557,9 +586,153 @@ void SmithKernel::setup_lattice(Lattice& L, int g) const {
 }
 
 double SmithKernel::series_error() const {
-    double err = 0.0;
-    for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
+    double err = table_ != nullptr ? table_->err : 0.0;
+    if (tails_ready_)
+        for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
     return err;
+}
+
+bool SweepTable::matches_points(const double* zz, int n) const {
+    return n == static_cast<int>(z.size()) && std::equal(z.begin(), z.end(), zz);
+}
+
+std::vector<double> SmithKernel::sweep_points(double gap_chord, double stagger, double mach, double reduced_frequency,
+                                              const Eigen::Ref<const Eigen::VectorXd>& xp,
+                                              const Eigen::Ref<const Eigen::VectorXd>& x) {
+    const SmithKernel k(gap_chord, stagger, mach, reduced_frequency, 1.0, false);
+    double zlen[2];
+    long count[2];
+    int nc[2];
+    std::vector<double> zn;
+    if (k.plan_nodes(xp, x, 0, zlen, count, nc, zn)) return zn;
+    // fill_direct: every entry, column-major
+    const Eigen::Index nm = xp.size(), nl = x.size();
+    zn.resize(static_cast<std::size_t>(nm * nl));
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) zn[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
+    return zn;
+}
+
+SweepTable SmithKernel::build_sweep_table(double gap_chord, double stagger, double mach, double reduced_frequency,
+                                          const std::vector<double>& z) {
+    const SmithKernel k(gap_chord, stagger, mach, reduced_frequency, 1.0, false);  // scalars; sigma unused
+    SweepTable t;
+    t.s = gap_chord;
+    t.theta = stagger;
+    t.mach = mach;
+    t.lambda = reduced_frequency;
+    t.z = z;
+    t.a_lo = k.tail_start();
+    const std::size_t n = z.size();
+    const double C = k.cauchy_coefficient();
+    for (int li = 0; li < 2; ++li) {
+        const int g = li == 0 ? 1 : -1;
+        t.er[li].resize(n);
+        t.ei[li].resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            if (z[i] == 0.0) throw InvalidArgument("kernel: collocation point coincides with a vortex");
+            const double sw = z[i] > 0 ? 1.0 : -1.0;  // wave 2 at z > 0, wave 1 at z < 0
+            const cdouble kl = (kI * (g * k.sin_) - sw * k.B_ * k.cos_) / (1.0 - k.mx2_);
+            const cdouble e = kl * (kTwoPi / k.s_) * z[i];  // T_g ~ exp(e a') (Re e < 0)
+            t.er[li][i] = e.real();
+            t.ei[li][i] = e.imag();
+        }
+    }
+    // F_g(z_i; a') at the Chebyshev nodes of [a_lo, a_lo + 1]; its nearest singularities are
+    // those of the asymptotic series at a' = 0, so the degree starts from that Bernstein ellipse
+    // (1e-15) and grows by half until the coefficient tail is below 1e-14
+    const double w0 = 2.0 * t.a_lo + 1.0;  // a' = 0 mapped to [-1, 1] (at -w0)
+    const int N0 = static_cast<int>(std::ceil(34.5 / std::log(w0 + std::sqrt(w0 * w0 - 1.0)))) + 2;
+    std::vector<cdouble> F, T(n);
+    for (int N = std::max(8, N0);; N += N / 2) {
+        double err = 0.0, series = 0.0;
+        for (int li = 0; li < 2; ++li) {
+            const auto& ct = chebyshev_cos(N);
+            F.assign(static_cast<std::size_t>(N) * n, 0.0);
+            for (int kk = 0; kk < N; ++kk) {
+                Lattice L;
+                L.g = li == 0 ? 1 : -1;
+                L.a = t.a_lo + 0.5 * (1.0 + ct[static_cast<std::size_t>(N + kk)]);
+                L.window = 0;
+                L.a_tail = L.a;
+                k.setup_tail(L);
+                series = std::max(series, std::max(L.asym_error, L.hurwitz_error));
+                std::fill(T.begin(), T.end(), cdouble(0.0));
+                long terms = 0;
+                k.add_lattice_tail(L, z.data(), static_cast<int>(n), T.data(), terms, 0.0);
+                for (std::size_t i = 0; i < n; ++i)
+                    F[static_cast<std::size_t>(kk) * n + i] = std::exp(-cdouble(t.er[li][i], t.ei[li][i]) * L.a) * T[i];
+            }
+            t.cr[li].assign(static_cast<std::size_t>(N) * n, 0.0);
+            t.ci[li].assign(static_cast<std::size_t>(N) * n, 0.0);
+            for (int m = 0; m < N; ++m) {
+                const double* row = &ct[static_cast<std::size_t>(m) * N];
+                const double f = (m == 0 ? 1.0 : 2.0) / N;
+                for (std::size_t i = 0; i < n; ++i) {
+                    cdouble acc = 0.0;
+                    for (int kk = 0; kk < N; ++kk) acc += F[static_cast<std::size_t>(kk) * n + i] * row[kk];
+                    t.cr[li][static_cast<std::size_t>(m) * n + i] = (f * acc).real();
+                    t.ci[li][static_cast<std::size_t>(m) * n + i] = (f * acc).imag();
+                }
+            }
+            // error of T_g = exp(e a') F_g from the last two coefficients, relative to C/|z|
+            for (std::size_t i = 0; i < n; ++i) {
+                double tail = 0.0;
+                for (int m = N - 2; m < N; ++m)
+                    tail += std::hypot(t.cr[li][static_cast<std::size_t>(m) * n + i], t.ci[li][static_cast<std::size_t>(m) * n + i]);
+                err = std::max(err, tail * std::exp(t.er[li][i] * t.a_lo) * std::abs(z[i]) / C);
+            }
+        }
+        t.n_cheb = N;
+        t.err = std::max(series, err);
+        if (err <= 1e-14 || N >= 96) break;
+    }
+    return t;
+}
+
+namespace {
+// ar[i] += sum_m tk[m] cr[m n + i], ai likewise (split arrays, vectorised over i)
+TF_KERNEL_INLINE void cheb_sum_body(int N, std::size_t n, const double* __restrict tk, const double* __restrict cr,
+                                    const double* __restrict ci, double* __restrict ar, double* __restrict ai) {
+    for (int m = 0; m < N; ++m) {
+        const double w = tk[m];
+        const double* __restrict rr = cr + static_cast<std::size_t>(m) * n;
+        const double* __restrict ri = ci + static_cast<std::size_t>(m) * n;
+        for (std::size_t i = 0; i < n; ++i) {
+            ar[i] += w * rr[i];
+            ai[i] += w * ri[i];
+        }
+    }
+}
+TF_DISPATCH(cheb_sum, (int N, std::size_t n, const double* tk, const double* cr, const double* ci, double* ar, double* ai),
+            (N, n, tk, cr, ci, ar, ai))
+}  // namespace
+
+void SmithKernel::table_tails(const double* z, int n, cdouble* out) const {
+    (void)z;  // the table's own points (matches_points)
+    const std::size_t nn = static_cast<std::size_t>(n);
+    const int N = table_->n_cheb;
+    thread_local std::vector<double> tk, xr, xi, pr, pi, ar, ai;  // per-thread scratch
+    tk.resize(static_cast<std::size_t>(N));
+    for (auto* v : {&xr, &xi, &pr, &pi, &ar, &ai}) v->resize(nn);
+    for (int li = 0; li < 2; ++li) {
+        const double ap = lat_[li].a_tail;
+        const double x = std::min(1.0, std::max(-1.0, 2.0 * (ap - table_->a_lo) - 1.0));
+        tk[0] = 1.0;
+        if (N > 1) tk[1] = x;
+        for (int m = 2; m < N; ++m) tk[static_cast<std::size_t>(m)] = 2.0 * x * tk[static_cast<std::size_t>(m - 1)] - tk[static_cast<std::size_t>(m - 2)];
+        const double* cr = table_->cr[li].data();
+        const double* ci = table_->ci[li].data();
+        for (std::size_t i = 0; i < nn; ++i) {
+            ar[i] = 0.0;
+            ai[i] = 0.0;
+            xr[i] = table_->er[li][i] * ap;
+            xi[i] = table_->ei[li][i] * ap;
+        }
+        cheb_sum(N, nn, tk.data(), cr, ci, ar.data(), ai.data());
+        cexp_many(xr.data(), xi.data(), nn, pr.data(), pi.data());
+        for (std::size_t i = 0; i < nn; ++i) out[i] += cdouble(pr[i], pi[i]) * cdouble(ar[i], ai[i]);
+    }
 }
 
 cdouble SmithKernel::wake(double z) const {
@@ -614,6 +787,7 @@ inline cdouble exp_small(cdouble e) {
 
 void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
                        Eigen::MatrixXcd& K, Eigen::MatrixXcd& D, KernelStats& stats) const {
+    ensure_tails();
     const Eigen::Index nm = xp.size(), nl = x.size();
     K.setZero(nm, nl);
     Eigen::MatrixXi side(nm, nl);
@@ -753,7 +927,7 @@ SmithKernel::LogRep SmithKernel::log_rep(double zext) const {
     if (hit == nullptr) {
         Entry& e = cache[next];
         next = (next + 1) % kEntries;
-        const SmithKernel unit(s_, theta_, mach_, 1.0, 0.0, false);
+        const SmithKernel unit(s_, theta_, mach_, 1.0, 1.0, false);
         e.zc = zc;
         e.rep = unit.log_rep_uncached(std::max(zc, zhat));
         e.s = s_;
@@ -1034,11 +1208,6 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
     cexp_many(wr.data(), wi_.data(), nn, vr.data(), vi.data());
     for (std::size_t i = 0; i < nn; ++i)
         out[i] = z[i] > 0.0 && wake_factor_ != 0.0 ? wake_factor_ * cdouble(vr[i], vi[i]) : cdouble(0.0);
-    const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);
-    const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
-    thread_local std::vector<int> direct;  // per-thread scratch
-    thread_local std::vector<double> buf;
-    near_tail(z, n, out);
     for (const Lattice& L : lat_) {
         for (int j = 0; j < L.window; ++j) {
             const double beta = beta_r(L.r0 - L.g * j);
@@ -1053,6 +1222,23 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             for (std::size_t i = 0; i < nn; ++i) out[i] += (z[i] > 0 ? t2.amp : t1.amp) * cdouble(vr[i], vi[i]);
             terms += 2;
         }
+    }
+    if (table_ != nullptr && table_->matches_points(z, n)) {
+        table_tails(z, n, out);
+        return;
+    }
+    ensure_tails();
+    near_tail(z, n, out);
+    for (const Lattice& L : lat_) add_lattice_tail(L, z, n, out, terms, zh_min_);
+}
+
+void SmithKernel::add_lattice_tail(const Lattice& L, const double* z, int n, cdouble* out, long& terms,
+                                   double skip_below) const {
+    const double decay_rate = (kTwoPi / s_) * B_ * cos_ / (1.0 - mx2_);
+    const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
+    thread_local std::vector<int> direct;  // per-thread scratch
+    thread_local std::vector<double> buf;
+    {
         const double zh = L.t_h / tau_abs;
         for (int wave = 1; wave <= 2; ++wave) {
             const int wi = wave - 1;
@@ -1061,7 +1247,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
             for (int i = 0; i < n; ++i) {
                 if ((z[i] > 0) != (wave == 2)) continue;
                 const double az = std::abs(z[i]);
-                if (az < zh_min_) continue;
+                if (az < skip_below) continue;  // (near_tail)
                 if (az < zh)
                     out[i] += tail_hurwitz(L, wave, z[i]);
                 else
@@ -1127,7 +1313,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
                         mode = 1;
                     }
                 }
-                const double beta = beta_r(L.r0 - L.g * j);
+                const double beta = beta_c_ + L.g * (kTwoPi / s_) * (L.a + static_cast<double>(j));  // = beta_r(r0 - g j)
                 const cdouble amp = tail_amplitude(beta, wave);
                 direct_step(active, mode, dk.real(), dk.imag(), amp.real(), amp.imag(), zd, er, ei, esr, esi, ar, ai);
                 ++terms;
@@ -1136,7 +1322,6 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
         }
     }
 }
-
 namespace {
 // Bernstein-ellipse parameter of the point w (complex) for the interval [-1, 1]
 double bernstein_rho(cdouble w) {
@@ -1308,12 +1493,11 @@ TF_DISPATCH(interp_apply, (const double* M, int N, std::size_t n, const double* 
 // interpolation pays when a side needs fewer nodes than about 0.9 times its entries (measured:
 // a node costs as much as an entry of fill_direct, plus the node-to-entry products)
 constexpr double kInterpShare = 0.9;
-bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
-                                    const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::MatrixXcd& K,
-                                    Eigen::MatrixXcd& D, KernelStats& stats) const {
+bool SmithKernel::plan_nodes(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                             int attempt, double zlen[2], long count[2], int nc[2], std::vector<double>& zn) const {
     const Eigen::Index nm = xp.size(), nl = x.size();
-    double zlen[2] = {0.0, 0.0};  // [0]: z < 0 side extent, [1]: z > 0
-    long count[2] = {0, 0};
+    zlen[0] = zlen[1] = 0.0;  // [0]: z < 0 side extent, [1]: z > 0
+    count[0] = count[1] = 0;
     {
         // extents and counts of the two sides (kept per thread for the last point sets)
         thread_local Eigen::VectorXd last_xp, last_x;
@@ -1363,30 +1547,41 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         rho_val[0] = rho[0];
         rho_val[1] = rho[1];
     }
-    const LogRep rep = log_rep(std::max(zlen[0], zlen[1]));
+    // attempt 0 aims at rho^-N ~ 1e-13, attempt 1 at 1e-16
+    for (int si = 0; si < 2; ++si) {
+        nc[si] = 0;
+        if (count[si] == 0) continue;
+        const double need = (attempt == 0 ? 30.0 : 37.0) / std::log(rho[si]) + (attempt == 0 ? 3.0 : 6.0);
+        if (!(need <= kInterpShare * static_cast<double>(count[si]) && need <= 160.0)) return false;
+        nc[si] = std::max(8, static_cast<int>(std::ceil(need)));
+    }
+    zn.resize(static_cast<std::size_t>(nc[0] + nc[1]));
+    for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
+        if (nc[si] == 0) continue;
+        const double sg = si == 1 ? 1.0 : -1.0;
+        const double* node = &chebyshev_cos(nc[si])[static_cast<std::size_t>(nc[si])];  // row 1: cos(pi (j + 1/2) / N)
+        for (int j = 0; j < nc[si]; ++j) zn[static_cast<std::size_t>(o + j)] = sg * 0.5 * zlen[si] * (1.0 + node[j]);
+    }
+    return true;
+}
+
+bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
+                                    const Eigen::Ref<const Eigen::VectorXd>& x, Eigen::MatrixXcd& K,
+                                    Eigen::MatrixXcd& D, KernelStats& stats) const {
+    const Eigen::Index nm = xp.size(), nl = x.size();
+    double zlen[2];
+    long count[2];
+    int nc[2] = {0, 0};
     const double C = cauchy_coefficient();
     std::vector<double> nodev[2];  // per node: R re, R im, D re, D im
-    int nc[2] = {0, 0};
     double interp_err = 0.0;
     long terms = 0;
-    // first aim at rho^-N ~ 1e-13, then (if the coefficient tail says so) at 1e-16
+    LogRep rep;
     for (int attempt = 0; attempt < 2; ++attempt) {
-        for (int si = 0; si < 2; ++si) {
-            nc[si] = 0;
-            if (count[si] == 0) continue;
-            const double need = (attempt == 0 ? 30.0 : 37.0) / std::log(rho[si]) + (attempt == 0 ? 3.0 : 6.0);
-            if (!(need <= kInterpShare * static_cast<double>(count[si]) && need <= 160.0)) return false;
-            nc[si] = std::max(8, static_cast<int>(std::ceil(need)));
-        }
-        const int ntot = nc[0] + nc[1];
         thread_local std::vector<double> zn;  // per-thread scratch
-        zn.resize(static_cast<std::size_t>(ntot));
-        for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
-            if (nc[si] == 0) continue;
-            const double sg = si == 1 ? 1.0 : -1.0;
-            const double* node = &chebyshev_cos(nc[si])[static_cast<std::size_t>(nc[si])];  // row 1: cos(pi (j + 1/2) / N)
-            for (int j = 0; j < nc[si]; ++j) zn[static_cast<std::size_t>(o + j)] = sg * 0.5 * zlen[si] * (1.0 + node[j]);
-        }
+        if (!plan_nodes(xp, x, attempt, zlen, count, nc, zn)) return false;
+        if (attempt == 0) rep = log_rep(std::max(zlen[0], zlen[1]));
+        const int ntot = nc[0] + nc[1];
         thread_local std::vector<cdouble> Kn;
         Kn.resize(static_cast<std::size_t>(ntot));
         values(zn.data(), ntot, Kn.data(), terms);

@@ -126,6 +126,18 @@ Eigen::ArrayXd aerodynamic_damping(const CascadeSweep& sweep, Mode mode, int thr
     sweep.validate();
     const Eigen::Index n = sweep.size();
     Eigen::ArrayXd out(n);
+    if (sweep.gap_chord.size() == 1 && sweep.stagger.size() == 1 && sweep.mach.size() == 1 &&
+        sweep.reduced_frequency.size() == 1 && sweep.pitch_axis.size() == 1 && sweep.ibpa.size() == n &&
+        static_cast<std::size_t>(n) >= cascade::kSweepTableMin) {
+        // a damping curve over IBPA: one cascade sweep (the kernel tails tabulated once)
+        const cascade::CascadeParams base = sweep.at(0);
+        const std::vector<double> ibpa(sweep.ibpa.data(), sweep.ibpa.data() + n);
+        const std::vector<cascade::CascadeResult> res = cascade::linsub_ibpa_sweep(base, ibpa, threads);
+        for (Eigen::Index i = 0; i < n; ++i)
+            out(i) = damping_from_matrix(res[static_cast<std::size_t>(i)].coefficients, base.reduced_frequency, mode,
+                                         base.pitch_axis);
+        return out;
+    }
     parallel_for(n, threads, [&](Eigen::Index i) {
         const cascade::CascadeParams p = sweep.at(i);
         const cascade::CascadeResult r = cascade::linsub(p);

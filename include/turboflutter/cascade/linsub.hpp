@@ -103,7 +103,20 @@ CascadeResult linsub(const CascadeParams& params);
 /// axis, y plunge displacement in chords, lift per rho U^2 c / 2, moment per rho U^2 c^2 / 2.
 Eigen::Matrix2cd aero_matrix(const CascadeParams& params);
 
-/// Solve over an IBPA x reduced-frequency grid with `threads` worker threads.
+/// Solve at many IBPAs for one geometry, Mach number and reduced frequency (`base.ibpa` is
+/// ignored), with `threads` worker threads.  From `kSweepTableMin` IBPAs on (Smith kernel), the
+/// IBPA-independent part of the kernel - each lattice's tail beyond the window of exact
+/// harmonics, which depends on the IBPA only through its offset, tabulated as a Chebyshev series
+/// in that offset - is computed once for the sweep; the results then agree with `linsub` to about
+/// 1e-13 relative (the table's error is in `truncation_error`) and do not depend on the thread count.
+std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const std::vector<double>& ibpa,
+                                             int threads = 1);
+/// Smallest number of IBPAs for which linsub_ibpa_sweep (and linsub_grid, per reduced frequency)
+/// tabulates the kernel tails (the table costs about as much as 15-20 solves).
+constexpr std::size_t kSweepTableMin = 48;
+
+/// Solve over an IBPA x reduced-frequency grid with `threads` worker threads (per reduced
+/// frequency as linsub_ibpa_sweep).
 /// Returns ibpa.size() * reduced_frequency.size() matrices, index i_ibpa * n_lambda + i_lambda.
 /// The result does not depend on the thread count.
 std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<double>& ibpa,

@@ -360,6 +360,58 @@ TEST_CASE("linsub_grid equals single solves and does not depend on the thread co
     CHECK(maxdiff(one[2 * 3 + 1], linsub(p).coefficients) == 0.0);
 }
 
+TEST_CASE("IBPA sweeps with the tabulated kernel tails agree with single solves", "[cascade][grid][sweep]") {
+    // the table replaces the tails' Hurwitz/direct sums by a Chebyshev series in the lattice
+    // offset: the same matrices to rounding, across geometries (interpolated and direct fills),
+    // Mach numbers, reduced frequencies and IBPAs through the acoustic resonances
+    struct Case {
+        double s, stagger_deg, mach, lambda;
+        int n_points;
+    };
+    const Case cases[] = {{0.75, 55.0, 0.18, 0.244, 0}, {1.0, 45.0, 0.7, 0.5, 0}, {0.3, 70.0, 0.5, 1.0, 0},
+                          {3.0, 10.0, 0.9, 2.0, 0},    {0.6, -30.0, 0.8, 5.0, 0}, {0.75, 55.0, 0.18, 0.0, 20},
+                          {1.5, 20.0, 0.0, 0.7, 12}};
+    std::vector<double> ibpa;
+    for (int i = 0; i < static_cast<int>(kSweepTableMin) + 12; ++i) ibpa.push_back((-179.3 + 5.9 * i) * kDeg);
+    for (const Case& c : cases) {
+        CascadeParams base;
+        base.gap_chord = c.s;
+        base.stagger = c.stagger_deg * kDeg;
+        base.mach = c.mach;
+        base.reduced_frequency = c.lambda;
+        base.n_points = c.n_points;
+        base.pitch_axis = 0.4;
+        if (c.mach == 0.0) base.kernel = Kernel::Smith;  // (auto would route M = 0 to Whitehead)
+        const auto one = linsub_ibpa_sweep(base, ibpa, 1);
+        const auto two = linsub_ibpa_sweep(base, ibpa, 2);
+        REQUIRE(one.size() == ibpa.size());
+        double worst = 0.0;
+        for (std::size_t i = 0; i < ibpa.size(); ++i) {
+            CHECK(maxdiff(one[i].coefficients, two[i].coefficients) == 0.0);
+            CascadeParams p = base;
+            p.ibpa = ibpa[i];
+            const Coeff5 ref = linsub(p).coefficients;
+            worst = std::max(worst, maxdiff(one[i].coefficients, ref) / ref.cwiseAbs().maxCoeff());
+            CHECK(one[i].truncation_error < 1e-11);
+        }
+        INFO("s/c " << c.s << " stagger " << c.stagger_deg << " M " << c.mach << " lambda " << c.lambda);
+        CHECK(worst < 1e-12);
+    }
+    // the grid uses the same sweeps per reduced frequency, with any thread count
+    const std::vector<double> lam = {0.3, 1.1};
+    const CascadeParams base = sc1(0.0, 14);
+    const auto g1 = linsub_grid(base, ibpa, lam, 1);
+    const auto g3 = linsub_grid(base, ibpa, lam, 3);
+    const auto sw = linsub_ibpa_sweep([&] { CascadeParams p = base; p.reduced_frequency = lam[1]; return p; }(), ibpa, 2);
+    for (std::size_t i = 0; i < ibpa.size(); ++i) {
+        CHECK(maxdiff(g1[i * 2 + 1], sw[i].coefficients) == 0.0);
+        CHECK(maxdiff(g1[i * 2], g3[i * 2]) == 0.0);
+        CHECK(maxdiff(g1[i * 2 + 1], g3[i * 2 + 1]) == 0.0);
+    }
+    CHECK_THROWS_AS(linsub_ibpa_sweep(base, ibpa, 0), turboflutter::InvalidArgument);
+    CHECK_THROWS_AS(linsub_ibpa_sweep(base, {0.1, std::nan("")}, 1), turboflutter::InvalidArgument);
+}
+
 TEST_CASE("invalid input raises InvalidArgument naming the parameter", "[cascade][errors]") {
     using turboflutter::InvalidArgument;
     auto expect = [](CascadeParams p, const std::string& word) {

@@ -36,12 +36,46 @@ struct KernelStats {
     double truncation_error = 0.0;  ///< estimated relative truncation error of the entries
 };
 
+/// The IBPA-independent part of the kernel for a sweep over IBPA at fixed geometry, Mach number
+/// and reduced frequency, at a fixed list of points z (interpolation nodes or matrix entries).
+/// Beyond the window of exact harmonics each lattice's tail T_g(z; a') depends on the IBPA only
+/// through its offset a' in [a_lo, a_lo + 1]: F_g(z; a') = exp(tau_g z a') T_g(z; a') (its leading
+/// exponential taken out) is tabulated as a Chebyshev series in a', degree doubled until the last
+/// coefficients are below 1e-14 of the entry scale (C/|z|).  Built by SmithKernel::build_sweep_table
+/// (deterministic: the results do not depend on which thread built it or when).
+struct SweepTable {
+    double s = 0.0, theta = 0.0, mach = -1.0, lambda = -1.0;
+    std::vector<double> z;                // the points
+    double a_lo = 0.0;                    // a' in [a_lo, a_lo + 1]
+    int n_cheb = 0;                       // Chebyshev terms in a'
+    std::vector<double> cr[2], ci[2];     // per lattice (0: g = +1, 1: g = -1): [k * n + i]
+    std::vector<double> er[2], ei[2];     // -tau_g z_i: T_g = exp(-tau_g z_i a') F_g
+    double err = 0.0;                     // series truncation of the builds and the a' interpolation
+    bool matches_geometry(double s_, double th_, double M_, double lam_) const {
+        return s == s_ && theta == th_ && mach == M_ && lambda == lam_;
+    }
+    bool matches_points(const double* zz, int n) const;
+};
+
 class SmithKernel {
 public:
     /// Angles in radians; sigma is used as given (wrap before).  Throws InvalidArgument at an
     /// exact acoustic resonance (a harmonic with a vanishing axial wavenumber discriminant) and
     /// for M = 0 with sigma = 0 (where the r = 0 harmonic is singular).
     SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma);
+    /// The same kernel with the tails taken from a sweep table of the same geometry and lambda
+    /// (at the table's points; elsewhere they are set up on demand).  The table must outlive the
+    /// kernel.
+    SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
+                const SweepTable* table);
+    /// Sweep table at the points z (the interpolation nodes `sweep_points` returns).
+    static SweepTable build_sweep_table(double gap_chord, double stagger, double mach, double reduced_frequency,
+                                        const std::vector<double>& z);
+    /// The points at which fill_interpolated (first attempt) or else fill_direct evaluates the
+    /// kernel for these point sets (independent of sigma).
+    static std::vector<double> sweep_points(double gap_chord, double stagger, double mach, double reduced_frequency,
+                                            const Eigen::Ref<const Eigen::VectorXd>& xp,
+                                            const Eigen::Ref<const Eigen::VectorXd>& x);
 
     /// One wave term: amp * exp(kappa z) (amplitude already divided by s/c).
     struct Term {
@@ -114,7 +148,22 @@ private:
         double t_h = 1.0;           // |t| below which the Hurwitz series is used
         double hurwitz_error = 0.0;
     };
-    void setup_lattice(Lattice& L, int g) const;
+    /// Offset a, harmonic r0 and window of the lattice on side g (from sigma).
+    void lattice_offsets(Lattice& L, int g) const;
+    /// Asymptotic order and Hurwitz series of the tail j >= window (from L.g and L.a_tail).
+    void setup_tail(Lattice& L) const;
+    /// Both lattices' tails and the merged near series (skipped when a sweep table serves).
+    void ensure_tails() const;
+    /// Lower end a_lo of the tail offsets a' = a + window, in [a_lo, a_lo + 1].
+    double tail_start() const;
+    /// out[i] += the tail j >= window of lattice L at z[i], for |z[i]| >= skip_below.
+    void add_lattice_tail(const Lattice& L, const double* z, int n, cdouble* out, long& terms, double skip_below) const;
+    /// out[i] += both lattices' tails from the sweep table (z = its points).
+    void table_tails(const double* z, int n, cdouble* out) const;
+    /// Node plan of fill_interpolated for `attempt` (0: rho^-N ~ 1e-13, 1: 1e-16): false when
+    /// interpolation does not pay.
+    bool plan_nodes(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
+                    int attempt, double zlen[2], long count[2], int nc[2], std::vector<double>& zn) const;
     /// Estimated relative truncation of the asymptotic tails (both lattices' series and Hurwitz sums).
     double series_error() const;
     /// P[wave][n (na+1) + p] = [u^n z^p] A(u) exp(kappa_c(u) z) on the side g (independent of sigma).
@@ -152,10 +201,12 @@ private:
     double sin_, cos_, B_, mx2_, beta_c_, delta_, r_sing_;
     cdouble kappa0_;
     double wake_factor_ = 0.0;
-    Lattice lat_[2];  // g = +1, g = -1
+    mutable Lattice lat_[2];  // g = +1, g = -1 (tails set up by ensure_tails)
     // both lattices' Hurwitz tails merged, per wave, for |z| < min(z_h): regular and log|z| series
-    std::vector<cdouble> merged_c_[2], merged_d_[2];
-    double zh_min_ = 0.0;
+    mutable std::vector<cdouble> merged_c_[2], merged_d_[2];
+    mutable double zh_min_ = 0.0;
+    mutable bool tails_ready_ = false;
+    const SweepTable* table_ = nullptr;
     /// out[i] += both lattices' merged Hurwitz tails at z[i] (on its side) for every
     /// |z[i]| < zh_min (vectorised).
     void near_tail(const double* z, int n, cdouble* out) const;
