@@ -411,7 +411,11 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     """p-k flutter eigenvalues for every requested IBPA and mode (eq. 6.7-6.12).
 
     For each IBPA and mode the frequency ``w`` is iterated (each strip at its own
-    ``lambda_m = w c_m / V_m``) until ``|Im s - w| <= tol w``.
+    ``lambda_m = w c_m / V_m``) until ``|Im s - w| <= tol w``.  Every 4th of the distinct IBPAs,
+    sorted by their value wrapped to [-180, 180] deg, starts from the structural roots; the others
+    start, in up to two more passes, from the converged frequencies of the same branch at the nearest
+    IBPAs solved before on either side (linear interpolation), so the roots do not depend on the
+    order of ``ibpa_deg`` or on ``threads`` and a repeated IBPA gets identical roots.
 
     Parameters
     ----------
@@ -423,7 +427,8 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     max_iter : int
         Eigen-solves per root, >= 1.
     threads : int
-        Worker threads over (IBPA, mode) pairs (a Python ``aero`` callable serialises on the GIL).
+        Worker threads over the (IBPA, mode) pairs of each pass (a Python ``aero`` callable
+        serialises on the GIL).
     secant : bool
         Secant acceleration of the fixed-point iteration.
     track : bool

@@ -23,6 +23,9 @@ using turboflutter::detail::to_string_prec;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+// pk(): the first pass solves every kSeedStride-th of the sorted IBPAs from the structural roots
+// (a power of 2; each later pass halves the spacing)
+constexpr size_t kSeedStride = 4;
 
 using detail::normalise;
 
@@ -102,12 +105,21 @@ Eigen::MatrixXcd generalized_aero_force(const BladeModel& model, double omega, d
     return a;
 }
 
-PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
-               const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero) {
+namespace {
+
+void check_branch(const BladeModel& model, int branch, const Eigen::VectorXcd& s0, const Eigen::MatrixXcd& v0) {
     const int p = model.n_modes();
     if (branch < 0 || branch >= p || s0.size() != p || v0.rows() != p || v0.cols() != p)
         throw InvalidArgument("pk_root: branch must be in [0, P) and the structural roots must have P entries");
-    const std::complex<double> start = s0(branch);
+}
+
+// The p-k iteration of branch `branch` from the frequency `start_omega`, at most `max_iter`
+// eigen-solves; *omega_out receives the frequency of the last solve when it converged (else NAN).
+PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
+                    const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
+                    double* omega_out) {
+    const int p = model.n_modes();
+    if (omega_out) *omega_out = NAN;
     PkRoot root;
     const int n_strips = model.n_strips();
     auto lambdas = [&](double w) {
@@ -116,15 +128,15 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
             l(m) = w * model.strips[static_cast<size_t>(m)].chord / model.strips[static_cast<size_t>(m)].velocity;
         return l;
     };
-    double omega = start.imag();
+    double omega = start_omega;
     if (!(omega > 0) || !std::isfinite(omega)) {
-        root.message = "starting root is not oscillatory (Im s = " + to_string_prec(omega) + ")";
+        root.message = "starting frequency is not positive and finite (w = " + to_string_prec(omega) + ")";
         return root;
     }
     detail::FrequencyIteration step(options.secant);
     Eigen::VectorXcd ev;
     Eigen::MatrixXcd vec;
-    for (int it = 1; it <= options.max_iter; ++it) {
+    for (int it = 1; it <= max_iter; ++it) {
         try {
             const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, aero);
             frozen_roots(model.structure, a, omega, ev, vec);
@@ -169,6 +181,7 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
         if (std::abs(r) <= options.tol * omega) {
             root.converged = true;
             root.message.clear();
+            if (omega_out) *omega_out = omega;
             return root;
         }
         omega = step.next(omega, g);
@@ -178,6 +191,46 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
                    " eigen-solves (relative frequency residual " + to_string_prec(root.residual) + ", tol " +
                    to_string_prec(options.tol) + ")";
     return root;
+}
+
+// Branch `branch` from `start_omega` (the structural frequency when NAN); a seeded start that does
+// not converge within its budget falls back to the structural start with the eigen-solves left.
+PkRoot solve_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
+                  const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero,
+                  double start_omega, double* omega_out) {
+    const double w_struct = s0(branch).imag();
+    if (!(w_struct > 0) || !std::isfinite(w_struct)) {
+        if (omega_out) *omega_out = NAN;
+        PkRoot root;
+        root.message = "starting root is not oscillatory (Im s = " + to_string_prec(w_struct) + ")";
+        return root;
+    }
+    if (std::isnan(start_omega))
+        return iterate_root(model, ibpa, branch, v0, options, aero, w_struct, options.max_iter, omega_out);
+    PkRoot seeded = iterate_root(model, ibpa, branch, v0, options, aero, start_omega, options.max_iter, omega_out);
+    if (seeded.converged || seeded.iterations >= options.max_iter) return seeded;
+    PkRoot root = iterate_root(model, ibpa, branch, v0, options, aero, w_struct,
+                               options.max_iter - seeded.iterations, omega_out);
+    root.iterations += seeded.iterations;
+    if (!root.converged)
+        root.message = "started from the structural root after the start from the neighbouring IBPAs failed (" +
+                       seeded.message + "): " + root.message;
+    return root;
+}
+
+}  // namespace
+
+PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
+               const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero) {
+    check_branch(model, branch, s0, v0);
+    return solve_root(model, ibpa, branch, s0, v0, options, aero, NAN, nullptr);
+}
+
+PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
+               const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero,
+               double start_frequency) {
+    check_branch(model, branch, s0, v0);
+    return iterate_root(model, ibpa, branch, v0, options, aero, start_frequency, options.max_iter, nullptr);
 }
 
 PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
@@ -200,13 +253,77 @@ PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOp
     const size_t n_tasks = ibpa.size() * static_cast<size_t>(p);
     res.roots.resize(n_tasks);
 
-    detail::parallel_for(n_tasks, options.threads, [&](size_t t) {
-        const size_t i = t / static_cast<size_t>(p);
-        const int k = static_cast<int>(t % static_cast<size_t>(p));
-        PkRoot r = pk_root(model, ibpa[i], k, s0, v0, options, aero);
-        r.start_mode = k;
-        res.roots[t] = std::move(r);
-    });
+    // The distinct IBPAs sorted by their value wrapped to [-pi, pi] (ties: by the value, then the
+    // sign of a zero) form a circle of n positions.  The first pass solves every `stride`-th
+    // position from the structural roots, each later pass the positions halfway between those of
+    // the passes before, started by interpolation between the nearest positions of earlier passes
+    // on either side (pk.hpp).  The passes depend on the IBPA values only, not on the order of the
+    // request or the thread count, and a repeated IBPA is solved once.
+    const auto wrapped = [](double x) { return std::remainder(x, 2.0 * kPi); };
+    const auto before = [&](double a, double b) {
+        const double wa = wrapped(a), wb = wrapped(b);
+        if (wa != wb) return wa < wb;
+        if (a != b) return a < b;
+        return std::signbit(a) && !std::signbit(b);
+    };
+    std::vector<double> uniq(ibpa);
+    std::sort(uniq.begin(), uniq.end(), before);
+    const auto same = [&](double a, double b) { return !before(a, b) && !before(b, a); };
+    uniq.erase(std::unique(uniq.begin(), uniq.end(), same), uniq.end());
+    const size_t n = uniq.size();
+    size_t stride = 1;
+    while (stride < kSeedStride && 2 * stride <= n) stride *= 2;
+    std::vector<int> pass_of(n, 0);
+    int n_pass = 1;
+    for (size_t h = stride; h > 1; h /= 2) ++n_pass;
+    for (size_t i = 0; i < n; ++i)
+        for (size_t h = stride; i % h != 0; h /= 2) ++pass_of[i];
+    const size_t up = static_cast<size_t>(p);
+    std::vector<PkRoot> solved(n * up);
+    std::vector<double> omega(n * up, NAN);  // converged frequencies (NAN: not converged)
+
+    // start of position i, branch k after the first pass: linear interpolation in the wrapped IBPA
+    // between the nearest earlier-pass positions on either side when both converged, the one that
+    // converged otherwise, else NAN (the structural start)
+    auto seed = [&](size_t i, int k) {
+        double w[2], d[2];
+        for (int side = 0; side < 2; ++side) {
+            w[side] = NAN, d[side] = 0.0;
+            for (size_t step = 1; step < n; ++step) {
+                const size_t j = side == 0 ? (i + n - step) % n : (i + step) % n;
+                if (pass_of[j] >= pass_of[i]) continue;
+                w[side] = omega[j * up + static_cast<size_t>(k)];
+                double dist = side == 0 ? wrapped(uniq[i]) - wrapped(uniq[j]) : wrapped(uniq[j]) - wrapped(uniq[i]);
+                if (side == 0 ? j > i : j < i) dist += 2.0 * kPi;  // across the wrap
+                d[side] = std::max(dist, 0.0);
+                break;
+            }
+        }
+        if (std::isnan(w[0])) return w[1];
+        if (std::isnan(w[1])) return w[0];
+        const double a = d[0] + d[1] > 0 ? d[1] / (d[0] + d[1]) : 0.5;  // weight of the lower side
+        return a * w[0] + (1.0 - a) * w[1];
+    };
+    for (int pass = 0; pass < n_pass; ++pass) {
+        std::vector<size_t> tasks;
+        for (size_t i = 0; i < n; ++i)
+            if (pass_of[i] == pass)
+                for (size_t k = 0; k < up; ++k) tasks.push_back(i * up + k);
+        detail::parallel_for(tasks.size(), options.threads, [&](size_t q) {
+            const size_t t = tasks[q];
+            const size_t i = t / up;
+            const int k = static_cast<int>(t % up);
+            const double w0 = pass == 0 ? NAN : seed(i, k);
+            PkRoot r = solve_root(model, uniq[i], k, s0, v0, options, aero, w0, &omega[t]);
+            r.start_mode = k;
+            solved[t] = std::move(r);
+        });
+    }
+    for (size_t i = 0; i < ibpa.size(); ++i) {
+        const auto it = std::lower_bound(uniq.begin(), uniq.end(), ibpa[i], before);
+        const size_t u = static_cast<size_t>(it - uniq.begin());
+        for (size_t k = 0; k < up; ++k) res.roots[i * up + k] = solved[u * up + k];
+    }
 
     if (options.track) track_ibpa(res, v0);
 

@@ -17,12 +17,30 @@
 ///      the bracket or does not halve |r| is replaced by the Illinois regula falsi step (near an
 ///      acoustic resonance the coefficients vary like a square root of lambda and the plain
 ///      steps can cycle); stop when |Im s - w| <= tol * w.
-/// Branch k starts from the k-th structural root (aero off, sorted by frequency).  When fewer than
-/// P roots of the state matrix are oscillatory (a root went real, e.g. a heavily damped plunge
-/// branch far above the flutter speed) the branch stops with converged = false and a message.
+/// Starting frequency (pk()): the distinct requested IBPAs are sorted by their value wrapped to
+/// [-pi, pi] and taken as a circle (the last one is a neighbour of the first).  Pass 1 solves every
+/// 4th of them (positions 0, 4, 8, ...; every 2nd for 2 or 3 IBPAs) with branch k
+/// started from the k-th structural root (aero off, sorted by frequency); each later pass halves
+/// the spacing (positions 2, 6, ..., then the odd ones) and starts branch k at each of its IBPAs
+/// from the converged frequencies of branch k at the nearest IBPAs of the earlier passes on either
+/// side, linearly interpolated in the wrapped IBPA (only one side converged: its frequency;
+/// neither: the structural root).  A branch started so that fails before max_iter (a root went real,
+/// an aerodynamic error) is run again from the structural root with the eigen-solves left of
+/// max_iter (PkRoot::iterations counts both runs).
+/// The passes depend on the IBPA values only, so the roots do not depend on the order of the
+/// requested IBPAs or on the thread count (the threads work over the (IBPA, mode) pairs of one
+/// pass at a time), and a repeated IBPA is solved once and gets identical roots.  The start only
+/// changes where the iteration begins: a root is converged only when a solve at the returned w
+/// gave |Im s - w| <= tol * w.  pk_root() starts from the structural root, or from a given
+/// frequency.
+/// When fewer than P roots of the state matrix are oscillatory (a root went real, e.g. a heavily
+/// damped plunge branch far above the flutter speed) the branch stops with converged = false and a
+/// message.
 /// With PkOptions::track the result's column k is the MAC-tracked mode k (walking the sorted IBPAs
 /// from the structural modes); PkRoot::start_mode tells which branch produced it.
-/// Cost: one aerodynamic evaluation per strip and eigen-solve (about 4-5 per root with the secant).
+/// Cost: one aerodynamic evaluation per strip and eigen-solve: about 4.3 eigen-solves per root from
+/// the structural root, about 3 from the neighbours' frequencies (Table 6.1 rotor, 24 IBPAs: 3.8 on
+/// average over the sweep, against 4.3 with every root from the structural root).
 /// Sign convention: time factor exp(s t), stable when Re s < 0; damping ratio zeta = -Re s / |s|.
 
 #include "turboflutter/flutter/aero.hpp"
@@ -90,16 +108,26 @@ struct PkResult {
 void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenvalues,
                       Eigen::MatrixXcd& eigenvectors);
 
-/// p-k over all requested IBPAs (radians).  `aero` defaults to linsub_aero().
+/// p-k over all requested IBPAs (radians), started as in the file comment ("Starting
+/// frequency").  `aero` defaults to linsub_aero().
 /// Throws InvalidArgument for invalid input (model, options, non-finite IBPA); a root that does
 /// not converge is reported with converged = false and a message, never silently.
 PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options = {},
             const AeroProvider& aero = AeroProvider());
 
-/// The p-k iteration of branch `branch` at one IBPA, started from the structural roots
-/// (`structural_values`, `structural_vectors` as returned by structural_roots).
+/// The p-k iteration of branch `branch` at one IBPA, started from the structural root
+/// Im structural_values(branch) (`structural_values`, `structural_vectors` as returned by
+/// structural_roots); the vectors are the reference of RootSelection::Mac.
 PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& structural_values,
                const Eigen::MatrixXcd& structural_vectors, const PkOptions& options, const AeroProvider& aero);
+
+/// The same iteration started from the frequency w = start_frequency [rad/s] instead of the
+/// structural root (e.g. a converged root of the same branch at a neighbouring IBPA); no fallback
+/// to the structural root; a start that is not positive and finite gives converged = false and a
+/// message.
+PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& structural_values,
+               const Eigen::MatrixXcd& structural_vectors, const PkOptions& options, const AeroProvider& aero,
+               double start_frequency);
 
 /// Generalized aerodynamic force matrix A(w) = sum_m Delta r_m U_m^T Q_m U_m at angular frequency
 /// w > 0 (per-strip lambda_m = w c_m / V_m) and IBPA sigma.

@@ -187,6 +187,117 @@ TEST_CASE("p-k results do not depend on the order of IBPAs or strips, nor on the
         }
 }
 
+TEST_CASE("p-k starts from the neighbouring IBPAs: exactly order- and thread-independent, the same roots, fewer "
+          "eigen-solves",
+          "[flutter][pk]") {
+    const BladeModel m = two_strip_model();
+    const AeroProvider aero = synthetic_aero();
+    std::vector<double> sig;
+    for (int j = 0; j < 12; ++j) sig.push_back(-M_PI + 2.0 * M_PI * j / 12.0);
+    sig.push_back(0.5 + 2.0 * M_PI);  // the same wrapped IBPA as 0.5 below, a different value
+    sig.push_back(0.5);
+    PkOptions o;
+    o.track = false;  // column k = branch k
+    const PkResult r1 = pk(m, sig, o, aero);
+    REQUIRE(r1.converged);
+    // shuffled, with repeated IBPAs, on 3 threads: bit-identical roots
+    std::vector<size_t> order{5, 13, 0, 12, 5, 7, 1, 11, 3, 13, 9, 2, 4, 10, 8, 6, 0};
+    std::vector<double> sig2;
+    for (size_t j : order) sig2.push_back(sig[j]);
+    PkOptions o2 = o;
+    o2.threads = 3;
+    const PkResult r2 = pk(m, sig2, o2, aero);
+    REQUIRE(r2.converged);
+    Eigen::VectorXcd s0;
+    Eigen::MatrixXcd v0;
+    structural_roots(m.structure, s0, v0);
+    int n_seeded = 0, n_structural = 0;
+    for (size_t i = 0; i < order.size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+            const PkRoot& a = r1.root(static_cast<int>(order[i]), k);
+            const PkRoot& b = r2.root(static_cast<int>(i), k);
+            CHECK(a.eigenvalue == b.eigenvalue);
+            CHECK(a.iterations == b.iterations);
+            CHECK(a.reduced_frequency == b.reduced_frequency);
+            CHECK(a.eigenvector == b.eigenvector);
+        }
+    for (size_t i = 0; i < sig.size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+            const PkRoot& a = r1.root(static_cast<int>(i), k);
+            // the same root as from the structural start, to the tolerance
+            const PkRoot c = pk_root(m, sig[i], k, s0, v0, o, aero);
+            REQUIRE(c.converged);
+            CHECK(std::abs(a.eigenvalue - c.eigenvalue) < 1e-7 * std::abs(c.eigenvalue));
+            n_seeded += a.iterations;
+            n_structural += c.iterations;
+            // the residual is that of a solve at the returned frequency
+            const double w = a.reduced_frequency(0) * m.strips[0].velocity / m.strips[0].chord;
+            Eigen::VectorXcd ev;
+            Eigen::MatrixXcd vec;
+            frozen_roots(m.structure, generalized_aero_force(m, w, sig[i], aero), w, ev, vec);
+            double best = 1e300;
+            for (Eigen::Index j = 0; j < ev.size(); ++j) best = std::min(best, std::abs(ev(j) - a.eigenvalue));
+            CHECK(best <= 1e-12 * std::abs(a.eigenvalue));
+            CHECK(std::abs(a.eigenvalue.imag() - w) <= o.tol * w);
+            CHECK(a.residual <= o.tol);
+        }
+    INFO("eigen-solves: " << n_seeded << " from the neighbours, " << n_structural << " from the structural roots");
+    CHECK(n_seeded < n_structural);
+    // 0.5 and 0.5 + 2 pi: the same root (the synthetic aerodynamics are 2 pi-periodic)
+    for (int k = 0; k < 2; ++k)
+        CHECK(std::abs(r1.root(12, k).eigenvalue - r1.root(13, k).eigenvalue) < 1e-7 * std::abs(r1.root(13, k).eigenvalue));
+}
+
+TEST_CASE("pk_root from a given frequency; a start from the neighbouring IBPAs that fails falls back to the "
+          "structural root",
+          "[flutter][pk]") {
+    const BladeModel m = two_strip_model();
+    const AeroProvider aero = synthetic_aero();
+    Eigen::VectorXcd s0;
+    Eigen::MatrixXcd v0;
+    structural_roots(m.structure, s0, v0);
+    const PkOptions o;
+    const auto omega_of = [&](const PkRoot& r) { return r.reduced_frequency(0) * m.strips[0].velocity / m.strips[0].chord; };
+    const PkRoot ref = pk_root(m, 0.2, 1, s0, v0, o, aero);
+    REQUIRE(ref.converged);
+    REQUIRE(ref.iterations >= 3);
+    const PkRoot at_root = pk_root(m, 0.2, 1, s0, v0, o, aero, omega_of(ref));
+    CHECK(at_root.converged);
+    CHECK(at_root.iterations == 1);
+    CHECK(std::abs(at_root.eigenvalue - ref.eigenvalue) < 1e-7 * std::abs(ref.eigenvalue));
+    const PkRoot bad = pk_root(m, 0.2, 1, s0, v0, o, aero, -1.0);
+    CHECK_FALSE(bad.converged);
+    CHECK_THAT(bad.message, Catch::Contains("not positive"));
+
+    // IBPAs -1, 0.2, 1.5: 0.2 is started from the linear interpolation of the roots at -1 and 1.5;
+    // an aerodynamic failure right there sends it back to the structural root
+    const std::vector<double> sig{1.5, 0.2, -1.0};
+    double seed[2];
+    for (int k = 0; k < 2; ++k) {
+        const double wa = omega_of(pk_root(m, -1.0, k, s0, v0, o, aero));
+        const double wc = omega_of(pk_root(m, 1.5, k, s0, v0, o, aero));
+        seed[k] = (1.3 * wa + 1.2 * wc) / 2.5;
+    }
+    const AeroProvider failing = [&](const Strip& s, int j, double lambda, double sigma) -> Eigen::Matrix2cd {
+        const double w = lambda * m.strips[0].velocity / m.strips[0].chord;
+        if (sigma == 0.2 && j == 0)
+            for (double w0 : seed)
+                if (std::abs(w - w0) <= 1e-9 * w0) throw std::runtime_error("failure at the seed");
+        return aero(s, j, lambda, sigma);
+    };
+    PkOptions ot;
+    ot.track = false;
+    const PkResult r = pk(m, sig, ot, failing);
+    INFO(r.message);
+    REQUIRE(r.converged);
+    for (int k = 0; k < 2; ++k) {
+        const PkRoot c = pk_root(m, 0.2, k, s0, v0, o, aero);
+        CHECK(r.root(1, k).iterations == c.iterations + 1);
+        CHECK(r.root(1, k).eigenvalue == c.eigenvalue);
+        CHECK(r.root(1, k).message.empty());
+    }
+}
+
 TEST_CASE("p-k convergence: secant and fixed point agree; non-convergence is reported", "[flutter][pk]") {
     const BladeModel m = two_strip_model();
     const AeroProvider aero = synthetic_aero();
