@@ -39,6 +39,19 @@ const std::vector<double>& chebyshev_cos(int N) {
     return c;
 }
 
+// Look-up in a small per-thread round-robin cache: the first entry with match(e), else the next
+// slot refilled by fill(e) (the entries are functions of their keys: results do not depend on the
+// cache state).
+template <class Entry, int N, class Match, class Fill>
+const Entry& cache_lookup(Entry (&cache)[N], int& next, Match match, Fill fill) {
+    for (const Entry& e : cache)
+        if (match(e)) return e;
+    Entry& e = cache[next];
+    next = (next + 1) % N;
+    fill(e);
+    return e;
+}
+
 Series mul(const Series& a, const Series& b) {
     const std::size_t L = a.size();
     Series r(L, 0.0);
@@ -377,28 +390,20 @@ void SmithKernel::scaled_asymptotic_series(int g, int na, std::vector<cdouble> P
         int g = 0, na = -1;
         std::vector<cdouble> P[2];
     };
-    constexpr int kEntries = 32;
-    thread_local Entry cache[kEntries];
+    thread_local Entry cache[32];
     thread_local int next = 0;
-    const Entry* hit = nullptr;
     const int na_hat = std::max(na, 14);  // (a function of the request: results independent of the cache state)
-    for (const Entry& e : cache)
-        if (e.na == na_hat && e.g == g && e.s == s_ && e.th == theta_ && e.M == mach_) {
-            hit = &e;
-            break;
-        }
-    if (hit == nullptr) {
-        Entry& e = cache[next];
-        next = (next + 1) % kEntries;
-        const SmithKernel unit(s_, theta_, mach_, 1.0, 1.0, false);
-        e.na = na_hat;
-        unit.asymptotic_series(g, e.na, e.P);
-        e.s = s_;
-        e.th = theta_;
-        e.M = mach_;
-        e.g = g;
-        hit = &e;
-    }
+    const Entry* hit = &cache_lookup(
+        cache, next, [&](const Entry& e) { return e.na == na_hat && e.g == g && e.s == s_ && e.th == theta_ && e.M == mach_; },
+        [&](Entry& e) {
+            const SmithKernel unit(s_, theta_, mach_, 1.0, 1.0, false);
+            e.na = na_hat;
+            unit.asymptotic_series(g, e.na, e.P);
+            e.s = s_;
+            e.th = theta_;
+            e.M = mach_;
+            e.g = g;
+        });
     const int Ls = na + 1, Lh = hit->na + 1;
     double lp[2 * 41];  // lambda^k, k <= 2 na (na <= 40)
     lp[0] = 1.0;
@@ -915,26 +920,18 @@ SmithKernel::LogRep SmithKernel::log_rep(double zext) const {
         double s = 0, th = 0, M = -1, zc = -1;
         LogRep rep;
     };
-    constexpr int kEntries = 32;
-    thread_local Entry cache[kEntries];
+    thread_local Entry cache[32];
     thread_local int next = 0;
-    const Entry* hit = nullptr;
-    for (const Entry& e : cache)
-        if (e.zc == zc && e.s == s_ && e.th == theta_ && e.M == mach_) {
-            hit = &e;
-            break;
-        }
-    if (hit == nullptr) {
-        Entry& e = cache[next];
-        next = (next + 1) % kEntries;
-        const SmithKernel unit(s_, theta_, mach_, 1.0, 1.0, false);
-        e.zc = zc;
-        e.rep = unit.log_rep_uncached(std::max(zc, zhat));
-        e.s = s_;
-        e.th = theta_;
-        e.M = mach_;
-        hit = &e;
-    }
+    const Entry* hit = &cache_lookup(
+        cache, next, [&](const Entry& e) { return e.zc == zc && e.s == s_ && e.th == theta_ && e.M == mach_; },
+        [&](Entry& e) {
+            const SmithKernel unit(s_, theta_, mach_, 1.0, 1.0, false);
+            e.zc = zc;
+            e.rep = unit.log_rep_uncached(std::max(zc, zhat));
+            e.s = s_;
+            e.th = theta_;
+            e.M = mach_;
+        });
     const LogRep& u = hit->rep;
     rep.err = u.err;
     rep.w.resize(u.w.size());
