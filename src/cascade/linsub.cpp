@@ -467,15 +467,15 @@ std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<dou
             out[i * nl + j] = solve(p, table).coefficients;
         }
     };
-    if (nl >= static_cast<std::size_t>(threads) || !tables) {
-        // one reduced frequency per task: its table (if any) built and used by one thread
+    if (!tables) {
+        // every (IBPA, lambda) pair a task, frequency-major (the lambda caches are reused)
+        run_tasks(ni * nl, threads, [&](std::size_t k) { solve_row(k / ni, nullptr, k % ni, ni); });
+    } else if (nl >= static_cast<std::size_t>(threads)) {
+        // one reduced frequency per task: its table built and used by one thread
         run_tasks(nl, threads, [&](std::size_t j) {
-            std::unique_ptr<detail::SweepTable> table;
-            if (tables) {
-                CascadeParams p = base;
-                p.reduced_frequency = reduced_frequency[j];
-                table = make_sweep_table(p);
-            }
+            CascadeParams p = base;
+            p.reduced_frequency = reduced_frequency[j];
+            const std::unique_ptr<detail::SweepTable> table = make_sweep_table(p);
             solve_row(j, table.get(), 0, 1);
         });
     } else {

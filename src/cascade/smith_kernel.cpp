@@ -177,7 +177,6 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
 
 void SmithKernel::ensure_tails() const {
     if (tails_ready_) return;
-    tails_ready_ = true;
     setup_tail(lat_[0]);
     setup_tail(lat_[1]);
     const double tau_abs = (kTwoPi / s_) / std::sqrt(1.0 - mx2_);
@@ -196,6 +195,7 @@ void SmithKernel::ensure_tails() const {
             }
         }
     }
+    tails_ready_ = true;
 }
 
 void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
@@ -591,7 +591,7 @@ void SmithKernel::setup_tail(Lattice& L) const {
 }
 
 double SmithKernel::series_error() const {
-    double err = table_ != nullptr ? table_->err : 0.0;
+    double err = table_used_ ? table_->err : 0.0;
     if (tails_ready_)
         for (const Lattice& L : lat_) err = std::max(err, std::max(L.asym_error, L.hurwitz_error));
     return err;
@@ -685,12 +685,21 @@ SweepTable SmithKernel::build_sweep_table(double gap_chord, double stagger, doub
                 double tail = 0.0;
                 for (int m = N - 2; m < N; ++m)
                     tail += std::hypot(t.cr[li][static_cast<std::size_t>(m) * n + i], t.ci[li][static_cast<std::size_t>(m) * n + i]);
-                err = std::max(err, tail * std::exp(t.er[li][i] * t.a_lo) * std::abs(z[i]) / C);
+                const double e_i = tail * std::exp(t.er[li][i] * t.a_lo) * std::abs(z[i]) / C;
+                if (!(e_i <= err)) err = e_i;  // (a NaN propagates)
             }
         }
         t.n_cheb = N;
         t.err = std::max(series, err);
+        if (!std::isfinite(err)) break;  // exp(-e a') overflowed (lambda ~ 40 and more): no table
         if (err <= 1e-14 || N >= 96) break;
+    }
+    bool finite = std::isfinite(t.err);
+    for (int li = 0; li < 2 && finite; ++li)
+        for (std::size_t k = 0; k < t.cr[li].size() && finite; ++k) finite = std::isfinite(t.cr[li][k]) && std::isfinite(t.ci[li][k]);
+    if (!finite || t.err > 1e-11) {  // unusable: matches no point list, the solves sum the tails
+        t.z.clear();
+        t.err = 0.0;
     }
     return t;
 }
@@ -1221,6 +1230,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
         }
     }
     if (table_ != nullptr && table_->matches_points(z, n)) {
+        table_used_ = true;
         table_tails(z, n, out);
         return;
     }
@@ -1700,6 +1710,7 @@ cdouble SmithKernel::log_coefficient(double z) const {
 cdouble SmithKernel::log_coefficient_series(double z) const {
     // D(z) = -(s/2pi) exp(z kappa0) sum_g sum_{n>=1} P_n(z) (z kappa_lin)^(n-1) / (n-1)!, with
     // its own 40 orders of the asymptotic series (independent of the kernel's truncation)
+    ensure_tails();  // (kappa_lin)
     cdouble acc = 0.0;
     const int na = 40, Ls = na + 1;
     for (const Lattice& L : lat_) {

@@ -370,7 +370,7 @@ TEST_CASE("IBPA sweeps with the tabulated kernel tails agree with single solves"
     };
     const Case cases[] = {{0.75, 55.0, 0.18, 0.244, 0}, {1.0, 45.0, 0.7, 0.5, 0}, {0.3, 70.0, 0.5, 1.0, 0},
                           {3.0, 10.0, 0.9, 2.0, 0},    {0.6, -30.0, 0.8, 5.0, 0}, {0.75, 55.0, 0.18, 0.0, 20},
-                          {1.5, 20.0, 0.0, 0.7, 12}};
+                          {1.5, 20.0, 0.0, 0.7, 12},   {1.0, 0.0, 0.5, 80.0, 0}};  // (lambda 80: no usable table)
     std::vector<double> ibpa;
     for (int i = 0; i < static_cast<int>(kSweepTableMin) + 12; ++i) ibpa.push_back((-179.3 + 5.9 * i) * kDeg);
     for (const Case& c : cases) {

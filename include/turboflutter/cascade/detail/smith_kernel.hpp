@@ -207,6 +207,7 @@ private:
     mutable double zh_min_ = 0.0;
     mutable bool tails_ready_ = false;
     const SweepTable* table_ = nullptr;
+    mutable bool table_used_ = false;  // table_tails ran (its error then counts)
     /// out[i] += both lattices' merged Hurwitz tails at z[i] (on its side) for every
     /// |z[i]| < zh_min (vectorised).
     void near_tail(const double* z, int n, cdouble* out) const;
