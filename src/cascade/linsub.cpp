@@ -287,10 +287,8 @@ std::unique_ptr<detail::SweepTable> make_sweep_table(const CascadeParams& p) {
     if (resolved_kernel(p) != Kernel::Smith) return nullptr;
     const int n = p.n_points == 0 ? default_n_points_for(p) : p.n_points;
     const auto colp = detail::collocation(n);
-    const std::vector<double> z =
-        detail::SmithKernel::sweep_points(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, colp->xp, colp->x);
     return std::make_unique<detail::SweepTable>(
-        detail::SmithKernel::build_sweep_table(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, z));
+        detail::SmithKernel::build_sweep_table(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, colp->xp, colp->x));
 }
 
 }  // namespace

@@ -15,6 +15,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kTwoPi = 2.0 * kPi;
 constexpr cdouble kI(0.0, 1.0);
+// The window of exact harmonics reaches kWindowRadii acoustic radii (10 and 8 were measured: no
+// faster); the asymptotic order the tail then needs, ceil(38 / log(kWindowRadii)) = 14, is below
+// the order kept by the lambda = 1 cache
+constexpr double kWindowRadii = 16.0;
+constexpr int kMaxAsymOrder = 14;
 
 // Truncated power series in u of length L.
 using Series = std::vector<cdouble>;
@@ -392,7 +397,7 @@ void SmithKernel::scaled_asymptotic_series(int g, int na, std::vector<cdouble> P
     };
     thread_local Entry cache[32];
     thread_local int next = 0;
-    const int na_hat = std::max(na, 14);  // (a function of the request: results independent of the cache state)
+    const int na_hat = std::max(na, kMaxAsymOrder);  // (a function of the request: results independent of the cache state)
     const Entry* hit = &cache_lookup(
         cache, next, [&](const Entry& e) { return e.na == na_hat && e.g == g && e.s == s_ && e.th == theta_ && e.M == mach_; },
         [&](Entry& e) {
@@ -444,7 +449,7 @@ void SmithKernel::lattice_offsets(Lattice& L, int g) const {
     }
     // exact harmonics out to 16 times the acoustic radius: a short asymptotic expansion (the
     // exact terms are cheap at the interpolation nodes)
-    const double rho_w = 16.0 * r_sing_;
+    const double rho_w = kWindowRadii * r_sing_;
     int window = 1;
     while ((kTwoPi / s_) * (L.a + window) < rho_w) ++window;
     L.window = window;
@@ -454,7 +459,7 @@ void SmithKernel::lattice_offsets(Lattice& L, int g) const {
 double SmithKernel::tail_start() const {
     // a' = a + window lies in [a_lo, a_lo + 1] (lattice_offsets: the window reaches 16 acoustic
     // radii and holds at least one harmonic)
-    return std::max(1.0, 16.0 * r_sing_ * s_ / kTwoPi);
+    return std::max(1.0, kWindowRadii * r_sing_ * s_ / kTwoPi);
 }
 
 void SmithKernel::setup_tail(Lattice& L) const {
@@ -619,6 +624,36 @@ std::vector<double> SmithKernel::sweep_points(double gap_chord, double stagger, 
 }
 
 SweepTable SmithKernel::build_sweep_table(double gap_chord, double stagger, double mach, double reduced_frequency,
+                                          const Eigen::Ref<const Eigen::VectorXd>& xp,
+                                          const Eigen::Ref<const Eigen::VectorXd>& x) {
+    SweepTable t = build_sweep_tails(gap_chord, stagger, mach, reduced_frequency,
+                                     sweep_points(gap_chord, stagger, mach, reduced_frequency, xp, x));
+    if (t.z.empty()) return t;
+    // the log coefficient (independent of sigma) at the points and, for nodes, at the entries,
+    // from the representation the fills use (converged for |z| <= the largest entry)
+    const SmithKernel k(gap_chord, stagger, mach, reduced_frequency, 1.0, false);
+    const Eigen::Index nm = xp.size(), nl = x.size();
+    std::vector<double> ze(static_cast<std::size_t>(nm * nl));
+    double zext = 0.0;
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) {
+            ze[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
+            zext = std::max(zext, std::abs(xp[m] - x[l]));
+        }
+    const LogRep rep = k.log_rep(zext);
+    t.err = std::max(t.err, rep.err);
+    t.dr.resize(t.z.size());
+    t.di.resize(t.z.size());
+    k.log_values(rep, t.z.data(), t.z.size(), t.dr.data(), t.di.data());
+    if (t.z != ze) {
+        t.der.resize(ze.size());
+        t.dei.resize(ze.size());
+        k.log_values(rep, ze.data(), ze.size(), t.der.data(), t.dei.data());
+    }
+    return t;
+}
+
+SweepTable SmithKernel::build_sweep_tails(double gap_chord, double stagger, double mach, double reduced_frequency,
                                           const std::vector<double>& z) {
     const SmithKernel k(gap_chord, stagger, mach, reduced_frequency, 1.0, false);  // scalars; sigma unused
     SweepTable t;
@@ -1494,6 +1529,40 @@ TF_KERNEL_INLINE void interp_apply_body(const double* __restrict M, int N, std::
         y3[k] = a3;
     }
 }
+// interp_apply for two channels (y0, y1 from v[2 j], v[2 j + 1])
+TF_KERNEL_INLINE void interp_apply2_body(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
+                                         double* __restrict y0, double* __restrict y1) {
+    std::size_t k0 = 0;
+    for (; k0 + 8 <= n; k0 += 8) {
+        v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0;
+        for (int j = 0; j < N; ++j) {
+            const double* row = M + static_cast<std::size_t>(j) * n + k0;
+            v4d m0, m1;
+            std::memcpy(&m0, row, sizeof m0);
+            std::memcpy(&m1, row + 4, sizeof m1);
+            const double c0 = v[2 * j], c1 = v[2 * j + 1];
+            a0 += m0 * c0;
+            b0 += m1 * c0;
+            a1 += m0 * c1;
+            b1 += m1 * c1;
+        }
+        std::memcpy(y0 + k0, &a0, sizeof a0);
+        std::memcpy(y0 + k0 + 4, &b0, sizeof b0);
+        std::memcpy(y1 + k0, &a1, sizeof a1);
+        std::memcpy(y1 + k0 + 4, &b1, sizeof b1);
+    }
+    for (std::size_t k = k0; k < n; ++k) {
+        double a0 = 0.0, a1 = 0.0;
+        for (int j = 0; j < N; ++j) {
+            const double m = M[static_cast<std::size_t>(j) * n + k];
+            a0 += m * v[2 * j];
+            a1 += m * v[2 * j + 1];
+        }
+        y0[k] = a0;
+        y1[k] = a1;
+    }
+}
+TF_DISPATCH(interp_apply2, (const double* M, int N, std::size_t n, const double* v, double* y0, double* y1), (M, N, n, v, y0, y1))
 TF_DISPATCH(interp_apply, (const double* M, int N, std::size_t n, const double* v, double* y0, double* y1, double* y2, double* y3), (M, N, n, v, y0, y1, y2, y3))
 }  // namespace
 
@@ -1584,19 +1653,29 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
     double interp_err = 0.0;
     long terms = 0;
     LogRep rep;
+    bool have_rep = false, tabled = false;
     for (int attempt = 0; attempt < 2; ++attempt) {
         thread_local std::vector<double> zn;  // per-thread scratch
         if (!plan_nodes(xp, x, attempt, zlen, count, nc, zn)) return false;
-        if (attempt == 0) rep = log_rep(std::max(zlen[0], zlen[1]));
         const int ntot = nc[0] + nc[1];
+        tabled = table_ != nullptr && table_->matches_points(zn.data(), ntot) && !table_->der.empty();
+        if (!tabled && !have_rep) {
+            rep = log_rep(std::max(zlen[0], zlen[1]));
+            have_rep = true;
+        }
         thread_local std::vector<cdouble> Kn;
         Kn.resize(static_cast<std::size_t>(ntot));
         values(zn.data(), ntot, Kn.data(), terms);
-        // log coefficient at the nodes
+        // log coefficient at the nodes (the sweep table's, or from the representation)
         thread_local std::vector<double> dnr, dni;
         dnr.resize(static_cast<std::size_t>(ntot));
         dni.resize(static_cast<std::size_t>(ntot));
-        log_values(rep, zn.data(), zn.size(), dnr.data(), dni.data());
+        if (tabled) {
+            std::copy(table_->dr.begin(), table_->dr.end(), dnr.begin());
+            std::copy(table_->di.begin(), table_->di.end(), dni.begin());
+        } else {
+            log_values(rep, zn.data(), zn.size(), dnr.data(), dni.data());
+        }
         interp_err = 0.0;
         for (int si = 0, o = 0; si < 2; o += nc[si], ++si) {
             const int N = nc[si];
@@ -1648,6 +1727,23 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
         const std::size_t n = plan.idx[si].size();
         if (n == 0) continue;
         double *y0 = y.data(), *y1 = y0 + n, *y2 = y1 + n, *y3 = y2 + n;
+        if (tabled) {
+            // D at the entries from the sweep table: only R is interpolated
+            thread_local std::vector<double> v2;
+            v2.resize(2 * static_cast<std::size_t>(nc[si]));
+            for (int j = 0; j < nc[si]; ++j) {
+                v2[static_cast<std::size_t>(2 * j)] = nodev[si][static_cast<std::size_t>(4 * j)];
+                v2[static_cast<std::size_t>(2 * j + 1)] = nodev[si][static_cast<std::size_t>(4 * j + 1)];
+            }
+            interp_apply2(plan.M[si].data(), nc[si], n, v2.data(), y0, y1);
+            for (std::size_t k = 0; k < n; ++k) {
+                const std::uint32_t i = plan.idx[si][k];
+                const cdouble d(table_->der[i], table_->dei[i]);
+                Dd[i] = d;
+                Kd[i] = C * plan.invz[i] + d * plan.logabs[i] + cdouble(y0[k], y1[k]);
+            }
+            continue;
+        }
         interp_apply(plan.M[si].data(), nc[si], n, nodev[si].data(), y0, y1, y2, y3);
         for (std::size_t k = 0; k < n; ++k) {
             const std::uint32_t i = plan.idx[si][k];
@@ -1680,6 +1776,12 @@ void SmithKernel::fill_direct(const Eigen::Ref<const Eigen::VectorXd>& xp, const
     D.resize(nm, nl);
     long terms = 0;
     values(zs.data(), static_cast<int>(ne), K.data(), terms);
+    if (table_ != nullptr && table_->der.empty() && table_->matches_points(zs.data(), static_cast<int>(ne))) {
+        for (std::size_t i = 0; i < ne; ++i) D.data()[i] = cdouble(table_->dr[i], table_->di[i]);  // (its error is in series_error)
+        stats.terms += terms;
+        stats.truncation_error = std::max(stats.truncation_error, series_error());
+        return;
+    }
     const LogRep rep = log_rep(zext);
     log_values(rep, zs.data(), ne, dr.data(), di.data());
     for (std::size_t i = 0; i < ne; ++i) D.data()[i] = cdouble(dr[i], di[i]);

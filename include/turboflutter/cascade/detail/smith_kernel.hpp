@@ -51,6 +51,8 @@ struct SweepTable {
     std::vector<double> cr[2], ci[2];     // per lattice (0: g = +1, 1: g = -1): [k * n + i]
     std::vector<double> er[2], ei[2];     // -tau_g z_i: T_g = exp(-tau_g z_i a') F_g
     double err = 0.0;                     // series truncation of the builds and the a' interpolation
+    std::vector<double> dr, di;           // log coefficient D at the points
+    std::vector<double> der, dei;         // D at the entries (column-major) when the points are nodes
     bool matches_geometry(double s_, double th_, double M_, double lam_) const {
         return s == s_ && theta == th_ && mach == M_ && lambda == lam_;
     }
@@ -68,8 +70,13 @@ public:
     /// kernel.
     SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
                 const SweepTable* table);
-    /// Sweep table at the points z (the interpolation nodes `sweep_points` returns).
+    /// Sweep table for the collocation point sets xp, x: the tails at the points `sweep_points`
+    /// returns, and the log coefficient there and at the entries.
     static SweepTable build_sweep_table(double gap_chord, double stagger, double mach, double reduced_frequency,
+                                        const Eigen::Ref<const Eigen::VectorXd>& xp,
+                                        const Eigen::Ref<const Eigen::VectorXd>& x);
+    /// The tail part of a sweep table at the points z.
+    static SweepTable build_sweep_tails(double gap_chord, double stagger, double mach, double reduced_frequency,
                                         const std::vector<double>& z);
     /// The points at which fill_interpolated (first attempt) or else fill_direct evaluates the
     /// kernel for these point sets (independent of sigma).
