@@ -182,7 +182,23 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int w, double* __restrict ar, d
         // columns j <= k of the rows below are never read again (the multipliers are not kept), so
         // the update starts at the multiple of 4 below k + 1: whole vectors (w is a multiple of 4)
         const int j0 = (k + 1) & ~3;
-        for (int i = k + 1; i < n; ++i) {
+        int i = k + 1;
+        for (; i + 1 < n; i += 2) {  // two rows per pass: the pivot row is loaded once for both
+            double* __restrict r0r = ar + i * w;
+            double* __restrict r0i = ai + i * w;
+            double* __restrict r1r = r0r + w;
+            double* __restrict r1i = r0i + w;
+            const double l0r = r0r[k] * dr - r0i[k] * di, l0i = r0r[k] * di + r0i[k] * dr;  // multipliers
+            const double l1r = r1r[k] * dr - r1i[k] * di, l1i = r1r[k] * di + r1i[k] * dr;
+            for (int j = j0; j < w; ++j) {
+                const double pr = rkr[j], pim = rki[j];
+                r0r[j] -= l0r * pr - l0i * pim;
+                r0i[j] -= l0r * pim + l0i * pr;
+                r1r[j] -= l1r * pr - l1i * pim;
+                r1i[j] -= l1r * pim + l1i * pr;
+            }
+        }
+        for (; i < n; ++i) {
             double* __restrict rir = ar + i * w;
             double* __restrict rii = ai + i * w;
             const double lr = rir[k] * dr - rii[k] * di, li = rir[k] * di + rii[k] * dr;  // multiplier
@@ -218,10 +234,11 @@ TF_DISPATCH(lu_solve_split_call, (int n, int w, double* ar, double* ai, bool* ok
 Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& U) {
     const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols()), w = (n + nc + 3) / 4 * 4;
     thread_local std::vector<double> buf;  // per-thread scratch; the padding columns stay zero
-    buf.assign(2 * static_cast<std::size_t>(n) * w, 0.0);
+    buf.resize(2 * static_cast<std::size_t>(n) * w);
     double* ar = buf.data();
     double* ai = ar + static_cast<std::size_t>(n) * w;
     for (int i = 0; i < n; ++i) {
+        for (int c = n + nc; c < w; ++c) ar[i * w + c] = ai[i * w + c] = 0.0;
         for (int j = 0; j < n; ++j) {
             ar[i * w + j] = A(i, j).real();
             ai[i * w + j] = A(i, j).imag();

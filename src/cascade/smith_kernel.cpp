@@ -645,10 +645,16 @@ SweepTable SmithKernel::build_sweep_table(double gap_chord, double stagger, doub
     t.dr.resize(t.z.size());
     t.di.resize(t.z.size());
     k.log_values(rep, t.z.data(), t.z.size(), t.dr.data(), t.di.data());
+    t.logabs.resize(t.z.size());
+    for (std::size_t i = 0; i < t.z.size(); ++i) t.logabs[i] = std::log(std::abs(t.z[i]));
     if (t.z != ze) {
         t.der.resize(ze.size());
         t.dei.resize(ze.size());
         k.log_values(rep, ze.data(), ze.size(), t.der.data(), t.dei.data());
+        t.kbase.resize(ze.size());
+        const double C = k.cauchy_coefficient();
+        for (std::size_t i = 0; i < ze.size(); ++i)
+            t.kbase[i] = C / ze[i] + cdouble(t.der[i], t.dei[i]) * std::log(std::abs(ze[i]));
     }
     return t;
 }
@@ -1686,7 +1692,8 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             for (int j = 0; j < N; ++j) {
                 const double z = zn[static_cast<std::size_t>(o + j)];
                 const cdouble d(dnr[static_cast<std::size_t>(o + j)], dni[static_cast<std::size_t>(o + j)]);
-                const cdouble r = Kn[static_cast<std::size_t>(o + j)] - C / z - d * std::log(std::abs(z));
+                const double lz = tabled ? table_->logabs[static_cast<std::size_t>(o + j)] : std::log(std::abs(z));
+                const cdouble r = Kn[static_cast<std::size_t>(o + j)] - C / z - d * lz;
                 v[static_cast<std::size_t>(4 * j)] = r.real();
                 v[static_cast<std::size_t>(4 * j + 1)] = r.imag();
                 v[static_cast<std::size_t>(4 * j + 2)] = d.real();
@@ -1738,9 +1745,8 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             interp_apply2(plan.M[si].data(), nc[si], n, v2.data(), y0, y1);
             for (std::size_t k = 0; k < n; ++k) {
                 const std::uint32_t i = plan.idx[si][k];
-                const cdouble d(table_->der[i], table_->dei[i]);
-                Dd[i] = d;
-                Kd[i] = C * plan.invz[i] + d * plan.logabs[i] + cdouble(y0[k], y1[k]);
+                Dd[i] = cdouble(table_->der[i], table_->dei[i]);
+                Kd[i] = table_->kbase[i] + cdouble(y0[k], y1[k]);
             }
             continue;
         }

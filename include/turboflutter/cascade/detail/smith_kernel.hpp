@@ -53,6 +53,8 @@ struct SweepTable {
     double err = 0.0;                     // series truncation of the builds and the a' interpolation
     std::vector<double> dr, di;           // log coefficient D at the points
     std::vector<double> der, dei;         // D at the entries (column-major) when the points are nodes
+    std::vector<double> logabs;           // log|z| at the points
+    std::vector<cdouble> kbase;           // C/z + D log|z| at the entries (when the points are nodes)
     bool matches_geometry(double s_, double th_, double M_, double lam_) const {
         return s == s_ && theta == th_ && mach == M_ && lambda == lam_;
     }
