@@ -227,12 +227,19 @@ TF_KERNEL_INLINE void cexp4(v4d x, v4d y, v4d& orr, v4d& oi) {
     oi = ex * sn;
 }
 
-TF_KERNEL_INLINE void cexp_many_dispatch_body(const double* re, const double* im, std::size_t n, double* out_re, double* out_im) {
+// Also flags (*bad) arguments outside the vectorised range |im| <= 1e5, re <= 709 (and NaN).
+TF_KERNEL_INLINE void cexp_many_dispatch_body(const double* re, const double* im, std::size_t n, double* out_re, double* out_im,
+                                              bool* bad) {
+    typedef long long v4l __attribute__((vector_size(32)));
+    v4l flag = {0, 0, 0, 0};
+    const v4d ylim = {1e5, 1e5, 1e5, 1e5}, xlim = {709.0, 709.0, 709.0, 709.0};
     std::size_t i = 0;
     for (; i + 4 <= n; i += 4) {
         v4d x, y, a, b;
         std::memcpy(&x, re + i, sizeof x);
         std::memcpy(&y, im + i, sizeof y);
+        const v4d ay = y < 0 ? -y : y;
+        flag |= ~((ay <= ylim) & (x <= xlim));
         cexp4(x, y, a, b);
         std::memcpy(out_re + i, &a, sizeof a);
         std::memcpy(out_im + i, &b, sizeof b);
@@ -252,28 +259,25 @@ TF_KERNEL_INLINE void cexp_many_dispatch_body(const double* re, const double* im
         for (std::size_t j = i; j < n; ++j) {
             out_re[j] = a[j - i];
             out_im[j] = b[j - i];
+            if (!(std::abs(y[j - i]) <= 1e5) || !(x[j - i] <= 709.0)) flag[0] = -1;
         }
     }
+    *bad = (flag[0] | flag[1] | flag[2] | flag[3]) != 0;
 }
-TF_DISPATCH(cexp_many_dispatch, (const double* re, const double* im, std::size_t n, double* out_re, double* out_im),
-            (re, im, n, out_re, out_im))
+TF_DISPATCH(cexp_many_dispatch, (const double* re, const double* im, std::size_t n, double* out_re, double* out_im, bool* bad),
+            (re, im, n, out_re, out_im, bad))
 }  // namespace
 
 void cexp_many(const double* re, const double* im, std::size_t n, double* out_re, double* out_im) {
-    double ymax = 0.0, xmax = -1e300;
-    for (std::size_t i = 0; i < n; ++i) {
-        ymax = std::max(ymax, std::abs(im[i]));
-        xmax = std::max(xmax, re[i]);
-    }
-    if (!(ymax <= 1e5) || !(xmax <= 709.0)) {  // outside the vectorised range (and NaN): std::exp
+    bool bad = false;
+    cexp_many_dispatch(re, im, n, out_re, out_im, &bad);
+    if (bad) {  // an argument outside the vectorised range (or NaN): std::exp for all (outputs must not alias inputs)
         for (std::size_t i = 0; i < n; ++i) {
             const std::complex<double> v = std::exp(std::complex<double>(re[i], im[i]));
             out_re[i] = v.real();
             out_im[i] = v.imag();
         }
-        return;
     }
-    cexp_many_dispatch(re, im, n, out_re, out_im);
 }
 
 }  // namespace turboflutter::cascade::detail

@@ -26,7 +26,7 @@ void bernoulli_polynomials(int n, double x, double* out);
 /// out[i] = exp(re[i] + i im[i]) for n arguments (split real/imaginary arrays), vectorised
 /// (AVX2/FMA where the CPU has it).  Relative error a few ulp for re <= 709 and |im| <= 1e5
 /// (otherwise, or for NaN, the whole call falls back to std::exp); results for re < -708 are
-/// flushed to zero.
+/// flushed to zero.  The outputs must not alias the inputs.
 void cexp_many(const double* re, const double* im, std::size_t n, double* out_re, double* out_im);
 
 /// Digamma psi(x) for x > 0.
