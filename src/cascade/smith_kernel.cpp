@@ -686,9 +686,10 @@ SweepTable SmithKernel::build_sweep_tails(double gap_chord, double stagger, doub
     }
     // F_g(z_i; a') at the Chebyshev nodes of [a_lo, a_lo + 1]; its nearest singularities are
     // those of the asymptotic series at a' = 0, so the degree starts from that Bernstein ellipse
-    // (1e-15) and grows by half until the coefficient tail is below 1e-14
+    // (1e-14) and grows by half until the coefficient tail is below 1e-13 of C/|z| (the entries
+    // are summed to 1e-12)
     const double w0 = 2.0 * t.a_lo + 1.0;  // a' = 0 mapped to [-1, 1] (at -w0)
-    const int N0 = static_cast<int>(std::ceil(34.5 / std::log(w0 + std::sqrt(w0 * w0 - 1.0)))) + 2;
+    const int N0 = static_cast<int>(std::ceil(32.2 / std::log(w0 + std::sqrt(w0 * w0 - 1.0)))) + 2;
     std::vector<cdouble> F, T(n);
     for (int N = std::max(8, N0);; N += N / 2) {
         double err = 0.0, series = 0.0;
@@ -733,7 +734,7 @@ SweepTable SmithKernel::build_sweep_tails(double gap_chord, double stagger, doub
         t.n_cheb = N;
         t.err = std::max(series, err);
         if (!std::isfinite(err)) break;  // exp(-e a') overflowed (lambda ~ 40 and more): no table
-        if (err <= 1e-14 || N >= 96) break;
+        if (err <= 1e-13 || N >= 96) break;
     }
     bool finite = std::isfinite(t.err);
     for (int li = 0; li < 2 && finite; ++li)
@@ -1708,9 +1709,14 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             for (int k = N - 3; k < N; ++k) {
                 cdouble ar = 0.0, ad = 0.0;
                 const double* row = &ct[static_cast<std::size_t>(k) * N];
-                for (int j = 0; j < N; ++j) {
-                    ar += cdouble(v[static_cast<std::size_t>(4 * j)], v[static_cast<std::size_t>(4 * j + 1)]) * row[j];
-                    ad += cdouble(v[static_cast<std::size_t>(4 * j + 2)], v[static_cast<std::size_t>(4 * j + 3)]) * row[j];
+                if (tabled) {  // D at the entries comes from the table (evaluated there, not interpolated)
+                    for (int j = 0; j < N; ++j)
+                        ar += cdouble(v[static_cast<std::size_t>(4 * j)], v[static_cast<std::size_t>(4 * j + 1)]) * row[j];
+                } else {
+                    for (int j = 0; j < N; ++j) {
+                        ar += cdouble(v[static_cast<std::size_t>(4 * j)], v[static_cast<std::size_t>(4 * j + 1)]) * row[j];
+                        ad += cdouble(v[static_cast<std::size_t>(4 * j + 2)], v[static_cast<std::size_t>(4 * j + 3)]) * row[j];
+                    }
                 }
                 rtail += std::abs(ar) * (2.0 / N);
                 dtail += std::abs(ad) * (2.0 / N);

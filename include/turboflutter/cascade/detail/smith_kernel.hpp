@@ -40,8 +40,8 @@ struct KernelStats {
 /// and reduced frequency, at a fixed list of points z (interpolation nodes or matrix entries).
 /// Beyond the window of exact harmonics each lattice's tail T_g(z; a') depends on the IBPA only
 /// through its offset a' in [a_lo, a_lo + 1]: F_g(z; a') = exp(tau_g z a') T_g(z; a') (its leading
-/// exponential taken out) is tabulated as a Chebyshev series in a', degree doubled until the last
-/// coefficients are below 1e-14 of the entry scale (C/|z|).  Built by SmithKernel::build_sweep_table
+/// exponential taken out) is tabulated as a Chebyshev series in a', degree raised until the last
+/// coefficients are below 1e-13 of the entry scale (C/|z|).  Built by SmithKernel::build_sweep_table
 /// (deterministic: the results do not depend on which thread built it or when).
 struct SweepTable {
     double s = 0.0, theta = 0.0, mach = -1.0, lambda = -1.0;
