@@ -112,7 +112,7 @@ Eigen::Matrix2cd aero_matrix(const CascadeParams& params);
 std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const std::vector<double>& ibpa,
                                              int threads = 1);
 /// Smallest number of IBPAs for which linsub_ibpa_sweep (and linsub_grid, per reduced frequency)
-/// tabulates the kernel tails (the table costs about as much as 15-20 solves).
+/// tabulates the kernel tails (a table costs about as much as 40-50 table-backed solves).
 constexpr std::size_t kSweepTableMin = 48;
 
 /// Solve over an IBPA x reduced-frequency grid with `threads` worker threads (per reduced
