@@ -297,7 +297,8 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     return km;
 }
 
-CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table);
+// `validated`: the caller has validated params (the sweeps check every point before any work)
+CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table, bool validated = false);
 
 // The sweep table of a geometry and reduced frequency (Smith kernel only), or null.
 std::unique_ptr<detail::SweepTable> make_sweep_table(const CascadeParams& p) {
@@ -313,8 +314,8 @@ std::unique_ptr<detail::SweepTable> make_sweep_table(const CascadeParams& p) {
 CascadeResult linsub(const CascadeParams& params) { return solve(params, nullptr); }
 
 namespace {
-CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table) {
-    params.validate();
+CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table, bool validated) {
+    if (!validated) params.validate();
     CascadeParams p = params;
     const double sigma = wrap_ibpa(p.ibpa);
     const int n = p.n_points == 0 ? default_n_points_for(p) : p.n_points;
@@ -455,7 +456,7 @@ std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const st
     run_tasks(ibpa.size(), threads, [&](std::size_t i) {
         CascadeParams p = base;
         p.ibpa = ibpa[i];
-        out[i] = solve(p, table.get());
+        out[i] = solve(p, table.get(), true);
     });
     return out;
 }
@@ -479,7 +480,7 @@ std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<dou
             CascadeParams p = base;
             p.ibpa = ibpa[i];
             p.reduced_frequency = reduced_frequency[j];
-            out[i * nl + j] = solve(p, table).coefficients;
+            out[i * nl + j] = solve(p, table, true).coefficients;
         }
     };
     if (!tables) {
