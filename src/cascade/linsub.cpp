@@ -13,6 +13,7 @@
 #include "turboflutter/cascade/detail/smith_kernel.hpp"
 #include "turboflutter/cascade/detail/special.hpp"
 #include "turboflutter/cascade/detail/whitehead_kernel.hpp"
+#include "turboflutter/core/detail/parallel.hpp"
 #include "turboflutter/core/error.hpp"
 
 namespace turboflutter::cascade {
@@ -23,31 +24,7 @@ constexpr cdouble kI(0.0, 1.0);
 using turboflutter::detail::require;
 using turboflutter::detail::require_finite;
 
-// Run f(0) .. f(n-1) on up to `threads` threads (dynamic scheduling; each task writes its own
-// results); the first exception is rethrown after all threads have joined.
-template <class F>
-void run_tasks(std::size_t n, int threads, F&& f) {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> errors(static_cast<std::size_t>(std::max(threads, 1)));
-    auto worker = [&](int t) {
-        try {
-            for (std::size_t k = next.fetch_add(1); k < n; k = next.fetch_add(1)) f(k);
-        } catch (...) {
-            errors[static_cast<std::size_t>(t)] = std::current_exception();
-            next.store(n);
-        }
-    };
-    const int nt = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(std::max(threads, 1)), std::max<std::size_t>(n, 1)));
-    if (nt <= 1) {
-        worker(0);
-    } else {
-        std::vector<std::thread> pool;
-        for (int t = 0; t < nt; ++t) pool.emplace_back(worker, t);
-        for (auto& th : pool) th.join();
-    }
-    for (auto& e : errors)
-        if (e) std::rethrow_exception(e);
-}
+using turboflutter::detail::parallel_for;
 
 Kernel resolved_kernel(const CascadeParams& p) {
     return p.kernel == Kernel::Auto ? (p.mach == 0.0 ? Kernel::Whitehead : Kernel::Smith) : p.kernel;
@@ -453,7 +430,7 @@ std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const st
     std::unique_ptr<detail::SweepTable> table;
     if (ibpa.size() >= kSweepTableMin) table = make_sweep_table(base);
     std::vector<CascadeResult> out(ibpa.size());
-    run_tasks(ibpa.size(), threads, [&](std::size_t i) {
+    parallel_for(ibpa.size(), threads, [&](std::size_t i) {
         CascadeParams p = base;
         p.ibpa = ibpa[i];
         out[i] = solve(p, table.get(), true);
@@ -485,10 +462,10 @@ std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<dou
     };
     if (!tables) {
         // every (IBPA, lambda) pair a task, frequency-major (the lambda caches are reused)
-        run_tasks(ni * nl, threads, [&](std::size_t k) { solve_row(k / ni, nullptr, k % ni, ni); });
+        parallel_for(ni * nl, threads, [&](std::size_t k) { solve_row(k / ni, nullptr, k % ni, ni); });
     } else if (nl >= static_cast<std::size_t>(threads)) {
         // one reduced frequency per task: its table built and used by one thread
-        run_tasks(nl, threads, [&](std::size_t j) {
+        parallel_for(nl, threads, [&](std::size_t j) {
             CascadeParams p = base;
             p.reduced_frequency = reduced_frequency[j];
             const std::unique_ptr<detail::SweepTable> table = make_sweep_table(p);
@@ -500,7 +477,7 @@ std::vector<Coeff5> linsub_grid(const CascadeParams& base, const std::vector<dou
             CascadeParams p = base;
             p.reduced_frequency = reduced_frequency[j];
             const std::unique_ptr<detail::SweepTable> table = make_sweep_table(p);
-            run_tasks(static_cast<std::size_t>(threads), threads,
+            parallel_for(static_cast<std::size_t>(threads), threads,
                       [&](std::size_t t) { solve_row(j, table.get(), t, static_cast<std::size_t>(threads)); });
         }
     }

@@ -1152,23 +1152,8 @@ void clenshaw_many(const std::vector<cdouble>& c, double half, const double* z, 
 void SmithKernel::log_values(const LogRep& rep, const double* z, std::size_t n, double* re, double* im) const {
     for (std::size_t i = 0; i < n; ++i) re[i] = im[i] = 0.0;
     if (lambda_ == 0.0) return;
-    if (!rep.cheb.empty()) {
-        clenshaw_many(rep.cheb, rep.cheb_half, z, n, re, im);
-        return;
-    }
-    std::vector<double> xr(n), xi(n), er(n), ei(n);
-    for (std::size_t t = 0; t < rep.w.size(); ++t) {
-        for (std::size_t i = 0; i < n; ++i) {
-            xr[i] = rep.k[t].real() * z[i];
-            xi[i] = rep.k[t].imag() * z[i];
-        }
-        cexp_many(xr.data(), xi.data(), n, er.data(), ei.data());
-        const double wr = rep.w[t].real(), wi = rep.w[t].imag();
-        for (std::size_t i = 0; i < n; ++i) {
-            re[i] += wr * er[i] - wi * ei[i];
-            im[i] += wr * ei[i] + wi * er[i];
-        }
-    }
+    // (log_rep gives every lambda > 0 its Chebyshev series)
+    if (!rep.cheb.empty()) clenshaw_many(rep.cheb, rep.cheb_half, z, n, re, im);
 }
 
 void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen::Ref<const Eigen::VectorXd>& x,
@@ -1181,25 +1166,16 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
         for (Eigen::Index l = 0; l < nl; ++l) zext = std::max(zext, std::abs(xp[m] - x[l]));
     const LogRep rep = log_rep(zext);
     err = std::max(err, rep.err);
-    if (!rep.cheb.empty()) {
-        const std::size_t ne = static_cast<std::size_t>(nm * nl);
-        std::vector<double> z(ne), re(ne), im(ne);
-        for (Eigen::Index l = 0; l < nl; ++l)
-            for (Eigen::Index m = 0; m < nm; ++m) z[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
-        log_values(rep, z.data(), ne, re.data(), im.data());
-        for (Eigen::Index l = 0; l < nl; ++l)
-            for (Eigen::Index m = 0; m < nm; ++m) {
-                const std::size_t i = static_cast<std::size_t>(l * nm + m);
-                D(m, l) = cdouble(re[i], im[i]);
-            }
-        return;
-    }
-    for (std::size_t i = 0; i < rep.w.size(); ++i) {
-        Eigen::VectorXcd ev(nm), fv(nl);
-        for (Eigen::Index m = 0; m < nm; ++m) ev[m] = rep.w[i] * std::exp(rep.k[i] * (xp[m] - 0.5));
-        for (Eigen::Index l = 0; l < nl; ++l) fv[l] = std::exp(-rep.k[i] * (x[l] - 0.5));
-        D.noalias() += ev * fv.transpose();
-    }
+    const std::size_t ne = static_cast<std::size_t>(nm * nl);
+    std::vector<double> z(ne), re(ne), im(ne);
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) z[static_cast<std::size_t>(l * nm + m)] = xp[m] - x[l];
+    log_values(rep, z.data(), ne, re.data(), im.data());
+    for (Eigen::Index l = 0; l < nl; ++l)
+        for (Eigen::Index m = 0; m < nm; ++m) {
+            const std::size_t i = static_cast<std::size_t>(l * nm + m);
+            D(m, l) = cdouble(re[i], im[i]);
+        }
 }
 
 namespace {

@@ -3,6 +3,7 @@
 
 #include "turboflutter/energy/damping.hpp"
 
+#include "turboflutter/core/detail/parallel.hpp"
 #include "turboflutter/core/error.hpp"
 
 #include <algorithm>
@@ -21,33 +22,11 @@ void check_threads(int threads) {
     require(threads >= 1 && threads <= 256, "threads", "in [1, 256]", static_cast<double>(threads));
 }
 
-/// Run body(i) for i in [0, n) on up to `threads` threads (contiguous chunks); rethrows the first
-/// exception.
+/// Run body(i) for i in [0, n) on up to `threads` threads (core/detail/parallel.hpp).
 template <class Body>
 void parallel_for(Eigen::Index n, int threads, Body body) {
-    const Eigen::Index nt = std::max<Eigen::Index>(1, std::min<Eigen::Index>(threads, n));
-    if (nt <= 1) {
-        for (Eigen::Index i = 0; i < n; ++i) body(i);
-        return;
-    }
-    std::vector<std::exception_ptr> errors(static_cast<size_t>(nt));
-    std::vector<std::thread> pool;
-    pool.reserve(static_cast<size_t>(nt));
-    for (Eigen::Index t = 0; t < nt; ++t) {
-        const Eigen::Index lo = n * t / nt;
-        const Eigen::Index hi = n * (t + 1) / nt;
-        pool.emplace_back([&, lo, hi, t]() {
-            try {
-                for (Eigen::Index i = lo; i < hi; ++i) body(i);
-            } catch (...) {
-                errors[static_cast<size_t>(t)] = std::current_exception();
-            }
-        });
-    }
-    for (auto& th : pool) th.join();
-    for (auto& e : errors) {
-        if (e) std::rethrow_exception(e);
-    }
+    turboflutter::detail::parallel_for(static_cast<std::size_t>(n), threads,
+                                       [&](std::size_t i) { body(static_cast<Eigen::Index>(i)); });
 }
 
 double pick(const Eigen::ArrayXd& a, Eigen::Index i) { return a.size() == 1 ? a(0) : a(i); }

@@ -201,7 +201,7 @@ private:
     /// per geometry and scaled (weights and exponents by lambda).
     LogRep log_rep(double zext) const;
     LogRep log_rep_uncached(double zext) const;
-    /// D(z[i]) from a representation (Taylor series or exponentials), split into re, im.
+    /// D(z[i]) from a representation (its Chebyshev series; zero at lambda = 0), split into re, im.
     void log_values(const LogRep& rep, const double* z, std::size_t n, double* re, double* im) const;
     /// Kernel K(z) (without D(z) log|z| removed) at n points z[i] != 0, term by term per point.
     void values(const double* z, int n, cdouble* out, long& terms) const;
