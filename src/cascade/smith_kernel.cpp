@@ -1466,84 +1466,49 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
 }
 
 // y_c[k] = sum_j M[j n + k] v_c[j] for four node vectors at once, vectorised over the entries
-TF_KERNEL_INLINE void interp_apply_body(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
-                                        double* __restrict y0, double* __restrict y1, double* __restrict y2,
-                                        double* __restrict y3) {
-    // eight entries at a time with the four sums in registers
+// y_c[k] = sum_j M[j n + k] v[C j + c] for the C channels c (eight entries at a time, the 2 C
+// sums in registers)
+template <int C>
+TF_KERNEL_INLINE void interp_channels(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
+                                      double* const* y) {
     std::size_t k0 = 0;
     for (; k0 + 8 <= n; k0 += 8) {
-        v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0, a2 = a0, b2 = a0, a3 = a0, b3 = a0;
+        v4d a[C], b[C];
+        for (int c = 0; c < C; ++c) a[c] = b[c] = v4d{0, 0, 0, 0};
         for (int j = 0; j < N; ++j) {
             const double* row = M + static_cast<std::size_t>(j) * n + k0;
             v4d m0, m1;
             std::memcpy(&m0, row, sizeof m0);
             std::memcpy(&m1, row + 4, sizeof m1);
-            const double c0 = v[4 * j], c1 = v[4 * j + 1], c2 = v[4 * j + 2], c3 = v[4 * j + 3];
-            a0 += m0 * c0;
-            b0 += m1 * c0;
-            a1 += m0 * c1;
-            b1 += m1 * c1;
-            a2 += m0 * c2;
-            b2 += m1 * c2;
-            a3 += m0 * c3;
-            b3 += m1 * c3;
+            for (int c = 0; c < C; ++c) {
+                const double w = v[C * j + c];
+                a[c] += m0 * w;
+                b[c] += m1 * w;
+            }
         }
-        std::memcpy(y0 + k0, &a0, sizeof a0);
-        std::memcpy(y0 + k0 + 4, &b0, sizeof b0);
-        std::memcpy(y1 + k0, &a1, sizeof a1);
-        std::memcpy(y1 + k0 + 4, &b1, sizeof b1);
-        std::memcpy(y2 + k0, &a2, sizeof a2);
-        std::memcpy(y2 + k0 + 4, &b2, sizeof b2);
-        std::memcpy(y3 + k0, &a3, sizeof a3);
-        std::memcpy(y3 + k0 + 4, &b3, sizeof b3);
+        for (int c = 0; c < C; ++c) {
+            std::memcpy(y[c] + k0, &a[c], sizeof a[c]);
+            std::memcpy(y[c] + k0 + 4, &b[c], sizeof b[c]);
+        }
     }
     for (std::size_t k = k0; k < n; ++k) {
-        double a0 = 0.0, a1 = 0.0, a2 = 0.0, a3 = 0.0;
+        double acc[C] = {};
         for (int j = 0; j < N; ++j) {
             const double m = M[static_cast<std::size_t>(j) * n + k];
-            a0 += m * v[4 * j];
-            a1 += m * v[4 * j + 1];
-            a2 += m * v[4 * j + 2];
-            a3 += m * v[4 * j + 3];
+            for (int c = 0; c < C; ++c) acc[c] += m * v[C * j + c];
         }
-        y0[k] = a0;
-        y1[k] = a1;
-        y2[k] = a2;
-        y3[k] = a3;
+        for (int c = 0; c < C; ++c) y[c][k] = acc[c];
     }
 }
-// interp_apply for two channels (y0, y1 from v[2 j], v[2 j + 1])
-TF_KERNEL_INLINE void interp_apply2_body(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
-                                         double* __restrict y0, double* __restrict y1) {
-    std::size_t k0 = 0;
-    for (; k0 + 8 <= n; k0 += 8) {
-        v4d a0 = {0, 0, 0, 0}, b0 = a0, a1 = a0, b1 = a0;
-        for (int j = 0; j < N; ++j) {
-            const double* row = M + static_cast<std::size_t>(j) * n + k0;
-            v4d m0, m1;
-            std::memcpy(&m0, row, sizeof m0);
-            std::memcpy(&m1, row + 4, sizeof m1);
-            const double c0 = v[2 * j], c1 = v[2 * j + 1];
-            a0 += m0 * c0;
-            b0 += m1 * c0;
-            a1 += m0 * c1;
-            b1 += m1 * c1;
-        }
-        std::memcpy(y0 + k0, &a0, sizeof a0);
-        std::memcpy(y0 + k0 + 4, &b0, sizeof b0);
-        std::memcpy(y1 + k0, &a1, sizeof a1);
-        std::memcpy(y1 + k0 + 4, &b1, sizeof b1);
-    }
-    for (std::size_t k = k0; k < n; ++k) {
-        double a0 = 0.0, a1 = 0.0;
-        for (int j = 0; j < N; ++j) {
-            const double m = M[static_cast<std::size_t>(j) * n + k];
-            a0 += m * v[2 * j];
-            a1 += m * v[2 * j + 1];
-        }
-        y0[k] = a0;
-        y1[k] = a1;
-    }
+TF_KERNEL_INLINE void interp_apply_body(const double* M, int N, std::size_t n, const double* v, double* y0, double* y1,
+                                        double* y2, double* y3) {
+    double* const y[4] = {y0, y1, y2, y3};
+    interp_channels<4>(M, N, n, v, y);
+}
+// the same for two channels (y0, y1 from v[2 j], v[2 j + 1])
+TF_KERNEL_INLINE void interp_apply2_body(const double* M, int N, std::size_t n, const double* v, double* y0, double* y1) {
+    double* const y[2] = {y0, y1};
+    interp_channels<2>(M, N, n, v, y);
 }
 TF_DISPATCH(interp_apply2, (const double* M, int N, std::size_t n, const double* v, double* y0, double* y1), (M, N, n, v, y0, y1))
 TF_DISPATCH(interp_apply, (const double* M, int N, std::size_t n, const double* v, double* y0, double* y1, double* y2, double* y3), (M, N, n, v, y0, y1, y2, y3))
