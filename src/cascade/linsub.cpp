@@ -3,6 +3,7 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <atomic>
 #include <exception>
 #include <memory>
@@ -25,6 +26,7 @@ using turboflutter::detail::require;
 using turboflutter::detail::require_finite;
 
 using turboflutter::detail::parallel_for;
+using detail::v4d;
 
 Kernel resolved_kernel(const CascadeParams& p) {
     return p.kernel == Kernel::Auto ? (p.mach == 0.0 ? Kernel::Whitehead : Kernel::Smith) : p.kernel;
@@ -132,11 +134,19 @@ void CascadeParams::validate() const {
 
 namespace {
 
-// Gaussian elimination with partial pivoting on the augmented system [A | U] (n rows, w = n + nc
-// columns), row-major split real/imaginary arrays: on return columns n..w-1 hold the solution of
-// A G = U.  Returns false for a singular matrix.  The row operations are contiguous and
-// vectorised.
-TF_KERNEL_INLINE bool lu_solve_split_body(int n, int w, double* __restrict ar, double* __restrict ai) {
+// Gaussian elimination with partial pivoting on the augmented system [A | 0 | U] (n rows, w
+// columns): A in columns 0..n-1, zero padding up to c0 = n rounded up to a multiple of 4, U from
+// c0 on, padded with zero columns to w (a multiple of 4).  Row-major split real/imaginary arrays;
+// on return columns c0.. hold the solution of A G = U.  Returns false for a singular matrix.  The
+// row operations run over whole four-column blocks (v4d).
+TF_KERNEL_INLINE v4d load4(const double* p) {
+    v4d v;
+    std::memcpy(&v, p, sizeof v);
+    return v;
+}
+TF_KERNEL_INLINE void store4(double* p, v4d v) { std::memcpy(p, &v, sizeof v); }
+
+TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restrict ar, double* __restrict ai) {
     for (int k = 0; k < n; ++k) {
         int p = k;
         double best = ar[k * w + k] * ar[k * w + k] + ai[k * w + k] * ai[k * w + k];
@@ -157,7 +167,7 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int w, double* __restrict ar, d
         const double* __restrict rkr = ar + k * w;
         const double* __restrict rki = ai + k * w;
         // columns j <= k of the rows below are never read again (the multipliers are not kept), so
-        // the update starts at the multiple of 4 below k + 1: whole vectors (w is a multiple of 4)
+        // the update starts at the multiple of 4 below k + 1: whole blocks (w is a multiple of 4)
         const int j0 = (k + 1) & ~3;
         int i = k + 1;
         for (; i + 1 < n; i += 2) {  // two rows per pass: the pivot row is loaded once for both
@@ -167,70 +177,86 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int w, double* __restrict ar, d
             double* __restrict r1i = r0i + w;
             const double l0r = r0r[k] * dr - r0i[k] * di, l0i = r0r[k] * di + r0i[k] * dr;  // multipliers
             const double l1r = r1r[k] * dr - r1i[k] * di, l1i = r1r[k] * di + r1i[k] * dr;
-            for (int j = j0; j < w; ++j) {
-                const double pr = rkr[j], pim = rki[j];
-                r0r[j] -= l0r * pr - l0i * pim;
-                r0i[j] -= l0r * pim + l0i * pr;
-                r1r[j] -= l1r * pr - l1i * pim;
-                r1i[j] -= l1r * pim + l1i * pr;
+            for (int j = j0; j < w; j += 4) {
+                const v4d pr = load4(rkr + j), pim = load4(rki + j);
+                store4(r0r + j, load4(r0r + j) - (l0r * pr - l0i * pim));
+                store4(r0i + j, load4(r0i + j) - (l0r * pim + l0i * pr));
+                store4(r1r + j, load4(r1r + j) - (l1r * pr - l1i * pim));
+                store4(r1i + j, load4(r1i + j) - (l1r * pim + l1i * pr));
             }
         }
         for (; i < n; ++i) {
             double* __restrict rir = ar + i * w;
             double* __restrict rii = ai + i * w;
             const double lr = rir[k] * dr - rii[k] * di, li = rir[k] * di + rii[k] * dr;  // multiplier
-            for (int j = j0; j < w; ++j) {
-                rir[j] -= lr * rkr[j] - li * rki[j];
-                rii[j] -= lr * rki[j] + li * rkr[j];
+            for (int j = j0; j < w; j += 4) {
+                const v4d pr = load4(rkr + j), pim = load4(rki + j);
+                store4(rir + j, load4(rir + j) - (lr * pr - li * pim));
+                store4(rii + j, load4(rii + j) - (lr * pim + li * pr));
             }
         }
     }
+    // back substitution over the right-hand-side blocks
     for (int k = n; k-- > 0;) {
         const double pr = ar[k * w + k], pi = ai[k * w + k], q = pr * pr + pi * pi;
-        for (int c = n; c < w; ++c) {
-            const double xr = (ar[k * w + c] * pr + ai[k * w + c] * pi) / q, xi = (ai[k * w + c] * pr - ar[k * w + c] * pi) / q;
-            ar[k * w + c] = xr;
-            ai[k * w + c] = xi;
+        const double ir = pr / q, ii = -pi / q;  // 1 / U(k, k)
+        for (int c = c0; c < w; c += 4) {
+            const v4d br = load4(ar + k * w + c), bi = load4(ai + k * w + c);
+            store4(ar + k * w + c, br * ir - bi * ii);
+            store4(ai + k * w + c, br * ii + bi * ir);
         }
         for (int i = 0; i < k; ++i) {
             const double mr = ar[i * w + k], mi = ai[i * w + k];
-            for (int c = n; c < w; ++c) {
-                ar[i * w + c] -= mr * ar[k * w + c] - mi * ai[k * w + c];
-                ai[i * w + c] -= mr * ai[k * w + c] + mi * ar[k * w + c];
+            for (int c = c0; c < w; c += 4) {
+                const v4d xr = load4(ar + k * w + c), xi = load4(ai + k * w + c);
+                store4(ar + i * w + c, load4(ar + i * w + c) - (mr * xr - mi * xi));
+                store4(ai + i * w + c, load4(ai + i * w + c) - (mr * xi + mi * xr));
             }
         }
     }
     return true;
 }
-TF_KERNEL_INLINE void lu_solve_split_call_body(int n, int w, double* ar, double* ai, bool* ok) {
-    *ok = lu_solve_split_body(n, w, ar, ai);
+TF_KERNEL_INLINE void lu_solve_split_call_body(int n, int c0, int w, double* ar, double* ai, bool* ok) {
+    *ok = lu_solve_split_body(n, c0, w, ar, ai);
 }
-TF_DISPATCH(lu_solve_split_call, (int n, int w, double* ar, double* ai, bool* ok), (n, w, ar, ai, ok))
+TF_DISPATCH(lu_solve_split_call, (int n, int c0, int w, double* ar, double* ai, bool* ok), (n, c0, w, ar, ai, ok))
 
-// Solves A G = U (A n x n, U n x nc) for the small dense collocation systems.
-Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& A, const Eigen::MatrixXcd& U) {
-    const int n = static_cast<int>(A.rows()), nc = static_cast<int>(U.cols()), w = (n + nc + 3) / 4 * 4;
-    thread_local std::vector<double> buf;  // per-thread scratch; the padding columns stay zero
+// Solves A G = U (A n x n, U n x nc) for the small dense collocation systems, with A given as
+// K + D .* L (the kernel matrices and the log correction of the collocation).
+Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& K, const Eigen::MatrixXcd& D, const Eigen::MatrixXd& L,
+                          const Eigen::MatrixXcd& U) {
+    const int n = static_cast<int>(K.rows()), nc = static_cast<int>(U.cols());
+    const int c0 = (n + 3) / 4 * 4, w = c0 + (nc + 3) / 4 * 4;
+    thread_local std::vector<double> buf;  // per-thread scratch
     buf.resize(2 * static_cast<std::size_t>(n) * w);
     double* ar = buf.data();
     double* ai = ar + static_cast<std::size_t>(n) * w;
     for (int i = 0; i < n; ++i) {
-        for (int c = n + nc; c < w; ++c) ar[i * w + c] = ai[i * w + c] = 0.0;
-        for (int j = 0; j < n; ++j) {
-            ar[i * w + j] = A(i, j).real();
-            ai[i * w + j] = A(i, j).imag();
-        }
+        double* rr = ar + static_cast<std::size_t>(i) * w;
+        double* ri = ai + static_cast<std::size_t>(i) * w;
+        for (int j = n; j < c0; ++j) rr[j] = ri[j] = 0.0;
+        for (int c = c0 + nc; c < w; ++c) rr[c] = ri[c] = 0.0;
         for (int c = 0; c < nc; ++c) {
-            ar[i * w + n + c] = U(i, c).real();
-            ai[i * w + n + c] = U(i, c).imag();
+            rr[c0 + c] = U(i, c).real();
+            ri[c0 + c] = U(i, c).imag();
         }
     }
+    const cdouble* kd = K.data();  // column-major
+    const cdouble* dd = D.data();
+    const double* ld = L.data();
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            const std::size_t e = static_cast<std::size_t>(j) * n + i;
+            const cdouble a = kd[e] + dd[e] * ld[e];
+            ar[static_cast<std::size_t>(i) * w + j] = a.real();
+            ai[static_cast<std::size_t>(i) * w + j] = a.imag();
+        }
     bool ok = false;
-    lu_solve_split_call(n, w, ar, ai, &ok);
+    lu_solve_split_call(n, c0, w, ar, ai, &ok);
     if (!ok) throw std::runtime_error("linsub: singular collocation matrix (internal error); please report the inputs");
     Eigen::MatrixXcd G(n, nc);
     for (int c = 0; c < nc; ++c)
-        for (int i = 0; i < n; ++i) G(i, c) = cdouble(ar[i * w + n + c], ai[i * w + n + c]);
+        for (int i = 0; i < n; ++i) G(i, c) = cdouble(ar[i * w + c0 + c], ai[i * w + c0 + c]);
     return G;
 }
 
@@ -302,9 +328,6 @@ CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table
     const double th = p.stagger, s = p.gap_chord, M = p.mach;
 
     KernelMatrices km = kernel_matrices(p, sigma, col, table);
-    Eigen::MatrixXcd A(n, n);
-    for (int l = 0; l < n; ++l)
-        for (int m = 0; m < n; ++m) A(m, l) = km.K(m, l) + km.D(m, l) * col.log_correction(m, l);
 
     CascadeResult res;
     res.n_points = n;
@@ -360,7 +383,7 @@ CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table
             for (int j = 0; j < 2; ++j)
                 U(m, 3 + j) = (beta0 * std::cos(th) - alpha[j] * std::sin(th)) / omega[j] * ex(2 + j, m);
     }
-    const Eigen::MatrixXcd G = lu_solve(A, U);
+    const Eigen::MatrixXcd G = lu_solve(km.K, km.D, col.log_correction, U);  // A = K + D .* log_correction
     Coeff5 C = Coeff5::Zero();
     // row weights of the vortex strengths (independent of the column)
     Eigen::VectorXcd w_shed(n), w_up(n), w_down(n);

@@ -1472,6 +1472,37 @@ template <int C>
 TF_KERNEL_INLINE void interp_channels(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
                                       double* const* y) {
     std::size_t k0 = 0;
+    if constexpr (C == 2) {
+        // sixteen entries per block: each broadcast node value serves four vectors
+        for (; k0 + 16 <= n; k0 += 16) {
+            v4d a0 = {0, 0, 0, 0}, a1 = a0, a2 = a0, a3 = a0, b0 = a0, b1 = a0, b2 = a0, b3 = a0;
+            for (int j = 0; j < N; ++j) {
+                const double* row = M + static_cast<std::size_t>(j) * n + k0;
+                v4d m0, m1, m2, m3;
+                std::memcpy(&m0, row, sizeof m0);
+                std::memcpy(&m1, row + 4, sizeof m1);
+                std::memcpy(&m2, row + 8, sizeof m2);
+                std::memcpy(&m3, row + 12, sizeof m3);
+                const double wa = v[2 * j], wb = v[2 * j + 1];
+                a0 += m0 * wa;
+                a1 += m1 * wa;
+                a2 += m2 * wa;
+                a3 += m3 * wa;
+                b0 += m0 * wb;
+                b1 += m1 * wb;
+                b2 += m2 * wb;
+                b3 += m3 * wb;
+            }
+            std::memcpy(y[0] + k0, &a0, sizeof a0);
+            std::memcpy(y[0] + k0 + 4, &a1, sizeof a1);
+            std::memcpy(y[0] + k0 + 8, &a2, sizeof a2);
+            std::memcpy(y[0] + k0 + 12, &a3, sizeof a3);
+            std::memcpy(y[1] + k0, &b0, sizeof b0);
+            std::memcpy(y[1] + k0 + 4, &b1, sizeof b1);
+            std::memcpy(y[1] + k0 + 8, &b2, sizeof b2);
+            std::memcpy(y[1] + k0 + 12, &b3, sizeof b3);
+        }
+    }
     for (; k0 + 8 <= n; k0 += 8) {
         v4d a[C], b[C];
         for (int c = 0; c < C; ++c) a[c] = b[c] = v4d{0, 0, 0, 0};
