@@ -268,20 +268,24 @@ void bind_flutter(py::module_& m) {
         "pk",
         [](const tf::BladeModel& model, const std::vector<double>& ibpa, double tol, int max_iter, int threads,
            bool secant, bool track, const std::string& selection, const py::object& aero, int n_points,
-           const std::string& kernel) {
+           const std::string& kernel, const py::object& start) {
             const tf::PkOptions o = pk_options(tol, max_iter, threads, secant, track, selection);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            const bool has_start = !start.is_none();
+            const Eigen::MatrixXd w0 = has_start ? start.cast<Eigen::MatrixXd>() : Eigen::MatrixXd();
             tf::PkResult r;
             {
                 py::gil_scoped_release release;
-                r = tf::pk(model, ibpa, o, a);
+                r = has_start ? tf::pk(model, ibpa, o, a, w0) : tf::pk(model, ibpa, o, a);
             }
             return pk_to_dict(r);
         },
         py::arg("model"), py::arg("ibpa"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
         py::arg("secant") = true, py::arg("track") = true, py::arg("selection") = "frequency",
         py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
-        "p-k over the IBPAs (radians); returns a dict of numpy arrays (see turboflutter.flutter.pk).");
+        py::arg("start_frequency") = py::none(),
+        "p-k over the IBPAs (radians), optionally from given start frequencies (rad/s, NaN: the default "
+        "start); returns a dict of numpy arrays (see turboflutter.flutter.pk).");
 
     m.def(
         "flutter_boundary",

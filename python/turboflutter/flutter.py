@@ -407,7 +407,7 @@ def _aero_arg(aero: AeroSpec):
 
 def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threads: int = 1,
        secant: bool = True, track: bool = True, selection: str = "frequency", aero: AeroSpec = None,
-       n_points: int = 0, kernel: str = "auto") -> PkResult:
+       n_points: int = 0, kernel: str = "auto", start_frequency_hz=None) -> PkResult:
     """p-k flutter eigenvalues for every requested IBPA and mode (eq. 6.7-6.12).
 
     For each IBPA and mode the frequency ``w`` is iterated (each strip at its own
@@ -442,6 +442,11 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
         block about the strip's pitch axis.
     n_points, kernel
         Cascade-solver options (collocation points, 0 = default; 'auto' | 'smith' | 'whitehead').
+    start_frequency_hz : None or array_like, shape (n_ibpa, P)
+        Starting frequencies [Hz] of branch k (the k-th root by frequency, or by MAC with
+        ``selection='mac'``) at each IBPA instead of the rule above, e.g. the roots of a
+        neighbouring operating point; NaN entries keep the rule.  A start that fails is run
+        again from the structural root; the convergence test is unchanged.
 
     Returns
     -------
@@ -456,9 +461,15 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     if not isinstance(model, BladeModel):
         raise ValueError("model must be a turboflutter.flutter.BladeModel")
     ib = np.atleast_1d(_deg2rad(ibpa_deg)).ravel()
+    start = None
+    if start_frequency_hz is not None:
+        start = 2.0 * np.pi * np.asarray(start_frequency_hz, dtype=float)
+        if start.ndim != 2:
+            raise ValueError("start_frequency_hz must be a 2-D array of shape (n_ibpa, P), got shape "
+                             f"{start.shape}")
     d = _c.pk(model._c, list(ib), tol=float(tol), max_iter=int(max_iter), threads=int(threads),
               secant=bool(secant), track=bool(track), selection=selection, aero=_aero_arg(aero),
-              n_points=int(n_points), kernel=kernel)
+              n_points=int(n_points), kernel=kernel, start_frequency=start)
     return PkResult._from_dict(d)
 
 
@@ -514,7 +525,10 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
                      kernel: str = "auto") -> BoundaryResult:
     """Locate every zero crossing of ``Re s`` over a swept parameter.
 
-    p-k is solved at every value for every IBPA; modes are tracked along the sweep by MAC; each
+    p-k is solved at every value for every IBPA, with continuation along the sweep (chains of 8
+    consecutive values; in a chain each value starts its roots from the extrapolation of the
+    earlier values' roots, so the results do not depend on ``threads``); modes are tracked along
+    the sweep by MAC; each
     sign change of ``Re s`` is bracketed and refined (Illinois regula falsi, bisection fallback)
     until the bracket is ``<= xtol`` times its initial width.
 
@@ -537,7 +551,7 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     max_refine : int
         p-k solves per crossing.
     threads : int
-        Worker threads over sweep values and crossings.
+        Worker threads over the chains of sweep values and over the crossings.
 
     Returns
     -------

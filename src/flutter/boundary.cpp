@@ -89,6 +89,10 @@ namespace {
 
 using detail::parallel_for;
 
+constexpr double kPi = 3.14159265358979323846;
+// flutter_boundary: sweep points per continuation chain
+constexpr size_t kChain = 8;
+
 BladeModel build_at(const ModelBuilder& builder, double p) {
     try {
         return builder(p);
@@ -125,8 +129,50 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
     BoundaryResult res;
     res.parameter = values;
     res.sweep.resize(values.size());
-    parallel_for(values.size(), options_in.threads, [&](size_t j) {
-        res.sweep[j] = pk(build_at(builder, values[j]), ibpa, pko, aero);
+    // Continuation along the sweep: chains of kChain consecutive points (a layout fixed by the
+    // number of points, so the results do not depend on the thread count) run in parallel; the
+    // first point of a chain is solved with pk's own starting rule, each later one starts every
+    // branch from the polynomial extrapolation (in the parameter) of the same branch's converged
+    // frequencies at up to three earlier points of its chain.
+    const size_t n_pts = values.size();
+    const size_t n_chains = (n_pts + kChain - 1) / kChain;
+    parallel_for(n_chains, options_in.threads, [&](size_t chain) {
+        const size_t j0 = chain * kChain, j1 = std::min(n_pts, j0 + kChain);
+        for (size_t j = j0; j < j1; ++j) {
+            const BladeModel m = build_at(builder, values[j]);
+            const int pm = m.n_modes();
+            if (j == j0 || res.sweep[j - 1].n_modes != pm) {
+                res.sweep[j] = pk(m, ibpa, pko, aero);
+                continue;
+            }
+            Eigen::MatrixXd start = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(ibpa.size()), pm, NAN);
+            for (int i = 0; i < static_cast<int>(ibpa.size()); ++i)
+                for (int b = 0; b < pm; ++b) {
+                    double xs[3], ws[3];
+                    int nq = 0;
+                    for (size_t q = j; q-- > j0 && nq < 3;) {
+                        const PkResult& prev = res.sweep[q];
+                        if (prev.n_modes != pm) break;
+                        const PkRoot* r = nullptr;
+                        for (int c = 0; c < pm; ++c)
+                            if (prev.root(i, c).start_mode == b) r = &prev.root(i, c);
+                        if (r == nullptr || !r->converged) break;
+                        xs[nq] = values[q];
+                        ws[nq] = 2.0 * kPi * r->frequency_hz;
+                        ++nq;
+                    }
+                    if (nq == 0) continue;
+                    double w = 0.0;  // Lagrange extrapolation through the nq points
+                    for (int a = 0; a < nq; ++a) {
+                        double l = 1.0;
+                        for (int e = 0; e < nq; ++e)
+                            if (e != a) l *= (values[j] - xs[e]) / (xs[a] - xs[e]);
+                        w += l * ws[a];
+                    }
+                    start(i, b) = (std::isfinite(w) && w > 0) ? w : ws[0];
+                }
+            res.sweep[j] = pk(m, ibpa, pko, aero, start);
+        }
     });
     track_sweep(res.sweep);
     const int p = res.sweep[0].n_modes;

@@ -233,13 +233,29 @@ PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::Ve
     return iterate_root(model, ibpa, branch, v0, options, aero, start_frequency, options.max_iter, nullptr);
 }
 
-PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
-            const AeroProvider& aero_in) {
+namespace {
+
+PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
+                 const AeroProvider& aero_in, const Eigen::MatrixXd* start) {
     model.validate();
     options.validate();
     require(!ibpa.empty(), "ibpa.size", ">= 1", 0.0);
     for (size_t i = 0; i < ibpa.size(); ++i)
         require(std::isfinite(ibpa[i]), "ibpa[" + std::to_string(i) + "]", "finite (radians)", ibpa[i]);
+    if (start != nullptr) {
+        if (start->rows() != static_cast<Eigen::Index>(ibpa.size()) || start->cols() != model.n_modes())
+            throw InvalidArgument("start_frequency must have shape (n_ibpa, P) = (" + std::to_string(ibpa.size()) +
+                                  ", " + std::to_string(model.n_modes()) + "), got (" +
+                                  std::to_string(start->rows()) + ", " + std::to_string(start->cols()) + ")");
+        for (Eigen::Index i = 0; i < start->rows(); ++i)
+            for (Eigen::Index k = 0; k < start->cols(); ++k) {
+                const double w = (*start)(i, k);
+                if (!std::isnan(w))
+                    require(std::isfinite(w) && w > 0,
+                            "start_frequency(" + std::to_string(i) + ", " + std::to_string(k) + ")",
+                            "> 0 and finite [rad/s], or NaN for the default start", w);
+            }
+    }
     const AeroProvider aero = aero_in ? aero_in : linsub_aero();
     Eigen::VectorXcd s0;
     Eigen::MatrixXcd v0;
@@ -304,16 +320,26 @@ PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOp
         const double a = d[0] + d[1] > 0 ? d[1] / (d[0] + d[1]) : 0.5;  // weight of the lower side
         return a * w[0] + (1.0 - a) * w[1];
     };
+    // given starts (the first requested occurrence of each distinct IBPA): solved in the first
+    // pass; the others follow the passes above
+    std::vector<double> given(n * up, NAN);
+    if (start != nullptr)
+        for (size_t r = ibpa.size(); r-- > 0;) {
+            const size_t u = static_cast<size_t>(std::lower_bound(uniq.begin(), uniq.end(), ibpa[r], before) - uniq.begin());
+            for (size_t k = 0; k < up; ++k) given[u * up + k] = (*start)(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(k));
+        }
     for (int pass = 0; pass < n_pass; ++pass) {
         std::vector<size_t> tasks;
         for (size_t i = 0; i < n; ++i)
-            if (pass_of[i] == pass)
-                for (size_t k = 0; k < up; ++k) tasks.push_back(i * up + k);
+            for (size_t k = 0; k < up; ++k) {
+                const bool has_start = !std::isnan(given[i * up + k]);
+                if ((has_start ? 0 : pass_of[i]) == pass) tasks.push_back(i * up + k);
+            }
         detail::parallel_for(tasks.size(), options.threads, [&](size_t q) {
             const size_t t = tasks[q];
             const size_t i = t / up;
             const int k = static_cast<int>(t % up);
-            const double w0 = pass == 0 ? NAN : seed(i, k);
+            const double w0 = !std::isnan(given[t]) ? given[t] : pass == 0 ? NAN : seed(i, k);
             PkRoot r = solve_root(model, uniq[i], k, s0, v0, options, aero, w0, &omega[t]);
             r.start_mode = k;
             solved[t] = std::move(r);
@@ -361,6 +387,19 @@ PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOp
     if (n_bad > 5) msg << "; ... (" << n_bad << " roots not converged)";
     res.message = msg.str();
     return res;
+}
+
+}  // namespace
+
+PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
+            const AeroProvider& aero) {
+    return pk_impl(model, ibpa, options, aero, nullptr);
+}
+
+PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
+            const AeroProvider& aero, const Eigen::Ref<const Eigen::MatrixXd>& start_frequency) {
+    const Eigen::MatrixXd start = start_frequency;
+    return pk_impl(model, ibpa, options, aero, &start);
 }
 
 }  // namespace turboflutter::flutter

@@ -181,6 +181,27 @@ def test_generalized_force_formula():
     np.testing.assert_allclose(A, ref, rtol=1e-12)
 
 
+def test_start_frequencies_at_the_roots_converge_at_once():
+    m = two_mode_model()
+    ib = np.array([-120.0, 0.0, 45.0, 170.0])
+    ref = fl.pk(m, ibpa_deg=ib, aero=synthetic, track=False)
+    assert ref.all_converged
+    # started at its own converged frequencies every root converges in one eigen-solve
+    r = fl.pk(m, ibpa_deg=ib, aero=synthetic, track=False, start_frequency_hz=ref.frequency_hz)
+    assert r.all_converged
+    assert (r.iterations == 1).all()
+    np.testing.assert_allclose(r.eigenvalues, ref.eigenvalues, rtol=1e-8)
+    # NaN keeps the default start: identical to no start at all
+    r2 = fl.pk(m, ibpa_deg=ib, aero=synthetic, track=False, start_frequency_hz=np.full((4, 2), np.nan))
+    np.testing.assert_array_equal(r2.eigenvalues, ref.eigenvalues)
+    with pytest.raises(ValueError, match="start_frequency must have shape"):
+        fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=np.ones((3, 2)))
+    with pytest.raises(ValueError, match=r"start_frequency\(1, 0\)"):
+        fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=[[np.nan] * 2, [-1.0, np.nan], [np.nan] * 2, [np.nan] * 2])
+    with pytest.raises(ValueError, match="2-D"):
+        fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=np.ones(8))
+
+
 def test_non_convergence_is_reported():
     r = fl.pk(two_mode_model(), ibpa_deg=[0.0], aero=synthetic, max_iter=1)
     assert not r.all_converged

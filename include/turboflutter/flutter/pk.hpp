@@ -115,6 +115,16 @@ void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenv
 PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options = {},
             const AeroProvider& aero = AeroProvider());
 
+/// The same with given starting frequencies: branch k at ibpa[i] starts from
+/// start_frequency(i, k) [rad/s] (n_ibpa x P; for a repeated IBPA its first occurrence counts)
+/// instead of the rule of the file comment, e.g. the converged roots at a neighbouring operating
+/// point (flutter_boundary).  A NaN entry keeps the rule for that root; a start that fails before
+/// max_iter is run again from the structural root, as a start from the neighbouring IBPAs.  The
+/// convergence test is unchanged.  Throws InvalidArgument for a wrong shape or an entry that is
+/// neither NaN nor positive and finite.
+PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options,
+            const AeroProvider& aero, const Eigen::Ref<const Eigen::MatrixXd>& start_frequency);
+
 /// The p-k iteration of branch `branch` at one IBPA, started from the structural root
 /// Im structural_values(branch) (`structural_values`, `structural_vectors` as returned by
 /// structural_roots); the vectors are the reference of RootSelection::Mac.

@@ -248,6 +248,98 @@ TEST_CASE("p-k starts from the neighbouring IBPAs: exactly order- and thread-ind
         CHECK(std::abs(r1.root(12, k).eigenvalue - r1.root(13, k).eigenvalue) < 1e-7 * std::abs(r1.root(13, k).eigenvalue));
 }
 
+TEST_CASE("p-k from given start frequencies: at the converged roots every root converges at once, NaN keeps the "
+          "rule, a failing start falls back, bad shapes and values are rejected",
+          "[flutter][pk]") {
+    const BladeModel m = two_strip_model();
+    const AeroProvider aero = synthetic_aero();
+    const std::vector<double> sig{-2.5, -1.0, 0.2, 1.5, 3.0, 0.2};
+    PkOptions o;
+    o.track = false;  // column k = branch k
+    const PkResult ref = pk(m, sig, o, aero);
+    REQUIRE(ref.converged);
+    const Eigen::Index n = static_cast<Eigen::Index>(sig.size());
+    const auto omega_of = [&](const PkRoot& r) { return r.reduced_frequency(0) * m.strips[0].velocity / m.strips[0].chord; };
+    Eigen::MatrixXd at(n, 2), none = Eigen::MatrixXd::Constant(n, 2, NAN);
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (int k = 0; k < 2; ++k) at(i, k) = omega_of(ref.root(static_cast<int>(i), k));
+    const PkResult r_at = pk(m, sig, o, aero, at);
+    REQUIRE(r_at.converged);
+    const PkResult r_none = pk(m, sig, o, aero, none);
+    for (int i = 0; i < static_cast<int>(n); ++i)
+        for (int k = 0; k < 2; ++k) {
+            CHECK(r_at.root(i, k).iterations == 1);  // the start is a converged frequency
+            CHECK(r_at.root(i, k).eigenvalue == ref.root(i, k).eigenvalue);
+            CHECK(r_none.root(i, k).eigenvalue == ref.root(i, k).eigenvalue);  // NaN: the default rule, exactly
+            CHECK(r_none.root(i, k).iterations == ref.root(i, k).iterations);
+        }
+    // a start far off (a tenth of the root) still converges to the same root; one where the
+    // aerodynamics fail falls back to the structural root
+    Eigen::MatrixXd off = none;
+    off(3, 1) = 0.1 * at(3, 1);
+    off(1, 0) = 1234.5;
+    const AeroProvider failing = [&](const Strip& s, int j, double lambda, double sigma) -> Eigen::Matrix2cd {
+        const double w = lambda * m.strips[0].velocity / m.strips[0].chord;
+        if (std::abs(w - 1234.5) <= 1e-9 * 1234.5) throw std::runtime_error("failure at the start");
+        return aero(s, j, lambda, sigma);
+    };
+    const PkResult r_off = pk(m, sig, o, failing, off);
+    INFO(r_off.message);
+    REQUIRE(r_off.converged);
+    CHECK(std::abs(r_off.root(3, 1).eigenvalue - ref.root(3, 1).eigenvalue) < 1e-7 * std::abs(ref.root(3, 1).eigenvalue));
+    CHECK(std::abs(r_off.root(1, 0).eigenvalue - ref.root(1, 0).eigenvalue) < 1e-7 * std::abs(ref.root(1, 0).eigenvalue));
+    CHECK(r_off.root(1, 0).iterations > 1);
+    // invalid starts
+    CHECK_THROWS_WITH(pk(m, sig, o, aero, Eigen::MatrixXd::Constant(n, 3, NAN)), Catch::Contains("start_frequency must have shape"));
+    Eigen::MatrixXd neg = none;
+    neg(2, 1) = -5.0;
+    CHECK_THROWS_WITH(pk(m, sig, o, aero, neg), Catch::Contains("start_frequency(2, 1)"));
+    neg(2, 1) = INFINITY;
+    CHECK_THROWS_AS(pk(m, sig, o, aero, neg), InvalidArgument);
+}
+
+TEST_CASE("flutter boundary with continuation along the sweep: the independent p-k roots at every point, the "
+          "same for any thread count",
+          "[flutter][pk][boundary]") {
+    const BladeModel base = two_strip_model();
+    const AeroProvider aero = synthetic_aero();
+    const ModelBuilder builder = sweep_builder(base, SweepParameter::VelocityScale);
+    std::vector<double> scale;
+    for (int j = 0; j < 19; ++j) scale.push_back(0.5 + 0.05 * j);  // three chains (8 + 8 + 3 points)
+    const std::vector<double> sig{-2.0, -0.5, 1.0, 2.6};
+    BoundaryOptions bo;
+    bo.threads = 1;
+    const BoundaryResult b1 = flutter_boundary(builder, scale, sig, bo, aero);
+    bo.threads = 3;
+    const BoundaryResult b3 = flutter_boundary(builder, scale, sig, bo, aero);
+    REQUIRE(b1.converged);
+    REQUIRE(b3.converged);
+    PkOptions o;
+    int it_cont = 0, it_indep = 0;
+    for (size_t j = 0; j < scale.size(); ++j) {
+        const PkResult indep = pk(builder(scale[j]), sig, o, aero);
+        REQUIRE(indep.converged);
+        for (int i = 0; i < static_cast<int>(sig.size()); ++i)
+            for (int k = 0; k < 2; ++k) {
+                const PkRoot& a = b1.sweep[j].root(i, k);
+                CHECK(a.eigenvalue == b3.sweep[j].root(i, k).eigenvalue);
+                CHECK(a.iterations == b3.sweep[j].root(i, k).iterations);
+                // the same root as the p-k at that point alone (the same tracked column: the
+                // branches keep their frequency order on this sweep)
+                bool found = false;
+                for (int c = 0; c < 2; ++c)
+                    found = found || std::abs(indep.root(i, c).eigenvalue - a.eigenvalue) < 1e-7 * std::abs(a.eigenvalue);
+                CHECK(found);
+                it_cont += a.iterations;
+                it_indep += indep.root(i, k).iterations;
+            }
+    }
+    INFO("eigen-solves: " << it_cont << " with continuation, " << it_indep << " independently");
+    CHECK(it_cont < it_indep);
+    REQUIRE(b1.crossings.size() == b3.crossings.size());
+    for (size_t c = 0; c < b1.crossings.size(); ++c) CHECK(b1.crossings[c].parameter == b3.crossings[c].parameter);
+}
+
 TEST_CASE("pk_root from a given frequency; a start from the neighbouring IBPAs that fails falls back to the "
           "structural root",
           "[flutter][pk]") {
