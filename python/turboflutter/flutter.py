@@ -445,8 +445,12 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     start_frequency_hz : None or array_like, shape (n_ibpa, P)
         Starting frequencies [Hz] of branch k (the k-th root by frequency, or by MAC with
         ``selection='mac'``) at each IBPA instead of the rule above, e.g. the roots of a
-        neighbouring operating point; NaN entries keep the rule.  A start that fails is run
-        again from the structural root; the convergence test is unchanged.
+        neighbouring operating point; NaN entries keep the rule.  Branches are not tracked
+        columns: take the starts from a result computed with ``track=False``, or place each
+        root of a tracked result by its ``start_mode``.  A start at which the iteration fails
+        before ``max_iter`` (a root went real, an aerodynamic error) is run again from the
+        structural root; one that uses up ``max_iter`` is reported as not converged.  The
+        convergence test is unchanged.
 
     Returns
     -------
@@ -463,10 +467,16 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     ib = np.atleast_1d(_deg2rad(ibpa_deg)).ravel()
     start = None
     if start_frequency_hz is not None:
-        start = 2.0 * np.pi * np.asarray(start_frequency_hz, dtype=float)
-        if start.ndim != 2:
-            raise ValueError("start_frequency_hz must be a 2-D array of shape (n_ibpa, P), got shape "
-                             f"{start.shape}")
+        f0 = np.asarray(start_frequency_hz, dtype=float)
+        shape = (ib.size, model.n_modes)
+        if f0.shape != shape:
+            raise ValueError(f"start_frequency_hz must have shape (n_ibpa, P) = {shape}, got {f0.shape}")
+        bad = ~(np.isnan(f0) | (np.isfinite(f0) & (f0 > 0)))
+        if bad.any():
+            i, k = np.argwhere(bad)[0]
+            raise ValueError(f"start_frequency_hz[{i}, {k}] must be > 0 and finite [Hz], or NaN for the "
+                             f"default start, got {f0[i, k]}")
+        start = 2.0 * np.pi * f0
     d = _c.pk(model._c, list(ib), tol=float(tol), max_iter=int(max_iter), threads=int(threads),
               secant=bool(secant), track=bool(track), selection=selection, aero=_aero_arg(aero),
               n_points=int(n_points), kernel=kernel, start_frequency=start)
@@ -525,10 +535,10 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
                      kernel: str = "auto") -> BoundaryResult:
     """Locate every zero crossing of ``Re s`` over a swept parameter.
 
-    p-k is solved at every value for every IBPA, with continuation along the sweep (chains of 8
-    consecutive values; in a chain each value starts its roots from the extrapolation of the
-    earlier values' roots, so the results do not depend on ``threads``); modes are tracked along
-    the sweep by MAC; each
+    p-k is solved at every value for every IBPA, with continuation along the sweep (chains of
+    min(8, n // 8) consecutive values, at least 1; in a chain each value starts its roots from the
+    extrapolation of the earlier values' roots; the layout depends on the number of values only,
+    so the results do not depend on ``threads``); modes are tracked along the sweep by MAC; each
     sign change of ``Re s`` is bracketed and refined (Illinois regula falsi, bisection fallback)
     until the bracket is ``<= xtol`` times its initial width.
 

@@ -136,15 +136,12 @@ namespace {
 
 // Gaussian elimination with partial pivoting on the augmented system [A | 0 | U] (n rows, w
 // columns): A in columns 0..n-1, zero padding up to c0 = n rounded up to a multiple of 4, U from
-// c0 on, padded with zero columns to w (a multiple of 4).  Row-major split real/imaginary arrays;
+// c0 on (whole four-column blocks of each row), padded with zero columns to w (a multiple of 4).  Row-major split real/imaginary arrays;
 // on return columns c0.. hold the solution of A G = U.  Returns false for a singular matrix.  The
 // row operations run over whole four-column blocks (v4d).
-TF_KERNEL_INLINE v4d load4(const double* p) {
-    v4d v;
-    std::memcpy(&v, p, sizeof v);
-    return v;
-}
-TF_KERNEL_INLINE void store4(double* p, v4d v) { std::memcpy(p, &v, sizeof v); }
+// (vectors by reference: a by-value v4d changes the ABI between the generic and the AVX builds)
+TF_KERNEL_INLINE void load4(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
+TF_KERNEL_INLINE void store4(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }
 
 TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restrict ar, double* __restrict ai) {
     for (int k = 0; k < n; ++k) {
@@ -178,11 +175,17 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restri
             const double l0r = r0r[k] * dr - r0i[k] * di, l0i = r0r[k] * di + r0i[k] * dr;  // multipliers
             const double l1r = r1r[k] * dr - r1i[k] * di, l1i = r1r[k] * di + r1i[k] * dr;
             for (int j = j0; j < w; j += 4) {
-                const v4d pr = load4(rkr + j), pim = load4(rki + j);
-                store4(r0r + j, load4(r0r + j) - (l0r * pr - l0i * pim));
-                store4(r0i + j, load4(r0i + j) - (l0r * pim + l0i * pr));
-                store4(r1r + j, load4(r1r + j) - (l1r * pr - l1i * pim));
-                store4(r1i + j, load4(r1i + j) - (l1r * pim + l1i * pr));
+                v4d pr, pim, a0r, a0i, a1r, a1i;
+                load4(pr, rkr + j);
+                load4(pim, rki + j);
+                load4(a0r, r0r + j);
+                load4(a0i, r0i + j);
+                load4(a1r, r1r + j);
+                load4(a1i, r1i + j);
+                store4(r0r + j, a0r - (l0r * pr - l0i * pim));
+                store4(r0i + j, a0i - (l0r * pim + l0i * pr));
+                store4(r1r + j, a1r - (l1r * pr - l1i * pim));
+                store4(r1i + j, a1i - (l1r * pim + l1i * pr));
             }
         }
         for (; i < n; ++i) {
@@ -190,9 +193,13 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restri
             double* __restrict rii = ai + i * w;
             const double lr = rir[k] * dr - rii[k] * di, li = rir[k] * di + rii[k] * dr;  // multiplier
             for (int j = j0; j < w; j += 4) {
-                const v4d pr = load4(rkr + j), pim = load4(rki + j);
-                store4(rir + j, load4(rir + j) - (lr * pr - li * pim));
-                store4(rii + j, load4(rii + j) - (lr * pim + li * pr));
+                v4d pr, pim, ar_, ai_;
+                load4(pr, rkr + j);
+                load4(pim, rki + j);
+                load4(ar_, rir + j);
+                load4(ai_, rii + j);
+                store4(rir + j, ar_ - (lr * pr - li * pim));
+                store4(rii + j, ai_ - (lr * pim + li * pr));
             }
         }
     }
@@ -201,16 +208,22 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restri
         const double pr = ar[k * w + k], pi = ai[k * w + k], q = pr * pr + pi * pi;
         const double ir = pr / q, ii = -pi / q;  // 1 / U(k, k)
         for (int c = c0; c < w; c += 4) {
-            const v4d br = load4(ar + k * w + c), bi = load4(ai + k * w + c);
+            v4d br, bi;
+            load4(br, ar + k * w + c);
+            load4(bi, ai + k * w + c);
             store4(ar + k * w + c, br * ir - bi * ii);
             store4(ai + k * w + c, br * ii + bi * ir);
         }
         for (int i = 0; i < k; ++i) {
             const double mr = ar[i * w + k], mi = ai[i * w + k];
             for (int c = c0; c < w; c += 4) {
-                const v4d xr = load4(ar + k * w + c), xi = load4(ai + k * w + c);
-                store4(ar + i * w + c, load4(ar + i * w + c) - (mr * xr - mi * xi));
-                store4(ai + i * w + c, load4(ai + i * w + c) - (mr * xi + mi * xr));
+                v4d xr, xi, yr, yi;
+                load4(xr, ar + k * w + c);
+                load4(xi, ai + k * w + c);
+                load4(yr, ar + i * w + c);
+                load4(yi, ai + i * w + c);
+                store4(ar + i * w + c, yr - (mr * xr - mi * xi));
+                store4(ai + i * w + c, yi - (mr * xi + mi * xr));
             }
         }
     }

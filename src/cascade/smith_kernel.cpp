@@ -1466,8 +1466,8 @@ const InterpPlan& interp_plan(const Eigen::Ref<const Eigen::VectorXd>& xp, const
 }
 
 // y_c[k] = sum_j M[j n + k] v_c[j] for four node vectors at once, vectorised over the entries
-// y_c[k] = sum_j M[j n + k] v[C j + c] for the C channels c (eight entries at a time, the 2 C
-// sums in registers)
+// y_c[k] = sum_j M[j n + k] v[C j + c] for the C channels c (sixteen entries at a time for two
+// channels, eight for more, the sums in registers; the remaining entries one by one)
 template <int C>
 TF_KERNEL_INLINE void interp_channels(const double* __restrict M, int N, std::size_t n, const double* __restrict v,
                                       double* const* y) {

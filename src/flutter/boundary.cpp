@@ -90,8 +90,11 @@ namespace {
 using detail::parallel_for;
 
 constexpr double kPi = 3.14159265358979323846;
-// flutter_boundary: sweep points per continuation chain
-constexpr size_t kChain = 8;
+// flutter_boundary: continuation chains of min(kMaxChain, n / kMinChains) (at least 1)
+// consecutive sweep points, so that a sweep of n >= kMinChains points has at least kMinChains
+// chains for the threads
+constexpr size_t kMaxChain = 8;
+constexpr size_t kMinChains = 8;
 
 BladeModel build_at(const ModelBuilder& builder, double p) {
     try {
@@ -129,15 +132,16 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
     BoundaryResult res;
     res.parameter = values;
     res.sweep.resize(values.size());
-    // Continuation along the sweep: chains of kChain consecutive points (a layout fixed by the
-    // number of points, so the results do not depend on the thread count) run in parallel; the
+    // Continuation along the sweep: chains of consecutive points (a layout fixed by the number of
+    // points, so the results do not depend on the thread count) run in parallel; the
     // first point of a chain is solved with pk's own starting rule, each later one starts every
     // branch from the polynomial extrapolation (in the parameter) of the same branch's converged
     // frequencies at up to three earlier points of its chain.
     const size_t n_pts = values.size();
-    const size_t n_chains = (n_pts + kChain - 1) / kChain;
+    const size_t chain_len = std::max<size_t>(1, std::min(kMaxChain, n_pts / kMinChains));
+    const size_t n_chains = (n_pts + chain_len - 1) / chain_len;
     parallel_for(n_chains, options_in.threads, [&](size_t chain) {
-        const size_t j0 = chain * kChain, j1 = std::min(n_pts, j0 + kChain);
+        const size_t j0 = chain * chain_len, j1 = std::min(n_pts, j0 + chain_len);
         for (size_t j = j0; j < j1; ++j) {
             const BladeModel m = build_at(builder, values[j]);
             const int pm = m.n_modes();
@@ -171,7 +175,17 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                     }
                     start(i, b) = (std::isfinite(w) && w > 0) ? w : ws[0];
                 }
-            res.sweep[j] = pk(m, ibpa, pko, aero, start);
+            PkResult r = pk(m, ibpa, pko, aero, start);
+            if (!r.converged) {
+                // a start that used up max_iter is not retried inside pk: solve the point again
+                // with pk's own starts and keep the result with more converged roots
+                PkResult own = pk(m, ibpa, pko, aero);
+                const auto n_conv = [](const PkResult& x) {
+                    return std::count_if(x.roots.begin(), x.roots.end(), [](const PkRoot& q) { return q.converged; });
+                };
+                if (n_conv(own) > n_conv(r)) r = std::move(own);
+            }
+            res.sweep[j] = std::move(r);
         }
     });
     track_sweep(res.sweep);

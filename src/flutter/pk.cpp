@@ -213,8 +213,9 @@ PkRoot solve_root(const BladeModel& model, double ibpa, int branch, const Eigen:
                                options.max_iter - seeded.iterations, omega_out);
     root.iterations += seeded.iterations;
     if (!root.converged)
-        root.message = "started from the structural root after the start from the neighbouring IBPAs failed (" +
-                       seeded.message + "): " + root.message;
+        root.message = "started from the structural root after the start at w = " + to_string_prec(start_omega) +
+                       " rad/s (from the neighbouring IBPAs, or given) failed (" + seeded.message + "): " +
+                       root.message;
     return root;
 }
 

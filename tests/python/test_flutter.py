@@ -194,12 +194,15 @@ def test_start_frequencies_at_the_roots_converge_at_once():
     # NaN keeps the default start: identical to no start at all
     r2 = fl.pk(m, ibpa_deg=ib, aero=synthetic, track=False, start_frequency_hz=np.full((4, 2), np.nan))
     np.testing.assert_array_equal(r2.eigenvalues, ref.eigenvalues)
-    with pytest.raises(ValueError, match="start_frequency must have shape"):
+    with pytest.raises(ValueError, match=r"start_frequency_hz must have shape \(n_ibpa, P\) = \(4, 2\)"):
         fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=np.ones((3, 2)))
-    with pytest.raises(ValueError, match=r"start_frequency\(1, 0\)"):
+    with pytest.raises(ValueError, match=r"start_frequency_hz\[1, 0\] must be > 0 .*got -1.0"):
         fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=[[np.nan] * 2, [-1.0, np.nan], [np.nan] * 2, [np.nan] * 2])
-    with pytest.raises(ValueError, match="2-D"):
+    with pytest.raises(ValueError, match="must have shape"):
         fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=np.ones(8))
+    # the C++ check behind it (radians per second)
+    with pytest.raises(ValueError, match="start_frequency must have shape"):
+        fl._c.pk(m._c, list(np.deg2rad(ib)), aero=None, start_frequency=np.ones((3, 2)))
 
 
 def test_non_convergence_is_reported():

@@ -4,13 +4,15 @@
 ///
 /// The model is rebuilt at every parameter value p by a builder (a user callback, or one of the
 /// built-in sweeps below); p-k is solved for every requested IBPA, with continuation along the
-/// sweep: the points form chains of 8 consecutive values (a layout fixed by the number of points,
-/// so the results do not depend on the thread count; the threads work over the chains), the first
-/// point of a chain starts as pk() does and every later one starts each branch from the
-/// polynomial extrapolation in p of the same branch's converged frequencies at up to three earlier
-/// points of its chain (pk() with start frequencies; the convergence test is unchanged; Table 6.1
-/// rotor over 50 rpm values: 3.27 eigen-solves per root instead of 3.79); modes are tracked along
-/// the sweep by MAC (tracking.hpp); every sign change of Re s between two neighbouring sweep points
+/// sweep: the n points form chains of min(8, n / 8) consecutive values (at least 1: a layout fixed
+/// by the number of points, so the results do not depend on the thread count, and at least 8
+/// chains for the threads when n >= 8); the first point of a chain starts as pk() does and every
+/// later one starts each branch from the polynomial extrapolation in p of the same branch's
+/// converged frequencies at up to three earlier points of its chain (pk() with start frequencies;
+/// the convergence test is unchanged; a point where a root did not converge is solved again with
+/// pk()'s own starts, keeping the result with more converged roots). Table 6.1 rotor over 50 rpm
+/// values (chains of 6): 3.3 eigen-solves per root instead of 3.8.  Modes are tracked along the
+/// sweep by MAC (tracking.hpp); every sign change of Re s between two neighbouring sweep points
 /// (both converged) is bracketed and refined by the Illinois variant of regula falsi (bisection
 /// whenever it stalls), the mode at each trial point being identified by MAC against the bracket.
 

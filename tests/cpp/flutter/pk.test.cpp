@@ -305,7 +305,7 @@ TEST_CASE("flutter boundary with continuation along the sweep: the independent p
     const AeroProvider aero = synthetic_aero();
     const ModelBuilder builder = sweep_builder(base, SweepParameter::VelocityScale);
     std::vector<double> scale;
-    for (int j = 0; j < 19; ++j) scale.push_back(0.5 + 0.05 * j);  // three chains (8 + 8 + 3 points)
+    for (int j = 0; j < 41; ++j) scale.push_back(0.5 + 0.025 * j);  // nine chains (8 x 5 points + 1)
     const std::vector<double> sig{-2.0, -0.5, 1.0, 2.6};
     BoundaryOptions bo;
     bo.threads = 1;
