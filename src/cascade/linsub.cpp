@@ -142,6 +142,15 @@ namespace {
 // (vectors by reference: a by-value v4d changes the ABI between the generic and the AVX builds)
 TF_KERNEL_INLINE void load4(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 TF_KERNEL_INLINE void store4(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }
+// row (rr, ri) -= l (pr, pim) on the block at column j (complex multiplier l = lr + i li)
+TF_KERNEL_INLINE void row_update4(double* __restrict rr, double* __restrict ri, double lr, double li, const v4d& pr,
+                                  const v4d& pim, int j) {
+    v4d a_re, a_im;
+    load4(a_re, rr + j);
+    load4(a_im, ri + j);
+    store4(rr + j, a_re - (lr * pr - li * pim));
+    store4(ri + j, a_im - (lr * pim + li * pr));
+}
 
 TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restrict ar, double* __restrict ai) {
     for (int k = 0; k < n; ++k) {
@@ -175,17 +184,11 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restri
             const double l0r = r0r[k] * dr - r0i[k] * di, l0i = r0r[k] * di + r0i[k] * dr;  // multipliers
             const double l1r = r1r[k] * dr - r1i[k] * di, l1i = r1r[k] * di + r1i[k] * dr;
             for (int j = j0; j < w; j += 4) {
-                v4d pr, pim, a0r, a0i, a1r, a1i;
+                v4d pr, pim;
                 load4(pr, rkr + j);
                 load4(pim, rki + j);
-                load4(a0r, r0r + j);
-                load4(a0i, r0i + j);
-                load4(a1r, r1r + j);
-                load4(a1i, r1i + j);
-                store4(r0r + j, a0r - (l0r * pr - l0i * pim));
-                store4(r0i + j, a0i - (l0r * pim + l0i * pr));
-                store4(r1r + j, a1r - (l1r * pr - l1i * pim));
-                store4(r1i + j, a1i - (l1r * pim + l1i * pr));
+                row_update4(r0r, r0i, l0r, l0i, pr, pim, j);
+                row_update4(r1r, r1i, l1r, l1i, pr, pim, j);
             }
         }
         for (; i < n; ++i) {
@@ -193,13 +196,10 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restri
             double* __restrict rii = ai + i * w;
             const double lr = rir[k] * dr - rii[k] * di, li = rir[k] * di + rii[k] * dr;  // multiplier
             for (int j = j0; j < w; j += 4) {
-                v4d pr, pim, ar_, ai_;
+                v4d pr, pim;
                 load4(pr, rkr + j);
                 load4(pim, rki + j);
-                load4(ar_, rir + j);
-                load4(ai_, rii + j);
-                store4(rir + j, ar_ - (lr * pr - li * pim));
-                store4(rii + j, ai_ - (lr * pim + li * pr));
+                row_update4(rir, rii, lr, li, pr, pim, j);
             }
         }
     }
@@ -217,13 +217,10 @@ TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restri
         for (int i = 0; i < k; ++i) {
             const double mr = ar[i * w + k], mi = ai[i * w + k];
             for (int c = c0; c < w; c += 4) {
-                v4d xr, xi, yr, yi;
+                v4d xr, xi;
                 load4(xr, ar + k * w + c);
                 load4(xi, ai + k * w + c);
-                load4(yr, ar + i * w + c);
-                load4(yi, ai + i * w + c);
-                store4(ar + i * w + c, yr - (mr * xr - mi * xi));
-                store4(ai + i * w + c, yi - (mr * xi + mi * xr));
+                row_update4(ar + i * w, ai + i * w, mr, mi, xr, xi, c);
             }
         }
     }
