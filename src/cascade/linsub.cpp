@@ -136,9 +136,9 @@ namespace {
 
 // Gaussian elimination with partial pivoting on the augmented system [A | 0 | U] (n rows, w
 // columns): A in columns 0..n-1, zero padding up to c0 = n rounded up to a multiple of 4, U from
-// c0 on (whole four-column blocks of each row), padded with zero columns to w (a multiple of 4).  Row-major split real/imaginary arrays;
-// on return columns c0.. hold the solution of A G = U.  Returns false for a singular matrix.  The
-// row operations run over whole four-column blocks (v4d).
+// c0 on (whole four-column blocks of each row), padded with zero columns to w (a multiple of 4).
+// Row-major split real/imaginary arrays; on return columns c0.. hold the solution of A G = U.
+// Returns false for a singular matrix.  The row operations run over whole four-column blocks.
 // (vectors by reference: a by-value v4d changes the ABI between the generic and the AVX builds)
 TF_KERNEL_INLINE void load4(v4d& v, const double* p) { std::memcpy(&v, p, sizeof v); }
 TF_KERNEL_INLINE void store4(double* p, const v4d& v) { std::memcpy(p, &v, sizeof v); }

@@ -89,7 +89,6 @@ namespace {
 
 using detail::parallel_for;
 
-constexpr double kPi = 3.14159265358979323846;
 // flutter_boundary: continuation chains of min(kMaxChain, n / kMinChains) (at least 1)
 // consecutive sweep points, so that a sweep of n >= kMinChains points has at least kMinChains
 // chains for the threads
@@ -102,6 +101,40 @@ BladeModel build_at(const ModelBuilder& builder, double p) {
     } catch (const InvalidArgument& e) {
         throw InvalidArgument("model builder at parameter = " + to_string_prec(p) + ": " + e.what());
     }
+}
+
+// Start frequencies [rad/s] at sweep point j from the points j0..j-1 of its chain: per IBPA and
+// branch b (the root with start_mode b), the Lagrange extrapolation through the converged roots
+// at up to three of the latest points (NaN where the latest one did not converge).
+Eigen::MatrixXd continuation_start(const std::vector<PkResult>& sweep, const std::vector<double>& values, size_t j0,
+                                   size_t j, size_t n_ibpa, int pm) {
+    Eigen::MatrixXd start = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(n_ibpa), pm, NAN);
+    for (int i = 0; i < static_cast<int>(n_ibpa); ++i)
+        for (int b = 0; b < pm; ++b) {
+            double xs[3], ws[3];
+            int nq = 0;
+            for (size_t q = j; q-- > j0 && nq < 3;) {
+                const PkResult& prev = sweep[q];
+                if (prev.n_modes != pm) break;
+                const PkRoot* r = nullptr;
+                for (int c = 0; c < pm; ++c)
+                    if (prev.root(i, c).start_mode == b) r = &prev.root(i, c);
+                if (r == nullptr || !r->converged) break;
+                xs[nq] = values[q];
+                ws[nq] = r->eigenvalue.imag();
+                ++nq;
+            }
+            if (nq == 0) continue;
+            double w = 0.0;
+            for (int a = 0; a < nq; ++a) {
+                double l = 1.0;
+                for (int e = 0; e < nq; ++e)
+                    if (e != a) l *= (values[j] - xs[e]) / (xs[a] - xs[e]);
+                w += l * ws[a];
+            }
+            start(i, b) = (std::isfinite(w) && w > 0) ? w : ws[0];
+        }
+    return start;
 }
 
 struct Task {
@@ -149,32 +182,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                 res.sweep[j] = pk(m, ibpa, pko, aero);
                 continue;
             }
-            Eigen::MatrixXd start = Eigen::MatrixXd::Constant(static_cast<Eigen::Index>(ibpa.size()), pm, NAN);
-            for (int i = 0; i < static_cast<int>(ibpa.size()); ++i)
-                for (int b = 0; b < pm; ++b) {
-                    double xs[3], ws[3];
-                    int nq = 0;
-                    for (size_t q = j; q-- > j0 && nq < 3;) {
-                        const PkResult& prev = res.sweep[q];
-                        if (prev.n_modes != pm) break;
-                        const PkRoot* r = nullptr;
-                        for (int c = 0; c < pm; ++c)
-                            if (prev.root(i, c).start_mode == b) r = &prev.root(i, c);
-                        if (r == nullptr || !r->converged) break;
-                        xs[nq] = values[q];
-                        ws[nq] = 2.0 * kPi * r->frequency_hz;
-                        ++nq;
-                    }
-                    if (nq == 0) continue;
-                    double w = 0.0;  // Lagrange extrapolation through the nq points
-                    for (int a = 0; a < nq; ++a) {
-                        double l = 1.0;
-                        for (int e = 0; e < nq; ++e)
-                            if (e != a) l *= (values[j] - xs[e]) / (xs[a] - xs[e]);
-                        w += l * ws[a];
-                    }
-                    start(i, b) = (std::isfinite(w) && w > 0) ? w : ws[0];
-                }
+            const Eigen::MatrixXd start = continuation_start(res.sweep, values, j0, j, ibpa.size(), pm);
             PkResult r = pk(m, ibpa, pko, aero, start);
             if (!r.converged) {
                 // a start that used up max_iter is not retried inside pk: solve the point again
