@@ -387,7 +387,7 @@ void SmithKernel::asymptotic_series(int g, int na, std::vector<cdouble> Pout[2])
     }
 }
 
-void SmithKernel::scaled_asymptotic_series(int g, int na, std::vector<cdouble> Pout[2]) const {
+const std::vector<cdouble>* SmithKernel::unit_asymptotic_series(int g, int na, int& Lh) const {
     // the lambda = 1 series per geometry and side (to order >= 14, the largest order the window
     // of 16 acoustic radii needs), cached per thread; P[n][p](lambda) = lambda^(n+p) P[n][p](1)
     struct Entry {
@@ -409,16 +409,8 @@ void SmithKernel::scaled_asymptotic_series(int g, int na, std::vector<cdouble> P
             e.M = mach_;
             e.g = g;
         });
-    const int Ls = na + 1, Lh = hit->na + 1;
-    double lp[2 * 41];  // lambda^k, k <= 2 na (na <= 40)
-    lp[0] = 1.0;
-    for (int k = 1; k < 2 * Ls; ++k) lp[k] = lp[k - 1] * lambda_;
-    for (int wi = 0; wi < 2; ++wi) {
-        Pout[wi].assign(static_cast<std::size_t>(Ls * Ls), 0.0);
-        for (int n = 0; n < Ls; ++n)
-            for (int p = 0; p <= n; ++p)  // A kc^p starts at u^p: P[n][p] = 0 for p > n
-                Pout[wi][static_cast<std::size_t>(n * Ls + p)] = hit->P[wi][static_cast<std::size_t>(n * Lh + p)] * lp[n + p];
-    }
+    Lh = hit->na + 1;
+    return hit->P;
 }
 
 cdouble SmithKernel::tail_amplitude(double beta, int wave) const {
@@ -470,25 +462,26 @@ void SmithKernel::setup_tail(Lattice& L) const {
     if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-38.0 / std::log(ratio)))));
     L.n_asym = na;
     const int Ls = na + 1;
-    // the asymptotic coefficients (independent of sigma, scaled from lambda = 1)
-    thread_local std::vector<cdouble> Pl[2];  // per-thread scratch, used within this function only
-    scaled_asymptotic_series(g, na, Pl);
+    // the asymptotic coefficients (independent of sigma): P[n][p] = lambda^(n+p) P1[n Lh + p]
+    // from the lambda = 1 series P1 of order Lh - 1 >= na
+    int Lh = 0;
+    const std::vector<cdouble>* P1 = unit_asymptotic_series(g, na, Lh);
+    double lp[2 * 41];  // lambda^k, k <= 2 na (na <= 40)
+    lp[0] = 1.0;
+    for (int k = 1; k < 2 * Ls; ++k) lp[k] = lp[k - 1] * lambda_;
     for (int wave = 1; wave <= 2; ++wave) {
         const double sw = wave == 1 ? -1.0 : 1.0;
         const int wi = wave - 1;
         L.kappa_lin[wi] = (kI * (g * sin_) - sw * B_ * cos_) / (1.0 - mx2_);
-        L.P0[wi] = Pl[wi][0];
+        L.P0[wi] = P1[wi][0];
     }
-    const std::vector<cdouble>* Pc = Pl;
     {
-        const std::vector<cdouble>& P = Pc[1];
         // estimate of the truncation of the asymptotic expansion (relative to |A0|)
-        {
-            double last = 0.0;
-            for (int p = 0; p < Ls; ++p) last = std::max(last, std::abs(P[na * Ls + p]));
-            const double scale = std::pow(s_ / (kTwoPi * L.a_tail), na) * ratio;
-            L.asym_error = std::abs(P[0]) > 0 ? last * scale / std::abs(P[0]) : 0.0;
-        }
+        const std::vector<cdouble>& P = P1[1];
+        double last = 0.0;
+        for (int p = 0; p <= na; ++p) last = std::max(last, std::abs(P[static_cast<std::size_t>(na * Lh + p)]) * lp[na + p]);
+        const double scale = std::pow(s_ / (kTwoPi * L.a_tail), na) * ratio;
+        L.asym_error = std::abs(P[0]) > 0 ? last * scale / std::abs(P[0]) : 0.0;
     }
     // Hurwitz data
     const double ap = L.a_tail;
@@ -500,11 +493,12 @@ void SmithKernel::setup_tail(Lattice& L) const {
     // zeta(n-k, ap) for n-k in [-(K), na]
     const int zmin = -K, zmax = std::max(na, 2);
     thread_local std::vector<double> zeta;  // per-thread scratch
-    zeta.assign(static_cast<std::size_t>(zmax - zmin + 1), 0.0);
+    zeta.resize(static_cast<std::size_t>(zmax - zmin + 1));  // every entry is written below
+    zeta[static_cast<std::size_t>(1 - zmin)] = 0.0;             // m = 1 (replaced in Z)
     {
         // zeta(-k, a) = -B_{k+1}(a)/(k+1) for m = -k <= 0; m = 1 is the excluded term
         thread_local std::vector<double> bp;
-        bp.assign(static_cast<std::size_t>(K) + 2, 0.0);
+        bp.resize(static_cast<std::size_t>(K) + 2);  // B_0 .. B_{K+1}, all written
         bernoulli_polynomials(K + 1, ap, bp.data());
         for (int m = zmin; m <= 0; ++m)
             zeta[static_cast<std::size_t>(m - zmin)] = -bp[static_cast<std::size_t>(1 - m)] / (1.0 - m);
@@ -515,7 +509,7 @@ void SmithKernel::setup_tail(Lattice& L) const {
     // Z[n][k] = zeta(n - k, a') (k != n - 1), psi(n) - psi(a') (k = n - 1); rows padded to KZp
     const int KZ = K + 1, KZp = (KZ + 7) / 8 * 8;
     thread_local std::vector<double> Z;
-    Z.assign(static_cast<std::size_t>(Ls * KZp), 0.0);
+    Z.resize(static_cast<std::size_t>(Ls * KZp));  // rows n >= 1 are read (row 0 is not)
     {
         double harmonic = 0.0;  // H_{n-1}
         for (int n = 1; n < Ls; ++n) {
@@ -523,6 +517,7 @@ void SmithKernel::setup_tail(Lattice& L) const {
             double* zr = &Z[static_cast<std::size_t>(n * KZp)];
             const double* zeta_n = &zeta[static_cast<std::size_t>(n - zmin)];  // zeta_n[-k] = zeta(n - k)
             for (int k = 0; k <= K; ++k) zr[k] = zeta_n[-k];
+            for (int k = K + 1; k < KZp; ++k) zr[k] = 0.0;  // padding
             if (n - 1 <= K) zr[n - 1] = harmonic - euler_gamma - psi_a;
         }
     }
@@ -543,14 +538,16 @@ void SmithKernel::setup_tail(Lattice& L) const {
         // c[p + k] += sum_n P[n][p] (s/2pi)^n mt[k] Z[n][k] with Z[n][k] = zeta(n - k, a') (k != n - 1)
         // or psi(n) - psi(a') (k = n - 1): H = P^T Z as two real matrix products, then
         // c[m] = sum_k mt[k] H[m - k][k]
-        std::vector<double> Pr(static_cast<std::size_t>(Ls * Ls), 0.0), Pi(Pr.size(), 0.0);  // [n * Ls + p]
+        thread_local std::vector<double> Pr, Pi;  // [n * Ls + p], written and read for 1 <= n, p <= n only
+        Pr.resize(static_cast<std::size_t>(Ls * Ls));
+        Pi.resize(Pr.size());
         double sfac = 1.0;  // (s / 2pi)^n
         double herr = 0.0;
         for (int n = 1; n < Ls; ++n) {
             sfac *= s_ / kTwoPi;
             double pmax = 0.0;
             for (int p = 0; p <= n; ++p) {
-                const cdouble Pnp = Pc[wi][n * Ls + p] * sfac;
+                const cdouble Pnp = P1[wi][static_cast<std::size_t>(n * Lh + p)] * (lp[n + p] * sfac);
                 Pr[static_cast<std::size_t>(n * Ls + p)] = Pnp.real();
                 Pi[static_cast<std::size_t>(n * Ls + p)] = Pnp.imag();
                 pmax = std::max(pmax, std::norm(Pnp));

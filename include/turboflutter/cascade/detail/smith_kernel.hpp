@@ -177,11 +177,12 @@ private:
     double series_error() const;
     /// P[wave][n (na+1) + p] = [u^n z^p] A(u) exp(kappa_c(u) z) on the side g (independent of sigma).
     /// The wave terms are homogeneous in (beta, lambda) (amplitude of degree 0, exponent of degree
-    /// 1), so P[n][p](lambda) = lambda^(n+p) P[n][p](1): `scaled_asymptotic_series` keeps the
+    /// 1), so P[n][p](lambda) = lambda^(n+p) P[n][p](1): `unit_asymptotic_series` keeps the
     /// lambda = 1 series per geometry and scales them.
     void asymptotic_series(int g, int na, std::vector<cdouble> P[2]) const;
-    /// The same as asymptotic_series, from a per-thread cache of the lambda = 1 series.
-    void scaled_asymptotic_series(int g, int na, std::vector<cdouble> P[2]) const;
+    /// The lambda = 1 series of asymptotic_series to an order Lh - 1 >= na (index n Lh + p), from
+    /// a per-thread cache (valid until the next call on this thread).
+    const std::vector<cdouble>* unit_asymptotic_series(int g, int na, int& Lh) const;
     cdouble wake(double z) const;
     cdouble tail_hurwitz(const Lattice& L, int wave, double z) const;
     void add_separable(double beta, int wave, const Eigen::Ref<const Eigen::VectorXd>& xp,
