@@ -1,4 +1,5 @@
 #include "turboflutter/cascade/detail/collocation.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <cmath>
 #include <map>
@@ -7,7 +8,7 @@
 namespace turboflutter::cascade::detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 std::shared_ptr<const Collocation> build(int n) {
     auto c = std::make_shared<Collocation>();

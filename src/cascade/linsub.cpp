@@ -16,11 +16,12 @@
 #include "turboflutter/cascade/detail/whitehead_kernel.hpp"
 #include "turboflutter/core/detail/parallel.hpp"
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 namespace turboflutter::cascade {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 constexpr cdouble kI(0.0, 1.0);
 using turboflutter::detail::require;
 using turboflutter::detail::require_finite;

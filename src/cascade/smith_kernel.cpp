@@ -8,12 +8,13 @@
 #include "turboflutter/cascade/detail/dispatch.hpp"
 #include "turboflutter/cascade/detail/special.hpp"
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 namespace turboflutter::cascade::detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kTwoPi = 2.0 * kPi;
+using ::turboflutter::detail::kPi;
+using ::turboflutter::detail::kTwoPi;
 constexpr cdouble kI(0.0, 1.0);
 // The window of exact harmonics reaches kWindowRadii acoustic radii (10 and 8 were measured: no
 // faster); the asymptotic order the tail then needs, ceil(38 / log(kWindowRadii)) = 14, is below

@@ -6,13 +6,14 @@
 #include <cstring>
 
 #include "turboflutter/cascade/detail/dispatch.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <cmath>
 
 namespace turboflutter::cascade::detail {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 std::vector<double> make_bernoulli(int n) {
     std::vector<double> b(n + 1, 0.0);

@@ -37,6 +37,7 @@
 #include "turboflutter/cascade/detail/whitehead_kernel.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <algorithm>
 #include <array>
@@ -50,8 +51,8 @@ namespace {
 
 using cd = std::complex<double>;
 
-constexpr double kPi = 3.141592653589793238462643383279502884;
-constexpr double kTwoPi = 6.283185307179586476925286766559005768;
+using ::turboflutter::detail::kPi;
+using ::turboflutter::detail::kTwoPi;
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // ---------------------------------------------------------------------------------------

@@ -18,6 +18,7 @@
 #include "turboflutter/energy/work.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <cmath>
 #include <string>
@@ -29,7 +30,7 @@ namespace {
 using detail::require;
 using detail::require_finite;
 
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 void check_coefficients(const Eigen::Ref<const Eigen::MatrixXcd>& c) {
     const bool shape_ok = (c.rows() == 2 && c.cols() == 2) || (c.rows() == 5 && c.cols() == 5);

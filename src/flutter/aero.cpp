@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/aero.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <cmath>
 
@@ -9,7 +10,7 @@ namespace turboflutter::flutter {
 using turboflutter::detail::require;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 const cdouble kI(0.0, 1.0);
 }  // namespace
 

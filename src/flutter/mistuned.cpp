@@ -3,6 +3,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter/detail/common.hpp"
 #include "turboflutter/rotor/influence.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -20,7 +21,7 @@ using turboflutter::detail::require;
 using turboflutter::detail::to_string_prec;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 using detail::normalise;
 

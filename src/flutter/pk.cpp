@@ -3,6 +3,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter/detail/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -22,7 +23,7 @@ using turboflutter::detail::to_string_prec;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 // pk(): the first pass solves every kSeedStride-th of the sorted IBPAs from the structural roots
 // (a power of 2; each later pass halves the spacing)
 constexpr size_t kSeedStride = 4;

@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/strip.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -11,7 +12,7 @@ namespace turboflutter::flutter {
 using turboflutter::detail::require;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 std::string field(int index, const char* name) {
     return index < 0 ? std::string("strip.") + name : "strips[" + std::to_string(index) + "]." + name;

@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/structure.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
@@ -13,7 +14,7 @@ using turboflutter::detail::require;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 void require_finite_matrix(const Eigen::MatrixXd& a, const std::string& name) {
     if (!a.allFinite()) throw InvalidArgument(name + " must have finite entries");

@@ -1,6 +1,7 @@
 #include "turboflutter/identification/signals.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -14,7 +15,7 @@ using cdouble = std::complex<double>;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 void check_signal(const Eigen::Ref<const Eigen::VectorXd>& t, const Eigen::Ref<const Eigen::VectorXd>& y,
                   const std::string& yname) {

@@ -1,13 +1,14 @@
 #include "turboflutter/rotor/fourier.hpp"
 
 #include "turboflutter/rotor/detail/checks.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <cmath>
 
 namespace turboflutter::rotor {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 // cos / sin of 2 pi k l / N with the argument reduced exactly (k l mod N) first.
 double angle(long long k, long long l, int n_blades) {

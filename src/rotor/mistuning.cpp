@@ -3,6 +3,7 @@
 #include "turboflutter/rotor/detail/checks.hpp"
 #include "turboflutter/rotor/detail/eigensolve.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -21,7 +22,7 @@ namespace {
 
 using Eigen::Index;
 using cdouble = std::complex<double>;
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 
 std::uint64_t splitmix64(std::uint64_t x) {
     x += 0x9E3779B97F4A7C15ull;

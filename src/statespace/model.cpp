@@ -3,6 +3,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/tracking.hpp"
+#include "turboflutter/core/detail/constants.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
@@ -18,7 +19,7 @@ using turboflutter::detail::require_finite;
 using cdouble = std::complex<double>;
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
+using ::turboflutter::detail::kPi;
 }
 
 Eigen::Matrix2cd strip_transfer(const Eigen::Matrix2cd& c, double reduced_frequency) {
