@@ -340,6 +340,49 @@ TEST_CASE("flutter boundary with continuation along the sweep: the independent p
     for (size_t c = 0; c < b1.crossings.size(); ++c) CHECK(b1.crossings[c].parameter == b3.crossings[c].parameter);
 }
 
+TEST_CASE("flutter boundary: a continued point whose start used up max_iter is solved again with pk's own starts",
+          "[flutter][pk][boundary]") {
+    // the stiffness jumps by 2.25 (the frequencies by 1.5) between sweep points 4 and 5; point 5
+    // is the second of its chain (16 points: chains of two), so it starts from point 4's roots,
+    // a third below its own, and with max_iter = the eigen-solves pk needs from its own starts
+    // that start cannot converge
+    const BladeModel base = two_strip_model();
+    const AeroProvider aero = synthetic_aero();
+    std::vector<double> values;
+    for (int j = 0; j < 16; ++j) values.push_back(1.0 + 0.01 * j);
+    const ModelBuilder builder = [&](double p) {
+        BladeModel m = base;
+        if (p > 1.045) m.structure.stiffness *= 2.25;
+        return m;
+    };
+    const std::vector<double> sig{-1.0, 0.8};
+    PkOptions o;
+    const PkResult own5 = pk(builder(values[5]), sig, o, aero);
+    REQUIRE(own5.converged);
+    o.max_iter = own5.iterations;
+    const PkResult at4 = pk(builder(values[4]), sig, o, aero);
+    REQUIRE(at4.converged);
+    Eigen::MatrixXd start(static_cast<Eigen::Index>(sig.size()), 2);
+    for (int i = 0; i < static_cast<int>(sig.size()); ++i)
+        for (int c = 0; c < 2; ++c) start(i, at4.root(i, c).start_mode) = at4.root(i, c).eigenvalue.imag();
+    const PkResult seeded = pk(builder(values[5]), sig, o, aero, start);
+    REQUIRE_FALSE(seeded.converged);  // the continuation start alone fails at this budget
+    BoundaryOptions bo;
+    bo.pk = o;
+    bo.threads = 2;
+    const BoundaryResult b = flutter_boundary(builder, values, sig, bo, aero);
+    REQUIRE(b.sweep[5].converged);
+    const PkResult own5_budget = pk(builder(values[5]), sig, o, aero);
+    REQUIRE(own5_budget.converged);
+    for (int i = 0; i < static_cast<int>(sig.size()); ++i)
+        for (int k = 0; k < 2; ++k) {
+            bool found = false;  // the same roots as pk's own starts (the columns may be relabelled by tracking)
+            for (int c = 0; c < 2; ++c) found = found || b.sweep[5].root(i, k).eigenvalue == own5_budget.root(i, c).eigenvalue;
+            CHECK(found);
+        }
+    CHECK(b.converged);
+}
+
 TEST_CASE("pk_root from a given frequency; a start from the neighbouring IBPAs that fails falls back to the "
           "structural root",
           "[flutter][pk]") {
