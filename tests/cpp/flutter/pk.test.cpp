@@ -342,17 +342,17 @@ TEST_CASE("flutter boundary with continuation along the sweep: the independent p
 
 TEST_CASE("flutter boundary: a continued point whose start used up max_iter is solved again with pk's own starts",
           "[flutter][pk][boundary]") {
-    // the stiffness jumps by 2.25 (the frequencies by 1.5) between sweep points 4 and 5; point 5
-    // is the second of its chain (16 points: chains of two), so it starts from point 4's roots,
-    // a third below its own, and with max_iter = the eigen-solves pk needs from its own starts
-    // that start cannot converge
+    // the stiffness jumps by 4 (the frequencies by 2) between sweep points 4 and 5; point 5 is
+    // the second of its chain (16 points: chains of two), so it starts from point 4's roots, half
+    // its own, and with max_iter = the eigen-solves pk needs from its own starts that start
+    // cannot converge (checked below: the test fails rather than pass without the re-solve)
     const BladeModel base = two_strip_model();
     const AeroProvider aero = synthetic_aero();
     std::vector<double> values;
     for (int j = 0; j < 16; ++j) values.push_back(1.0 + 0.01 * j);
     const ModelBuilder builder = [&](double p) {
         BladeModel m = base;
-        if (p > 1.045) m.structure.stiffness *= 2.25;
+        if (p > 1.045) m.structure.stiffness *= 4.0;
         return m;
     };
     const std::vector<double> sig{-1.0, 0.8};
