@@ -1,8 +1,9 @@
-"""Type stubs for the compiled extension turboflutter._core (radians; see turboflutter.cascade)."""
+"""Type stubs for the compiled extension turboflutter._core (radians; the public, degree-based API is
+in the pure-Python modules turboflutter.cascade, .energy, .rotor, .flutter, .statespace, .identification)."""
 
 from enum import Enum
 from types import ModuleType
-from typing import List, Tuple
+from typing import Any, List, Tuple, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -72,6 +73,390 @@ class _CascadeModule(ModuleType):
     ) -> npt.NDArray[np.complex128]: ...
 
 cascade: _CascadeModule
+
+
+class _EnergyModule(ModuleType):
+    """turboflutter._core.energy (radians; see turboflutter.energy for the public API)."""
+
+    have_cascade: bool
+
+    class Mode(Enum):
+        plunge = 0
+        pitch = 1
+
+    class Motion:
+        """Harmonic motion, Standard-Configuration convention: plunge y [chords] of the pitch axis along +y, torsion theta [rad] nose up (alpha = -theta)."""
+        @overload
+        def __init__(self) -> None: ...
+        @overload
+        def __init__(self, plunge: complex = 0j, pitch: complex = 0j, pitch_axis: float = 0.5) -> None: ...
+        def validate(self) -> None: ...
+        pitch: complex
+        pitch_axis: float
+        plunge: complex
+
+    @staticmethod
+    def aerodynamic_damping(coefficients: npt.NDArray[np.complex128], reduced_frequency: float, mode: '_EnergyModule.Mode', pitch_axis: float, coefficient_axis: float) -> float: ...
+
+    @staticmethod
+    def damping_blocks(blocks: npt.NDArray[np.complex128], reduced_frequency: npt.NDArray[np.float64], mode: '_EnergyModule.Mode', pitch_axis: npt.NDArray[np.float64], coefficient_axis: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def damping_from_work(work: float, amplitude: float) -> float: ...
+
+    @staticmethod
+    def damping_grid(base: '_CascadeModule.CascadeParams', ibpa: npt.NDArray[np.float64], reduced_frequency: npt.NDArray[np.float64], mode: '_EnergyModule.Mode', threads: int = 1) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def damping_sweep(gap_chord: npt.NDArray[np.float64], stagger: npt.NDArray[np.float64], mach: npt.NDArray[np.float64], reduced_frequency: npt.NDArray[np.float64], ibpa: npt.NDArray[np.float64], pitch_axis: npt.NDArray[np.float64], mode: '_EnergyModule.Mode', n_points: int = 0, kernel: str = 'auto', threads: int = 1) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def mode_name(mode: '_EnergyModule.Mode') -> str: ...
+
+    @staticmethod
+    def parse_mode(name: str) -> '_EnergyModule.Mode': ...
+
+    @staticmethod
+    def work_matrix(coefficients: npt.NDArray[np.complex128], reduced_frequency: float, pitch_axis: float, coefficient_axis: float) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def work_matrix_blocks(blocks: npt.NDArray[np.complex128], reduced_frequency: npt.NDArray[np.float64], pitch_axis: npt.NDArray[np.float64], coefficient_axis: npt.NDArray[np.float64]) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def work_per_cycle(coefficients: npt.NDArray[np.complex128], reduced_frequency: float, motion: '_EnergyModule.Motion', coefficient_axis: float) -> float: ...
+
+    @staticmethod
+    def work_per_cycle_blocks(blocks: npt.NDArray[np.complex128], reduced_frequency: npt.NDArray[np.float64], plunge: npt.NDArray[np.complex128], pitch: npt.NDArray[np.complex128], pitch_axis: npt.NDArray[np.float64], coefficient_axis: npt.NDArray[np.float64], n_steps: int = 0) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def work_per_cycle_integrated(coefficients: npt.NDArray[np.complex128], reduced_frequency: float, motion: '_EnergyModule.Motion', coefficient_axis: float, n_steps: int = 64) -> float: ...
+
+    @staticmethod
+    def work_sweep(gap_chord: npt.NDArray[np.float64], stagger: npt.NDArray[np.float64], mach: npt.NDArray[np.float64], reduced_frequency: npt.NDArray[np.float64], ibpa: npt.NDArray[np.float64], pitch_axis: npt.NDArray[np.float64], plunge: npt.NDArray[np.complex128], pitch: npt.NDArray[np.complex128], n_points: int = 0, kernel: str = 'auto', threads: int = 1) -> npt.NDArray[np.float64]: ...
+
+
+energy: _EnergyModule
+
+
+class _FlutterModule(ModuleType):
+    """turboflutter._core.flutter (radians; see turboflutter.flutter for the public API)."""
+
+    class StructuralModel:
+        """Modal M, K, C (P x P); empty damping means C = 0."""
+        def __init__(self, mass: npt.ArrayLike, stiffness: npt.ArrayLike, damping: npt.ArrayLike = ...) -> None: ...
+        def validate(self) -> None: ...
+        damping: npt.NDArray[np.float64]
+        mass: npt.NDArray[np.float64]
+        @property
+        def n_modes(self) -> int: ...
+        stiffness: npt.NDArray[np.float64]
+
+    class StructuralTable:
+        """Structural models tabulated against rpm."""
+        def __init__(self, rpm: List[float], models: List['_FlutterModule.StructuralModel']) -> None: ...
+        def at(self, rpm: float) -> '_FlutterModule.StructuralModel': ...
+        models: List['_FlutterModule.StructuralModel']
+        rpm: List[float]
+
+    class Strip:
+        """One spanwise station (radians; see flutter/strip.hpp)."""
+        def __init__(self) -> None: ...
+        def validate(self, index: int = ..., n_modes: int = ...) -> None: ...
+        chord: float
+        density: float
+        gap_chord: float
+        incidence: float
+        mach: float
+        mode_shape: npt.NDArray[np.float64]
+        pitch_axis: float
+        radius: float
+        span: float
+        stagger: float
+        velocity: float
+
+    class BladeModel:
+        """Structure plus strips."""
+        structure: '_FlutterModule.StructuralModel'
+        def __init__(self, structure: '_FlutterModule.StructuralModel', strips: List['_FlutterModule.Strip']) -> None: ...
+        def validate(self) -> None: ...
+        @property
+        def n_modes(self) -> int: ...
+        @property
+        def n_strips(self) -> int: ...
+        strips: List['_FlutterModule.Strip']
+
+    class SectionInertia:
+        def __init__(self, mass_per_length: float, static_moment: float, inertia: float) -> None: ...
+        inertia: float
+        mass_per_length: float
+        static_moment: float
+
+    class RotorStripsParams:
+        """Rotor operating point for eq. 6.3-6.6 (radians)."""
+        def __init__(self) -> None: ...
+        def validate(self) -> None: ...
+        chord: List[float]
+        density: float
+        flow_angle: float
+        gamma: float
+        gas_constant: float
+        inflow_mach: float
+        mode_shapes: List[npt.NDArray[np.float64]]
+        n_blades: int
+        pitch_axis: float
+        radius: List[float]
+        rpm: float
+        span: List[float]
+        stagger: List[float]
+        temperature: float
+
+    class RotorBlade:
+        """Rotor strips parameters plus a structural table."""
+        strips: '_FlutterModule.RotorStripsParams'
+        structure: '_FlutterModule.StructuralTable'
+        def __init__(self, strips: '_FlutterModule.RotorStripsParams', structure: '_FlutterModule.StructuralTable') -> None: ...
+        def model(self) -> '_FlutterModule.BladeModel': ...
+
+    @staticmethod
+    def assign_max(score: npt.NDArray[np.float64]) -> List[int]: ...
+
+    @staticmethod
+    def cantilever_bending_shape(xi: npt.ArrayLike) -> Any: ...
+
+    @staticmethod
+    def cantilever_torsion_shape(xi: npt.ArrayLike) -> Any: ...
+
+    @staticmethod
+    def flat_plate_section(material_density: float, thickness: float, chord: float, pitch_axis: float) -> '_FlutterModule.SectionInertia': ...
+
+    @staticmethod
+    def flutter_boundary(model: Any, parameter: str, values: List[float], ibpa: List[float], tol: float = 1e-08, max_iter: int = 50, secant: bool = True, selection: str = 'frequency', xtol: float = 1e-06, max_refine: int = 60, threads: int = 1, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> dict: ...
+
+    @staticmethod
+    def gap_chord_from_radius(radius: float, n_blades: int, chord: float) -> float: ...
+
+    @staticmethod
+    def generalized_aero_force(model: '_FlutterModule.BladeModel', omega: float, ibpa: float, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def mac(a: npt.NDArray[np.complex128], b: npt.NDArray[np.complex128]) -> float: ...
+
+    @staticmethod
+    def mac_matrix(reference: npt.NDArray[np.complex128], candidates: npt.NDArray[np.complex128]) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def mistuned_pk(blades: List['_FlutterModule.StructuralModel'], strips: List['_FlutterModule.Strip'], tol: float = 1e-08, max_iter: int = 50, threads: int = 1, secant: bool = True, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> dict: ...
+
+    @staticmethod
+    def modal_mass(strips: List['_FlutterModule.Strip'], sections: List['_FlutterModule.SectionInertia']) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def modal_structure(modal_mass: npt.NDArray[np.float64], frequency_hz: npt.NDArray[np.float64], damping_ratio: npt.NDArray[np.float64] = ...) -> '_FlutterModule.StructuralModel': ...
+
+    @staticmethod
+    def pk(model: '_FlutterModule.BladeModel', ibpa: List[float], tol: float = 1e-08, max_iter: int = 50, threads: int = 1, secant: bool = True, track: bool = True, selection: str = 'frequency', aero: Any = None, n_points: int = 0, kernel: str = 'auto', start_frequency: Any = None) -> dict: ...
+
+    @staticmethod
+    def rotor_strips(params: '_FlutterModule.RotorStripsParams') -> List['_FlutterModule.Strip']: ...
+
+    @staticmethod
+    def sectional_velocity(inflow_velocity: float, flow_angle: float, omega: float, radius: float) -> float: ...
+
+    @staticmethod
+    def strip_force_matrix(strip: '_FlutterModule.Strip', linsub_block: npt.ArrayLike, reduced_frequency: float) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def structural_roots(structure: '_FlutterModule.StructuralModel') -> Tuple[npt.NDArray[np.complex128], npt.NDArray[np.complex128]]: ...
+
+    @staticmethod
+    def theodorsen_coefficients(reduced_frequency: float, pitch_axis: float) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def theodorsen_function(k: float) -> complex: ...
+
+
+flutter: _FlutterModule
+
+
+class _RotorModule(ModuleType):
+    """turboflutter._core.rotor (radians; see turboflutter.rotor for the public API)."""
+
+    class FrozenResult:
+        @property
+        def blade_vectors(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def converged(self) -> bool: ...
+        @property
+        def dofs(self) -> int: ...
+        @property
+        def message(self) -> str: ...
+        @property
+        def n_blades(self) -> int: ...
+        @property
+        def s(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def standing_vectors(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def travelling_vectors(self) -> npt.NDArray[np.complex128]: ...
+
+    class WaveRoots:
+        @property
+        def converged(self) -> bool: ...
+        @property
+        def message(self) -> str: ...
+        @property
+        def s(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def wave(self) -> npt.NDArray[np.int32]: ...
+
+    class MistuningKind(Enum):
+        mass = 0
+        stiffness = 1
+
+    class Distribution(Enum):
+        normal = 0
+        uniform = 1
+
+    class CentroidPrediction:
+        @property
+        def centroid(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def self_term(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def shift(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def tuned_frequency(self) -> npt.NDArray[np.float64]: ...
+
+    class MonteCarloParams:
+        distribution: '_RotorModule.Distribution'
+        kind: '_RotorModule.MistuningKind'
+        def __init__(self) -> None: ...
+        def validate(self) -> None: ...
+        aero_stiffness: npt.NDArray[np.complex128]
+        damping_blade: npt.NDArray[np.float64]
+        mass_blade: npt.NDArray[np.float64]
+        n_blades: int
+        n_samples: int
+        seed: int
+        std_dev: float
+        stiffness_blade: npt.NDArray[np.float64]
+        threads: int
+
+    class MonteCarloResult:
+        @property
+        def converged(self) -> bool: ...
+        @property
+        def least_stable(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def max_real(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def mean_max_real(self) -> float: ...
+        @property
+        def message(self) -> str: ...
+        @property
+        def mistuning(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def std_max_real(self) -> float: ...
+        @property
+        def threads_used(self) -> int: ...
+        @property
+        def tuned_least_stable(self) -> complex: ...
+        @property
+        def unstable_fraction(self) -> float: ...
+
+    @staticmethod
+    def alternate_mistuning(n_blades: int, amplitude: float, zero_mean: bool = False) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def blade_from_standing(q: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def blade_from_travelling(q: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def circulant_deviation(L: npt.NDArray[np.complex128], n_blades: int) -> float: ...
+
+    @staticmethod
+    def circulant_from_blocks(blocks: npt.NDArray[np.complex128]) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def eigensolver_backend() -> str: ...
+
+    @staticmethod
+    def eigenvalue_centroid(s: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def fourier_matrix(n_blades: int, dofs: int = 1) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def frozen_eigenvalues(mass: npt.NDArray[np.float64], stiffness: npt.NDArray[np.float64], aero_stiffness: npt.NDArray[np.complex128], damping: npt.NDArray[np.float64], n_blades: int = 0, compute_vectors: bool = False) -> '_RotorModule.FrozenResult': ...
+
+    @staticmethod
+    def ibpa_values(n_blades: int) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def influence_blocks(l: npt.NDArray[np.complex128]) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def influence_coefficients(l: npt.NDArray[np.complex128]) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def mistune(blade: npt.NDArray[np.float64], eps: npt.NDArray[np.float64]) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def monte_carlo(params: '_RotorModule.MonteCarloParams') -> '_RotorModule.MonteCarloResult': ...
+
+    @staticmethod
+    def parse_distribution(name: str) -> '_RotorModule.Distribution': ...
+
+    @staticmethod
+    def parse_mistuning_kind(name: str) -> '_RotorModule.MistuningKind': ...
+
+    @staticmethod
+    def permutation_matrix(n_blades: int, n_stations: int, dofs_per_station: int = 1) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def predict_centroid(mass_blade: npt.NDArray[np.float64], stiffness_blade: npt.NDArray[np.float64], aero_self: npt.NDArray[np.complex128], mean_mistuning: float, kind: '_RotorModule.MistuningKind' = ...) -> '_RotorModule.CentroidPrediction': ...
+
+    @staticmethod
+    def random_mistuning(n_blades: int, std_dev: float, seed: int, distribution: '_RotorModule.Distribution' = ...) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def sample_seed(seed: int, sample: int) -> int: ...
+
+    @staticmethod
+    def standing_from_blade(q: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def standing_from_travelling(q: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def standing_wave_columns(n_blades: int) -> List[Tuple[int, bool]]: ...
+
+    @staticmethod
+    def standing_wave_eigenvalues(mass_blade: npt.NDArray[np.float64], stiffness_blade: npt.NDArray[np.float64], aero_coefficients: npt.NDArray[np.complex128], damping_blade: npt.NDArray[np.float64]) -> '_RotorModule.WaveRoots': ...
+
+    @staticmethod
+    def standing_wave_matrix(n_blades: int, dofs: int = 1) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def standing_wave_scale(n_blades: int, dofs: int = 1) -> npt.NDArray[np.float64]: ...
+
+    @staticmethod
+    def travelling_from_blade(q: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def travelling_from_standing(q: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def travelling_wave_coefficients(L: npt.NDArray[np.complex128], n_blades: int) -> npt.NDArray[np.complex128]: ...
+
+    @staticmethod
+    def travelling_wave_eigenvalues(mass_blade: npt.NDArray[np.float64], stiffness_blade: npt.NDArray[np.float64], aero_coefficients: npt.NDArray[np.complex128], damping_blade: npt.NDArray[np.float64]) -> '_RotorModule.WaveRoots': ...
+
+
+rotor: _RotorModule
+
 
 
 class _StatespaceModule(ModuleType):

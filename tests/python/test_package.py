@@ -47,3 +47,24 @@ def test_have_suitesparse_is_bool():
 def test_all_names_exist():
     for name in tf.__all__:
         assert hasattr(tf, name), name
+
+
+def test_core_stubs_cover_every_compiled_name():
+    # every public name of every compiled submodule is declared in _core.pyi (a binding added
+    # without its stub fails here)
+    import ast
+
+    stub = ast.parse((pathlib.Path(tf.__file__).parent / "_core.pyi").read_text())
+    declared = {}
+    for node in stub.body:
+        if isinstance(node, ast.AnnAssign) and isinstance(node.annotation, ast.Name):
+            declared[node.target.id] = node.annotation.id
+    classes = {n.name: n for n in stub.body if isinstance(n, ast.ClassDef)}
+    for name in _core.__modules__:
+        assert name in declared, f"_core.pyi declares no stub for submodule {name}"
+        body = classes[declared[name]].body
+        names = {n.name for n in body if isinstance(n, (ast.ClassDef, ast.FunctionDef))}
+        names |= {n.target.id for n in body if isinstance(n, ast.AnnAssign)}
+        public = {x for x in dir(getattr(_core, name)) if not x.startswith("_")}
+        missing = sorted(public - names)
+        assert not missing, f"_core.pyi lacks stubs for _core.{name}: {missing}"
