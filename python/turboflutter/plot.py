@@ -1,4 +1,8 @@
-"""Plots of the assumed-mode energy method (matplotlib, pure Python).
+"""Plots (matplotlib, pure Python): the assumed-mode energy method, and the p-k flutter plots.
+
+The p-k plots :func:`damping_ratio_vs_ibpa` (Fig. 6.3 style), :func:`root_locus` (Fig. 6.4) and
+:func:`stability_map` (rpm x IBPA) are defined in :mod:`turboflutter.plot_flutter` and available
+here as well.
 
 Every function returns the :class:`matplotlib.figure.Figure` and, given ``path``, also writes it
 as a PNG.  Figures are created without pyplot (no GUI backend, safe on a headless machine); pass
@@ -21,6 +25,9 @@ __all__ = [
     "damping_vs_frequency",
     "damping_curve",
     "frequency_curve",
+    "damping_ratio_vs_ibpa",
+    "root_locus",
+    "stability_map",
 ]
 
 _STABLE = "#2ca02c"
@@ -328,3 +335,7 @@ def frequency_curve(
         title = (f"{mode}: s/c = {gap_chord:g}, stagger = {stagger_deg:g} deg, M = {mach:g}, "
                  f"$\\sigma$ = {ibpa_deg:g} deg" + (f", x = {pitch_axis:g}" if mode != "plunge" else ""))
     return damping_vs_frequency(lam, xi, label=label, title=title, ax=ax, path=path, **kwargs)
+
+
+# the p-k flutter plots (turboflutter.plot_flutter), also under turboflutter.plot
+from .plot_flutter import damping_ratio_vs_ibpa, root_locus, stability_map  # noqa: E402

@@ -323,6 +323,13 @@ def test_plots(tmp_path):
     b = fl.flutter_boundary(two_mode_model(), [0.8, 1.0, 1.2], ibpa_deg=np.arange(-180, 180, 90.0),
                             parameter="density_scale", aero=synthetic)
     plot_flutter.stability_map(b.parameter, b.sweep, path=tmp_path / "m.png", parameter_label="density scale")
+    # the same functions under turboflutter.plot (the module name)
+    from turboflutter import plot
+
+    assert plot.root_locus is plot_flutter.root_locus
+    assert plot.stability_map is plot_flutter.stability_map
+    fig = plot.damping_ratio_vs_ibpa(r, path=tmp_path / "d2.png")
+    assert (tmp_path / "d2.png").stat().st_size > 0 and fig.axes
     assert (tmp_path / "r.png").exists() and (tmp_path / "m.png").exists()
     with pytest.raises(ValueError, match="mode_labels"):
         plot_flutter.damping_ratio_vs_ibpa(r, mode_labels=["only one"])
