@@ -109,6 +109,7 @@ py::dict pk_to_dict(const tf::PkResult& r) {
     d["iterations"] = r.iterations;
     d["residual"] = r.residual;
     d["message"] = r.message;
+    d["mass_factor"] = r.mass_factor;
     return d;
 }
 

@@ -364,6 +364,10 @@ class PkResult:
     all_converged : bool
     message : str
         Summary of the non-converged roots.
+    mass_factor : ndarray, shape (P, P), optional
+        Upper Cholesky factor ``L^T`` of the modal mass ``M = L L^T``: mode tracking compares
+        eigenvectors by the mass-weighted MAC (the plain MAC of ``L^T a`` and ``L^T b``), which
+        does not depend on how the modal coordinates are scaled.  None: the plain MAC.
     """
 
     ibpa_deg: np.ndarray
@@ -379,6 +383,7 @@ class PkResult:
     messages: list
     all_converged: bool
     message: str
+    mass_factor: Optional[np.ndarray] = None
 
     @classmethod
     def _from_dict(cls, d) -> "PkResult":
@@ -387,7 +392,7 @@ class PkResult:
                    reduced_frequency=d["reduced_frequency"], eigenvectors=d["eigenvectors"],
                    converged=d["converged_roots"], iterations=d["iterations_roots"], residual=d["residuals"],
                    start_mode=d["start_mode"], messages=d["messages"], all_converged=bool(d["converged"]),
-                   message=d["message"])
+                   message=d["message"], mass_factor=np.asarray(d["mass_factor"]) if "mass_factor" in d else None)
 
 
 AeroSpec = Union[None, str, Callable[[int, float, float], np.ndarray]]
@@ -748,8 +753,13 @@ def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
     """Relabel a sequence of PkResults (same IBPAs and P) so that mode k follows its eigenvector.
 
     For every IBPA, mode k at point j+1 is the root that best matches mode k at point j
-    (one-to-one MAC assignment).  Returns new PkResult objects; the inputs are not modified.
+    (one-to-one MAC assignment, mass-weighted with each result's ``mass_factor`` when it has
+    one).  Returns new PkResult objects; the inputs are not modified.
     """
+    def weighted(r, v):  # v: (P, P) columns = modal vectors
+        w = getattr(r, "mass_factor", None)
+        return v if w is None or np.shape(w) != (v.shape[0], v.shape[0]) else np.asarray(w) @ v
+
     out = []
     prev = None
     for r in results:
@@ -757,7 +767,7 @@ def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
         perm = np.tile(np.arange(p), (n, 1))
         if prev is not None:
             for i in range(n):
-                score = mac_matrix(prev.eigenvectors[i].T, r.eigenvectors[i].T)
+                score = mac_matrix(weighted(prev, prev.eigenvectors[i].T), weighted(r, r.eigenvectors[i].T))
                 perm[i] = _c.assign_max(np.nan_to_num(score))
         take = lambda a: np.take_along_axis(a, perm.reshape(perm.shape + (1,) * (a.ndim - 2)), axis=1)  # noqa: E731
         new = PkResult(ibpa_deg=r.ibpa_deg, eigenvalues=take(r.eigenvalues), damping_ratio=take(r.damping_ratio),
@@ -765,7 +775,8 @@ def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
                        eigenvectors=take(r.eigenvectors), converged=take(r.converged), iterations=take(r.iterations),
                        residual=take(r.residual), start_mode=take(r.start_mode),
                        messages=[[r.messages[i][perm[i, k]] for k in range(p)] for i in range(n)],
-                       all_converged=r.all_converged, message=r.message)
+                       all_converged=r.all_converged, message=r.message,
+                       mass_factor=getattr(r, "mass_factor", None))
         out.append(new)
         prev = new
     return out

@@ -46,16 +46,25 @@ void rotor_roots(const RotorMatrices& s, const Eigen::LLT<Eigen::MatrixXd>& llt,
                  const Eigen::MatrixXcd& li, double omega, std::vector<std::complex<double>>& ev,
                  std::vector<Eigen::VectorXcd>& vec) {
     const Eigen::Index n = s.m.rows();
-    Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
-    a.topRightCorner(n, n).setIdentity();
     Eigen::MatrixXcd kk = s.k.cast<cdouble>(), cc = s.c.cast<cdouble>();
     if (lr.size()) {
         kk -= lr;
         cc -= li / omega;
     }
-    const Eigen::MatrixXcd minv = llt.solve(Eigen::MatrixXd::Identity(n, n)).cast<cdouble>();
-    a.bottomLeftCorner(n, n) = -minv * kk;
-    a.bottomRightCorner(n, n) = -minv * cc;
+    // balanced first-order form (as pk's frozen_roots): y = L^T q with M = L L^T, state
+    // (y, y' / w_r), w_r^2 the mean |diagonal| of L^-1 K L^-T
+    const Eigen::MatrixXcd lc = Eigen::MatrixXd(llt.matrixL()).cast<cdouble>();
+    const auto congruence = [&](const Eigen::MatrixXcd& x) -> Eigen::MatrixXcd {
+        const Eigen::MatrixXcd y = lc.triangularView<Eigen::Lower>().solve(x);
+        return lc.triangularView<Eigen::Lower>().solve(y.transpose()).transpose();
+    };
+    const Eigen::MatrixXcd kt = congruence(kk), ct = congruence(cc);
+    double wr = std::sqrt(kt.diagonal().cwiseAbs().mean());
+    if (!(wr > 0) || !std::isfinite(wr)) wr = 1.0;
+    Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
+    a.topRightCorner(n, n) = wr * Eigen::MatrixXcd::Identity(n, n);
+    a.bottomLeftCorner(n, n) = -kt / wr;
+    a.bottomRightCorner(n, n) = -ct;
     Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(a, true);
     if (es.info() != Eigen::Success) throw std::runtime_error("complex eigenvalue solver failed");
     std::vector<int> idx;
@@ -67,7 +76,8 @@ void rotor_roots(const RotorMatrices& s, const Eigen::LLT<Eigen::MatrixXd>& llt,
     vec.clear();
     for (int j : idx) {
         ev.push_back(es.eigenvalues()(j));
-        vec.push_back(normalise(es.eigenvectors().col(j).head(n)));
+        const Eigen::VectorXcd q = lc.adjoint().triangularView<Eigen::Upper>().solve(es.eigenvectors().col(j).head(n));
+        vec.push_back(normalise(q));  // q = L^-T y
     }
 }
 

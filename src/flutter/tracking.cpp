@@ -86,21 +86,30 @@ std::vector<int> assign_max(const Eigen::Ref<const Eigen::MatrixXd>& score) {
 
 namespace {
 
+// the vectors in the coordinates of the mass-weighted MAC (L^T v), or as they are
+Eigen::MatrixXcd weighted(const PkResult& r, const Eigen::MatrixXcd& v) {
+    if (r.mass_factor.rows() == v.rows() && r.mass_factor.cols() == v.rows())
+        return r.mass_factor.cast<std::complex<double>>() * v;
+    return v;
+}
+
+// the (weighted) eigenvectors of IBPA i, `fallback` (weighted) columns where a root has none
 Eigen::MatrixXcd vectors_of(const PkResult& r, int i, const Eigen::MatrixXcd& fallback) {
     Eigen::MatrixXcd v = fallback;
     for (int k = 0; k < r.n_modes; ++k) {
         const auto& e = r.root(i, k).eigenvector;
-        if (e.size() == v.rows() && e.allFinite()) v.col(k) = e;
+        if (e.size() == v.rows() && e.allFinite()) v.col(k) = weighted(r, e);
     }
     return v;
 }
 
+// relabel IBPA i of r against the (weighted) vectors prev
 void relabel(PkResult& r, int i, const Eigen::MatrixXcd& prev) {
     const int p = r.n_modes;
     Eigen::MatrixXcd cand = Eigen::MatrixXcd::Zero(prev.rows(), p);
     for (int k = 0; k < p; ++k) {
         const auto& e = r.root(i, k).eigenvector;
-        if (e.size() == prev.rows()) cand.col(k) = e;
+        if (e.size() == prev.rows()) cand.col(k) = weighted(r, e);
     }
     const std::vector<int> perm = assign_max(mac_matrix(prev, cand));
     std::vector<PkRoot> old(r.roots.begin() + static_cast<long>(i) * p, r.roots.begin() + static_cast<long>(i + 1) * p);
@@ -118,7 +127,7 @@ void track_ibpa(PkResult& result, const Eigen::Ref<const Eigen::MatrixXcd>& refe
     std::vector<int> order(static_cast<size_t>(n));
     std::iota(order.begin(), order.end(), 0);
     std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return result.ibpa[a] < result.ibpa[b]; });
-    Eigen::MatrixXcd prev = reference;
+    Eigen::MatrixXcd prev = weighted(result, Eigen::MatrixXcd(reference));
     for (int i : order) {
         relabel(result, i, prev);
         prev = vectors_of(result, i, prev);

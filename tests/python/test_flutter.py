@@ -372,3 +372,60 @@ def test_rotor_blade_follows_rpm_and_boundary_callback(flutter_point):
     cb = fl.flutter_boundary(lambda u: section_model(u), [0.6 * U_f, 0.9 * U_f, 1.02 * U_f], ibpa_deg=180.0,
                              aero="theodorsen", xtol=1e-10)
     assert cb.critical_parameter == pytest.approx(U_f, rel=1e-6)
+
+
+def test_tracking_does_not_depend_on_the_modal_scaling():
+    # bending fixed at 800 Hz, torsion swept through it: the torsion coordinate scaled by g
+    # describes the same physics for every g, so the tracked curves must be the same (the
+    # mass-weighted MAC; the plain MAC of the modal vectors swaps the modes at the crossing for
+    # g = 1e-3 and 1e5)
+    def run(g):
+        def mk(ft):
+            m = np.diag([1.0, 1e-4 * g * g])
+            k = np.diag([(2 * np.pi * 800) ** 2, 1e-4 * g * g * (2 * np.pi * ft) ** 2])
+            s = fl.Strip(chord=0.03, span=0.02, gap_chord=0.9, stagger_deg=45, mach=0.6, velocity=200, density=1.0,
+                         mode_shape=np.diag([1.0, g]), pitch_axis=0.5)
+            return fl.BladeModel(mass=m, stiffness=k, strips=[s])
+
+        values = np.linspace(705.0, 895.0, 12)
+        b = fl.flutter_boundary(mk, values, [0.0])
+        return values, np.array([r.frequency_hz[0] for r in b.sweep])  # (12, P)
+
+    values, f1 = run(1.0)
+    # mode 0 started as the torsion mode (705 Hz < 800 Hz) and follows it through the crossing
+    assert np.all(np.abs(f1[:, 0] - values) < 0.02 * values)
+    assert np.all(np.abs(f1[:, 1] - 800.0) < 16.0)
+    for g in (1e-3, 1e5):
+        _, fg = run(g)
+        np.testing.assert_allclose(fg, f1, rtol=1e-9)
+
+
+def test_beyond_the_flutter_speed_the_unstable_root_is_found_when_the_other_pair_is_real(flutter_point):
+    # at 1.3 U_F the plunge branch of this section is non-oscillatory (a real pair): the
+    # oscillatory (unstable) root must still be found, the branch without a root reported
+    U_f, _ = flutter_point
+    m = section_model(1.3 * U_f)
+    # independent plain p-k fixed point (numpy eigenvalues of the textbook state matrix)
+    M, K = np.asarray(m._c.structure.mass), np.asarray(m._c.structure.stiffness)
+    Mi = np.linalg.inv(M)
+    w = WA
+    for _ in range(200):
+        a = fl.generalized_aero_force(m, w, 180.0, aero="theodorsen")
+        S = np.block([[np.zeros((2, 2)), np.eye(2)], [-Mi @ (K - a.real), Mi @ (a.imag / w)]])
+        e = np.linalg.eigvals(S)
+        osc = e[e.imag > 1e-9 * abs(e)]
+        best = osc[np.argmax(osc.real)]  # the flutter branch
+        if abs(best.imag - w) <= 1e-12 * w:
+            break
+        w = best.imag
+    expected = best
+    assert osc.size == 1  # at the converged frequency the other pair is real
+    assert expected.real > 0  # beyond the flutter point
+    for selection in ("frequency", "mac"):
+        r = fl.pk(m, ibpa_deg=180.0, aero="theodorsen", selection=selection)
+        ok = np.flatnonzero(r.converged[0])
+        assert ok.size == 1, r.message
+        assert r.eigenvalues[0, ok[0]] == pytest.approx(expected, rel=1e-7)
+        other = 1 - ok[0]
+        assert not r.converged[0, other] and "oscillatory" in r.messages[0][other]
+        assert not r.all_converged

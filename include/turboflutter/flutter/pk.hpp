@@ -11,7 +11,10 @@
 ///      depends on the matrix only, so two branches cannot settle on the same root:
 ///      RootSelection::Frequency (default, as NASTRAN's PK method): the k-th by increasing
 ///      frequency; RootSelection::Mac: the root given to structural mode k by the one-to-one
-///      MAC assignment of the P roots to the P structural modes (tracking.hpp);
+///      mass-weighted MAC assignment of the P roots to the P structural modes (tracking.hpp).
+///      When fewer than P roots are oscillatory (a pair went real, e.g. beyond a flutter point)
+///      both rules use the MAC assignment of the oscillatory roots: the branches left without
+///      one fail with a message, the others go on;
 ///   5. w_k <- Im s (eq. 6.12), accelerated by a secant step on r(w) = Im s(w) - w after the
 ///      second solve; once two solves bracket the root of r (opposite signs), a step that leaves
 ///      the bracket or does not halve |r| is replaced by the Illinois regula falsi step (near an
@@ -57,7 +60,7 @@ namespace turboflutter::flutter {
 /// How branch k picks its root among the P oscillatory roots of the state matrix.
 enum class RootSelection {
     Frequency,  ///< k-th root by increasing frequency
-    Mac,        ///< root assigned to structural mode k by one-to-one MAC
+    Mac,        ///< root assigned to structural mode k by one-to-one mass-weighted MAC
 };
 
 /// Options of the p-k iteration.
@@ -95,6 +98,11 @@ struct PkResult {
     int iterations = 0;            ///< largest per-root iteration count
     double residual = 0.0;         ///< largest per-root residual
     std::string message;           ///< summary of the non-converged roots (empty when all converged)
+    /// Upper Cholesky factor L^T of the modal mass M = L L^T (P x P): mode tracking compares
+    /// eigenvectors by the mass-weighted MAC |a^H M b|^2 / (a^H M a b^H M b), the plain MAC of
+    /// L^T a and L^T b, which does not depend on how the modal coordinates are scaled.  Empty:
+    /// the plain MAC of the modal vectors.
+    Eigen::MatrixXd mass_factor;
 
     const PkRoot& root(int i_ibpa, int mode) const { return roots.at(static_cast<size_t>(i_ibpa) * n_modes + mode); }
     PkRoot& root(int i_ibpa, int mode) { return roots.at(static_cast<size_t>(i_ibpa) * n_modes + mode); }
@@ -145,7 +153,10 @@ Eigen::MatrixXcd generalized_aero_force(const BladeModel& model, double omega, d
                                         const AeroProvider& aero);
 
 /// Eigenvalues (2P) and modal parts of the eigenvectors (P x 2P) of the frozen-frequency
-/// state matrix of eq. 6.10 for a given generalized force A evaluated at w > 0.
+/// state matrix of eq. 6.10 for a given generalized force A evaluated at w > 0.  Solved in the
+/// balanced form (mass-orthonormal coordinates y = L^T q, M = L L^T, and the state (y, y'/w_r)
+/// with w_r a mean structural frequency): the same eigenvalues, to near machine precision also
+/// for kHz modes with disparate modal masses.
 void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero_force, double omega,
                   Eigen::VectorXcd& eigenvalues, Eigen::MatrixXcd& eigenvectors);
 

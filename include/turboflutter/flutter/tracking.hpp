@@ -27,11 +27,13 @@ std::vector<int> assign_max(const Eigen::Ref<const Eigen::MatrixXd>& score);
 /// Relabel the roots of each IBPA of `result` so that, walking the IBPAs in increasing order,
 /// mode k at each IBPA is the root whose eigenvector best matches mode k at the previous IBPA
 /// (the first IBPA is matched to `reference` columns, e.g. the structural modes).
-/// Independent of the order in which the IBPAs were requested.
+/// Independent of the order in which the IBPAs were requested.  The MAC is mass-weighted when
+/// result.mass_factor is set (PkResult::mass_factor; `reference` in the same modal coordinates).
 void track_ibpa(PkResult& result, const Eigen::Ref<const Eigen::MatrixXcd>& reference);
 
 /// Relabel a sweep (one PkResult per parameter value, same IBPA list and P): for every IBPA,
-/// mode k at point j+1 is the root best matching mode k at point j (one-to-one).
+/// mode k at point j+1 is the root best matching mode k at point j (one-to-one), each point's
+/// vectors weighted by its own mass_factor (so a mass that changes along the sweep is allowed).
 void track_sweep(std::vector<PkResult>& sweep);
 
 }  // namespace turboflutter::flutter

@@ -464,6 +464,51 @@ TEST_CASE("p-k convergence: secant and fixed point agree; non-convergence is rep
     CHECK_THAT(d.root(0, 1).message, Catch::Contains("exact acoustic resonance"));
 }
 
+TEST_CASE("p-k of kHz modes with modal masses 1e4 apart converges to tol 1e-12, independent of the modal scaling",
+          "[flutter][pk]") {
+    // one strip, bending 822 Hz and torsion 1882 Hz with the Table 6.1 blade's modal masses: the
+    // textbook state matrix [[0, I], [-M^-1 K, -M^-1 C]] has entries of 1e8 against eigenvalues of
+    // 1e4 and is far from normal, which limits its eigenvalues to ~1e-8 relative accuracy
+    const auto model = [](double g) {
+        // torsion coordinate scaled by g: the same physics (M -> G M G, K -> G K G, U -> U G)
+        const Eigen::Matrix2d G = Eigen::Vector2d(1.0, g).asDiagonal();
+        const Eigen::Matrix2d M = Eigen::Vector2d(7.6e-4, 8.2e-8).asDiagonal();
+        const double wb = 2 * M_PI * 822.0, wt = 2 * M_PI * 1882.0;
+        const Eigen::Matrix2d K = M * Eigen::Vector2d(wb * wb, wt * wt).asDiagonal();
+        BladeModel m;
+        m.structure.mass = G * M * G;
+        m.structure.stiffness = G * K * G;
+        Strip s;
+        s.chord = 0.0254;
+        s.span = 0.0216;
+        s.gap_chord = 0.95;
+        s.stagger = 44.0 * M_PI / 180.0;
+        s.mach = 0.7;
+        s.velocity = 240.0;
+        s.density = 0.9461;
+        s.pitch_axis = 0.5;
+        s.mode_shape = G;
+        m.strips.push_back(s);
+        return m;
+    };
+    std::vector<double> ibpa;
+    for (int i = 0; i < 8; ++i) ibpa.push_back((-180.0 + 45.0 * i) * M_PI / 180.0);
+    PkOptions o;
+    o.tol = 1e-12;
+    const AeroProvider aero = synthetic_aero();
+    const PkResult a = pk(model(1.0), ibpa, o, aero);
+    REQUIRE(a.converged);
+    for (double g : {1e-3, 1e3}) {
+        const PkResult b = pk(model(g), ibpa, o, aero);
+        REQUIRE(b.converged);
+        for (size_t i = 0; i < ibpa.size(); ++i)
+            for (int k = 0; k < 2; ++k) {
+                const cd sa = a.root(static_cast<int>(i), k).eigenvalue, sb = b.root(static_cast<int>(i), k).eigenvalue;
+                CHECK(std::abs(sa - sb) <= 1e-11 * std::abs(sa));
+            }
+    }
+}
+
 TEST_CASE("invalid models and options name the strip and field", "[flutter][pk][validation]") {
     BladeModel m = two_strip_model();
     const AeroProvider aero = synthetic_aero();
