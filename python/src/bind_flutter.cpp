@@ -34,9 +34,11 @@ tf::ModelBuilder make_builder(const py::function& f) {
         try {
             return (*fn)(p).cast<tf::BladeModel>();
         } catch (py::error_already_set& e) {
+            // a ValueError (e.g. the library's own check of the model it built) stays a ValueError
+            if (e.matches(PyExc_ValueError)) throw turboflutter::InvalidArgument(std::string("model builder raised: ") + e.what());
             throw std::runtime_error(std::string("model builder raised: ") + e.what());
         } catch (py::cast_error&) {
-            throw std::runtime_error("model builder must return a turboflutter._core.flutter.BladeModel");
+            throw turboflutter::InvalidArgument("model builder must return a turboflutter._core.flutter.BladeModel");
         }
     };
 }

@@ -66,6 +66,58 @@ def _deg2rad(x):
     return np.deg2rad(np.asarray(x, dtype=float))
 
 
+def _real(x, name):
+    """``float(x)``, with a ValueError naming the field for None, text or a complex value."""
+    if isinstance(x, (complex, np.complexfloating)) and np.imag(x) != 0:
+        raise ValueError(f"{name} must be a real number, got {x!r}")
+    try:
+        return float(np.real(x))
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a real number, got {x!r}") from None
+
+
+def _int(x, name, lo, hi=2**31 - 1):
+    """An integer option in [lo, hi] (a float is accepted only when it is integral)."""
+    if isinstance(x, bool):
+        raise ValueError(f"{name} must be an integer, got {x!r}")
+    v = _real(x, name)
+    if not (np.isfinite(v) and v == int(v)):
+        raise ValueError(f"{name} must be an integer, got {x!r}")
+    if not lo <= int(v) <= hi:
+        raise ValueError(f"{name} must be in [{lo}, {hi}], got {int(v)}")
+    return int(v)
+
+
+def _matrix(x, name):
+    """A real (P, P)-shaped float array (ValueError for complex entries or more than 2 dimensions)."""
+    try:
+        a = np.asarray(x)
+        if np.iscomplexobj(a):
+            if np.any(np.imag(a) != 0):
+                raise ValueError(f"{name} must be real, got complex entries")
+            a = np.real(a)
+        a = np.atleast_2d(np.asarray(a, dtype=float))
+    except TypeError:
+        raise ValueError(f"{name} must be a real (P, P) matrix, got {type(x).__name__}") from None
+    if a.ndim != 2:
+        raise ValueError(f"{name} must be a (P, P) matrix, got shape {a.shape}")
+    return a
+
+
+def _ibpa_rad(ibpa_deg):
+    """IBPAs [deg] -> 1-D radians, each finite (ValueError naming the entry)."""
+    if ibpa_deg is None:
+        raise ValueError("ibpa_deg must be given (IBPAs in degrees)")
+    try:
+        a = np.atleast_1d(np.asarray(ibpa_deg, dtype=float)).ravel()
+    except (TypeError, ValueError):
+        raise ValueError(f"ibpa_deg must be real numbers [deg], got {ibpa_deg!r}") from None
+    bad = np.flatnonzero(~np.isfinite(a))
+    if bad.size:
+        raise ValueError(f"ibpa_deg[{bad[0]}] must be finite [deg], got {a[bad[0]]}")
+    return np.deg2rad(a)
+
+
 class Strip:
     """One spanwise station of a blade.
 
@@ -106,23 +158,27 @@ class Strip:
     def __init__(self, chord, span, stagger_deg, mach, velocity, density, mode_shape, gap_chord=None,
                  pitch_axis=0.5, radius=None, n_blades=None):
         c = _c.Strip()
-        c.chord = float(chord)
-        c.span = float(span)
+        c.chord = _real(chord, "strip.chord")
+        c.span = _real(span, "strip.span")
         if gap_chord is None:
             if radius is None or n_blades is None:
                 raise ValueError("strip.gap_chord must be given, or radius and n_blades (s = 2 pi r / N)")
-            gap_chord = _c.gap_chord_from_radius(float(radius), int(n_blades), float(chord))
-        c.gap_chord = float(gap_chord)
-        c.stagger = float(np.deg2rad(stagger_deg))
-        c.mach = float(mach)
-        c.velocity = float(velocity)
-        c.density = float(density)
-        c.pitch_axis = float(pitch_axis)
-        u = np.atleast_2d(np.asarray(mode_shape, dtype=float))
-        if u.ndim != 2 or u.shape[0] != 2:
+            gap_chord = _c.gap_chord_from_radius(_real(radius, "strip.radius"), _int(n_blades, "strip.n_blades", 1),
+                                                 c.chord)
+        c.gap_chord = _real(gap_chord, "strip.gap_chord")
+        st = _real(stagger_deg, "strip.stagger_deg")
+        if np.isfinite(st) and not abs(st) < 90.0:
+            raise ValueError(f"strip.stagger_deg must be in (-90, 90) deg, got {st}")
+        c.stagger = float(np.deg2rad(st))
+        c.mach = _real(mach, "strip.mach")
+        c.velocity = _real(velocity, "strip.velocity")
+        c.density = _real(density, "strip.density")
+        c.pitch_axis = _real(pitch_axis, "strip.pitch_axis")
+        u = _matrix(mode_shape, "strip.mode_shape")
+        if u.shape[0] != 2:
             raise ValueError(f"strip.mode_shape must have shape (2, P), got {np.shape(mode_shape)}")
         c.mode_shape = u
-        c.radius = 0.0 if radius is None else float(radius)
+        c.radius = 0.0 if radius is None else _real(radius, "strip.radius")
         c.validate(-1, -1)
         self._c = c
 
@@ -171,9 +227,11 @@ class BladeModel:
     """
 
     def __init__(self, mass, stiffness, strips: Sequence[Strip], damping=None):
-        m = np.atleast_2d(np.asarray(mass, dtype=float))
-        k = np.atleast_2d(np.asarray(stiffness, dtype=float))
-        d = np.zeros((0, 0)) if damping is None else np.atleast_2d(np.asarray(damping, dtype=float))
+        m = _matrix(mass, "mass")
+        k = _matrix(stiffness, "stiffness")
+        d = np.zeros((0, 0)) if damping is None else _matrix(damping, "damping")
+        if strips is None or isinstance(strips, (str, bytes, Strip)) or not hasattr(strips, "__iter__"):
+            raise ValueError(f"strips must be a sequence of turboflutter.flutter.Strip, got {type(strips).__name__}")
         core_strips = []
         for i, s in enumerate(strips):
             if not isinstance(s, Strip):
@@ -469,7 +527,7 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     """
     if not isinstance(model, BladeModel):
         raise ValueError("model must be a turboflutter.flutter.BladeModel")
-    ib = np.atleast_1d(_deg2rad(ibpa_deg)).ravel()
+    ib = _ibpa_rad(ibpa_deg)
     start = None
     if start_frequency_hz is not None:
         f0 = np.asarray(start_frequency_hz, dtype=float)
@@ -482,9 +540,9 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
             raise ValueError(f"start_frequency_hz[{i}, {k}] must be > 0 and finite [Hz], or NaN for the "
                              f"default start, got {f0[i, k]}")
         start = 2.0 * np.pi * f0
-    d = _c.pk(model._c, list(ib), tol=float(tol), max_iter=int(max_iter), threads=int(threads),
-              secant=bool(secant), track=bool(track), selection=selection, aero=_aero_arg(aero),
-              n_points=int(n_points), kernel=kernel, start_frequency=start)
+    d = _c.pk(model._c, list(ib), tol=_real(tol, "tol"), max_iter=_int(max_iter, "max_iter", 1),
+              threads=_int(threads, "threads", 1, 1024), secant=bool(secant), track=bool(track), selection=selection,
+              aero=_aero_arg(aero), n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel, start_frequency=start)
     return PkResult._from_dict(d)
 
 
@@ -571,6 +629,15 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     Returns
     -------
     BoundaryResult
+
+    Raises
+    ------
+    ValueError
+        Invalid values, IBPAs, options or parameter name; a model that is invalid at some value
+        (the message names the value, the strip and the field), also when a callable ``model``
+        builds it or raises ValueError itself, or returns something that is not a BladeModel.
+    RuntimeError
+        Any other exception raised by a callable ``model``.
     """
     if isinstance(model, (BladeModel, RotorBlade)):
         if parameter is None:
@@ -590,10 +657,12 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     else:
         raise ValueError("model must be a BladeModel, a RotorBlade or a callable(value) -> BladeModel")
     vals = np.atleast_1d(np.asarray(values, dtype=float)).ravel()
-    ib = np.atleast_1d(_deg2rad(ibpa_deg)).ravel()
-    d = _c.flutter_boundary(core_model, parameter, list(vals), list(ib), tol=float(tol), max_iter=int(max_iter),
-                            secant=True, selection=selection, xtol=float(xtol), max_refine=int(max_refine),
-                            threads=int(threads), aero=_aero_arg(aero), n_points=int(n_points), kernel=kernel)
+    ib = _ibpa_rad(ibpa_deg)
+    d = _c.flutter_boundary(core_model, parameter, list(vals), list(ib), tol=_real(tol, "tol"),
+                            max_iter=_int(max_iter, "max_iter", 1), secant=True, selection=selection,
+                            xtol=_real(xtol, "xtol"), max_refine=_int(max_refine, "max_refine", 1),
+                            threads=_int(threads, "threads", 1, 1024), aero=_aero_arg(aero),
+                            n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel)
     crossings = [Crossing(parameter=c["parameter"], ibpa_deg=float(np.rad2deg(c["ibpa"])), mode=c["mode"],
                           eigenvalue=c["eigenvalue"], frequency_hz=c["frequency_hz"], direction=c["direction"],
                           bracket=(c["bracket_low"], c["bracket_high"]), iterations=c["iterations"],
@@ -671,8 +740,9 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
             core.append(_c.StructuralModel(np.atleast_2d(m), np.atleast_2d(k), np.atleast_2d(d)))
         except ValueError as e:
             raise ValueError(f"blades[{j}]: {e}") from None
-    d = _c.mistuned_pk(core, model._c.strips, tol=float(tol), max_iter=int(max_iter), threads=int(threads),
-                       aero=_aero_arg(aero), n_points=int(n_points), kernel=kernel)
+    d = _c.mistuned_pk(core, model._c.strips, tol=_real(tol, "tol"), max_iter=_int(max_iter, "max_iter", 1),
+                       threads=_int(threads, "threads", 1, 1024), aero=_aero_arg(aero),
+                       n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel)
     return MistunedPkResult(eigenvalues=d["eigenvalues"][0], damping_ratio=d["damping_ratio"][0],
                             frequency_hz=d["frequency_hz"][0], reduced_frequency=d["reduced_frequency"][0],
                             eigenvectors=d["eigenvectors"][0], converged=d["converged_roots"][0],

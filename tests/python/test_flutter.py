@@ -429,3 +429,46 @@ def test_beyond_the_flutter_speed_the_unstable_root_is_found_when_the_other_pair
         other = 1 - ok[0]
         assert not r.converged[0, other] and "oscillatory" in r.messages[0][other]
         assert not r.all_converged
+
+
+def test_invalid_python_arguments_raise_value_error_naming_the_field():
+    kw = dict(chord=0.1, span=0.1, gap_chord=1.0, stagger_deg=10, mach=0.5, velocity=100, density=1.2,
+              mode_shape=np.eye(2))
+    for field, value, match in [("chord", None, "strip.chord"), ("stagger_deg", 90.0, r"strip.stagger_deg .*\(-90, 90\)"),
+                                ("mode_shape", np.eye(2) * (1 + 1j), "strip.mode_shape must be real"),
+                                ("density", "dense", "strip.density")]:
+        bad = dict(kw, **{field: value})
+        with pytest.raises(ValueError, match=match):
+            fl.Strip(**bad)
+    good = fl.Strip(**kw)
+    with pytest.raises(ValueError, match="strips must be a sequence"):
+        fl.BladeModel(mass=np.eye(2), stiffness=np.eye(2), strips=None)
+    with pytest.raises(ValueError, match=r"mass must be a \(P, P\) matrix"):
+        fl.BladeModel(mass=np.ones((2, 2, 2)), stiffness=np.eye(2), strips=[good])
+    m = two_mode_model()
+    for kwargs, match in [(dict(max_iter=2.7), "max_iter must be an integer"),
+                          (dict(max_iter=2**40), r"max_iter must be in \[1, "),
+                          (dict(threads=0), r"threads must be in \[1, 1024\]"),
+                          (dict(ibpa_deg=[0.0, np.nan]), r"ibpa_deg\[1\] must be finite \[deg\]"),
+                          (dict(ibpa_deg=None), "ibpa_deg must be given")]:
+        args = dict(dict(ibpa_deg=[0.0], aero=synthetic), **kwargs)
+        with pytest.raises(ValueError, match=match):
+            fl.pk(m, **args)
+
+
+def test_boundary_callback_errors_are_value_errors():
+    def builder(v):  # invalid model (M >= 1) at the second value
+        s = fl.Strip(chord=0.2, span=1.0, gap_chord=1.0, stagger_deg=30, mach=v / 340, velocity=v, density=1.2,
+                     mode_shape=np.eye(2), pitch_axis=0.4)
+        return fl.BladeModel(mass=np.diag([0.77, 0.0019]), stiffness=np.diag([1232.0, 19.0]), strips=[s])
+
+    with pytest.raises(ValueError, match="strip.mach"):
+        fl.flutter_boundary(builder, [100.0, 400.0], [180.0])
+    with pytest.raises(ValueError, match="must return a turboflutter.flutter.BladeModel"):
+        fl.flutter_boundary(lambda v: None, [1.0, 2.0], [180.0])
+
+    def failing(v):
+        raise KeyError("no such case")
+
+    with pytest.raises(RuntimeError, match="no such case"):
+        fl.flutter_boundary(failing, [1.0, 2.0], [180.0])
