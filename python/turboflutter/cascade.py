@@ -111,12 +111,19 @@ def _wrap_deg(sigma_deg: float) -> float:
     return 180.0 if w == -180.0 else w
 
 
-def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel):
+def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel,
+            grid_base=False):
+    """CascadeParams from the user-facing arguments; only a grid's base (``grid_base``) leaves
+    the reduced frequency and IBPA unset (the grid fills them in)."""
     s, th, m = _flow(gap_chord, stagger_deg, mach)
     p = _c.CascadeParams()
     p.gap_chord = s
     p.stagger = math.radians(th)
     p.mach = m
+    if not grid_base:
+        for name, v in (("reduced_frequency", reduced_frequency), ("ibpa_deg", ibpa_deg)):
+            if v is None:
+                raise ValueError(f"{name} must be given (a finite real number), got None")
     p.reduced_frequency = 0.0 if reduced_frequency is None else _frequency(reduced_frequency)
     p.ibpa = 0.0 if ibpa_deg is None else math.radians(_wrap_deg(_real("ibpa_deg", ibpa_deg)))
     p.n_points = _n_points(n_points)
@@ -223,7 +230,7 @@ def linsub(
         come close to the chord (``_core.cascade.default_n_points_for``); it aims at 1e-11
         relative error.
     pitch_axis : float, optional
-        Pitch and moment axis as a chord fraction from the leading edge (LINSUB: 0).
+        Pitch and moment axis as a chord fraction from the leading edge (LINSUB: 0), in [-1e4, 1e4].
     kernel : {"auto", "smith", "whitehead"}, optional
         Kernel function: Smith's compressible series, Whitehead's incompressible closed form
         (M = 0 only), or "auto" (Smith, except M = 0 and IBPA = 0, where Whitehead's is used).
@@ -292,7 +299,7 @@ def linsub_grid(
     n_points : int or None, optional
         Collocation points (>= 2); None selects the converged default for each frequency.
     pitch_axis : float, optional
-        Pitch and moment axis, chord fraction from the leading edge.
+        Pitch and moment axis, chord fraction from the leading edge, in [-1e4, 1e4].
     kernel : {"auto", "smith", "whitehead"}, optional
         As in :func:`linsub`.
     threads : int or None, optional
@@ -319,7 +326,7 @@ def linsub_grid(
     >>> c.shape
     (7, 2, 5, 5)
     """
-    base = _params(gap_chord, stagger_deg, mach, None, None, n_points, pitch_axis, kernel)
+    base = _params(gap_chord, stagger_deg, mach, None, None, n_points, pitch_axis, kernel, grid_base=True)
     lam, lam_shape = _real_array("reduced_frequency", reduced_frequency)
     bad = np.flatnonzero(lam < 0.0)
     if bad.size:

@@ -105,7 +105,7 @@ void CascadeParams::validate() const {
     require(reduced_frequency >= 0.0, "reduced_frequency", ">= 0", reduced_frequency);
     require(reduced_frequency <= 100.0, "reduced_frequency", "<= 100", reduced_frequency);
     require_finite(ibpa, "ibpa");
-    require_finite(pitch_axis, "pitch_axis");
+    turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     if (n_points != 0) require(n_points >= 2 && n_points <= 1024, "n_points", "in [2, 1024] (or 0 for the default)", n_points);
     const double sw = wrap_ibpa(ibpa);
     if (reduced_frequency == 0.0 && sw == 0.0)
@@ -442,6 +442,7 @@ CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table
 }  // namespace
 
 Eigen::Matrix2cd aero_matrix(const CascadeParams& params) {
+    params.validate();  // (the pitch axis is not used by the solve below)
     CascadeParams p = params;
     p.pitch_axis = 0.0;
     const CascadeResult r = linsub(p);

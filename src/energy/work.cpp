@@ -73,15 +73,15 @@ std::string mode_name(Mode mode) { return mode == Mode::Plunge ? "plunge" : "pit
 void Motion::validate() const {
     check_complex(plunge, "plunge");
     check_complex(pitch, "pitch");
-    require_finite(pitch_axis, "pitch_axis");
+    detail::require_axis(pitch_axis, "pitch_axis");
 }
 
 Eigen::Matrix2cd work_matrix(const Eigen::Ref<const Eigen::MatrixXcd>& coefficients, double reduced_frequency,
                              double pitch_axis, double coefficient_axis) {
     check_coefficients(coefficients);
     check_frequency(reduced_frequency);
-    require_finite(pitch_axis, "pitch_axis");
-    require_finite(coefficient_axis, "coefficient_axis");
+    detail::require_axis(pitch_axis, "pitch_axis");
+    detail::require_axis(coefficient_axis, "coefficient_axis");
     const cdouble il(0.0, reduced_frequency);
     const double d = pitch_axis - coefficient_axis;
     Eigen::Matrix2cd D;
@@ -119,7 +119,7 @@ double work_per_cycle_integrated(const Eigen::Ref<const Eigen::MatrixXcd>& coeff
     check_coefficients(coefficients);
     check_frequency(reduced_frequency);
     motion.validate();
-    require_finite(coefficient_axis, "coefficient_axis");
+    detail::require_axis(coefficient_axis, "coefficient_axis");
     require(n_steps >= 3, "n_steps", ">= 3", static_cast<double>(n_steps));
 
     const cdouble il(0.0, reduced_frequency);
@@ -154,8 +154,8 @@ double aerodynamic_damping(const Eigen::Ref<const Eigen::MatrixXcd>& coefficient
                            Mode mode, double pitch_axis, double coefficient_axis) {
     check_coefficients(coefficients);
     check_frequency(reduced_frequency);
-    require_finite(pitch_axis, "pitch_axis");
-    require_finite(coefficient_axis, "coefficient_axis");
+    detail::require_axis(pitch_axis, "pitch_axis");
+    detail::require_axis(coefficient_axis, "coefficient_axis");
     if (mode == Mode::Plunge) {
         // C_w = 2 pi Im(i lambda C00) |y|^2 = 2 pi lambda Re(C00) |y|^2
         return -2.0 * reduced_frequency * coefficients(0, 0).real();

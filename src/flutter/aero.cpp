@@ -23,7 +23,7 @@ cdouble theodorsen_function(double k) {
 
 Eigen::Matrix2cd theodorsen_coefficients(double lambda, double pitch_axis) {
     require(std::isfinite(lambda) && lambda > 0, "reduced_frequency", "finite and > 0", lambda);
-    require(std::isfinite(pitch_axis), "pitch_axis", "finite", pitch_axis);
+    turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     const cdouble c = theodorsen_function(0.5 * lambda);
     // LINSUB block about the leading edge (isolated flat plate, M = 0)
     const cdouble c00 = -kPi * c - kI * kPi * lambda / 4.0;

@@ -31,8 +31,7 @@ void Strip::validate(int index, int n_modes) const {
     require(std::isfinite(mach) && mach >= 0 && mach < 1, field(index, "mach"), "in [0, 1)", mach);
     pos(velocity, "velocity");
     pos(density, "density");
-    require(std::isfinite(pitch_axis), field(index, "pitch_axis"), "finite (chord fraction from the LE)",
-            pitch_axis);
+    turboflutter::detail::require_axis(pitch_axis, field(index, "pitch_axis"));
     if (mode_shape.rows() != 2 || (n_modes >= 0 && mode_shape.cols() != n_modes))
         throw InvalidArgument(field(index, "mode_shape") + " must be 2 x P" +
                               (n_modes >= 0 ? " = 2 x " + std::to_string(n_modes) : std::string()) + ", got " +
@@ -84,7 +83,7 @@ SectionInertia flat_plate_section(double material_density, double thickness, dou
     require(std::isfinite(material_density) && material_density > 0, "material_density", "> 0", material_density);
     require(std::isfinite(thickness) && thickness > 0, "thickness", "> 0", thickness);
     require(std::isfinite(chord) && chord > 0, "chord", "> 0", chord);
-    require(std::isfinite(pitch_axis), "pitch_axis", "finite", pitch_axis);
+    turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     SectionInertia s;
     s.mass_per_length = material_density * thickness * chord;
     const double d = (0.5 - pitch_axis) * chord;
@@ -128,7 +127,7 @@ void RotorStripsParams::validate() const {
     require(std::isfinite(temperature) && temperature > 0, "temperature", "finite and > 0 K", temperature);
     require(std::isfinite(density) && density > 0, "density", "finite and > 0", density);
     require(std::isfinite(rpm) && rpm >= 0, "rpm", "finite and >= 0", rpm);
-    require(std::isfinite(pitch_axis), "pitch_axis", "finite", pitch_axis);
+    turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     require(std::isfinite(gamma) && gamma > 1, "gamma", "> 1", gamma);
     require(std::isfinite(gas_constant) && gas_constant > 0, "gas_constant", "> 0", gas_constant);
     if (mode_shapes.size() != m)

@@ -182,10 +182,10 @@ BAD_INPUTS = [
     ("stagger_deg", "55"),
     ("mach", 1.0), ("mach", 1.5), ("mach", -0.1), ("mach", NAN), ("mach", -INF),
     ("reduced_frequency", -0.1), ("reduced_frequency", NAN), ("reduced_frequency", INF),
-    ("reduced_frequency", [0.1]),
-    ("ibpa_deg", NAN), ("ibpa_deg", INF), ("ibpa_deg", "72"),
+    ("reduced_frequency", [0.1]), ("reduced_frequency", None),
+    ("ibpa_deg", NAN), ("ibpa_deg", INF), ("ibpa_deg", "72"), ("ibpa_deg", None),
     ("n_points", 1), ("n_points", 0), ("n_points", -5), ("n_points", 2.5), ("n_points", "20"), ("n_points", True),
-    ("pitch_axis", NAN), ("pitch_axis", INF), ("pitch_axis", "0"),
+    ("pitch_axis", NAN), ("pitch_axis", INF), ("pitch_axis", "0"), ("pitch_axis", 1e200), ("pitch_axis", -2e4),
     ("kernel", "foo"), ("kernel", 3), ("kernel", None), ("kernel", ""),
 ]
 

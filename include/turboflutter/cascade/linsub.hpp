@@ -66,7 +66,7 @@ struct CascadeParams {
     double reduced_frequency = 0.0;  ///< lambda = w c / U, in [0, 100]
     double ibpa = 0.0;               ///< sigma [rad], any finite value, wrapped to (-pi, pi]
     int n_points = 0;                ///< collocation points in [2, 1024]; 0 selects default_n_points_for()
-    double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE (finite)
+    double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE, in [-1e4, 1e4]
     Kernel kernel = Kernel::Auto;
 
     /// Throws InvalidArgument naming the parameter and the allowed range.

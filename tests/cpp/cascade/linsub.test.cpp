@@ -438,6 +438,7 @@ TEST_CASE("invalid input raises InvalidArgument naming the parameter", "[cascade
     q = p; q.ibpa = nan; expect(q, "ibpa");
     q = p; q.ibpa = inf; expect(q, "ibpa");
     q = p; q.pitch_axis = nan; expect(q, "pitch_axis");
+    q = p; q.pitch_axis = 1e200; expect(q, "pitch_axis");  // |x| <= 1e4: the axis transfer would overflow
     q = p; q.n_points = 1; expect(q, "n_points");
     q = p; q.n_points = -3; expect(q, "n_points");
     q = p; q.reduced_frequency = 0.0; q.ibpa = 0.0; expect(q, "actuator-disc");
