@@ -25,6 +25,10 @@ using ::turboflutter::detail::kPi;
 constexpr cdouble kI(0.0, 1.0);
 using turboflutter::detail::require;
 using turboflutter::detail::require_finite;
+using turboflutter::detail::to_string_prec;
+
+// largest collocation point count the default (n_points = 0) selects
+constexpr int kMaxDefaultPoints = 1024;
 
 using turboflutter::detail::parallel_for;
 using detail::v4d;
@@ -62,20 +66,40 @@ int default_n_points(double reduced_frequency, double mach) {
     require_finite(mach, "mach");
     require(mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
     const double k = reduced_frequency / (1.0 - mach * mach);
-    return static_cast<int>(std::min(256.0, std::max(8.0, std::ceil(9.0 + 1.25 * k))));
+    return static_cast<int>(std::min(static_cast<double>(kMaxDefaultPoints), std::max(8.0, std::ceil(9.0 + 1.25 * k))));
 }
 
-int default_n_points_for(const CascadeParams& p) {
-    const int base = default_n_points(p.reduced_frequency, p.mach);
-    // distance d of the nearest neighbouring-blade singularity z = s sin(th) +- i B s cos(th)
-    // from the chord [0, 1]: the error falls like exp(-4.3 d n); n = 2.5 + 6.5 / d gives
-    // <= 1e-11 (calibrated on 30 geometries with d from 0.034 to 0.68, M 0.3-0.9)
+namespace {
+// distance d of the nearest neighbouring-blade singularity z = s sin(th) +- i B s cos(th) from
+// the chord [0, 1]
+double neighbour_distance(const CascadeParams& p) {
     const double B = std::sqrt(1.0 - p.mach * p.mach);
     const double re = std::abs(p.gap_chord * std::sin(p.stagger));
     const double im = B * p.gap_chord * std::abs(std::cos(p.stagger));
-    const double d = re <= 1.0 ? im : std::hypot(re - 1.0, im);
-    const double need = 2.5 + 6.5 / std::max(d, 1e-3);
-    return static_cast<int>(std::min(256.0, std::max(static_cast<double>(base), std::ceil(need))));
+    return re <= 1.0 ? im : std::hypot(re - 1.0, im);
+}
+// the calibrated range of the default collocation (default_n_points*): outside it solve()
+// verifies the default by a second solve with 1.25 times the points
+bool default_calibrated(const CascadeParams& p) {
+    return p.mach <= 0.95 && neighbour_distance(p) >= 0.034 && p.reduced_frequency <= 5.0;
+}
+}  // namespace
+
+int default_n_points_for(const CascadeParams& p) {
+    const int base = default_n_points(p.reduced_frequency, p.mach);
+    // the error falls like exp(-4.3 d n); n = 2.5 + 6.5 / d gives <= 1e-11 (calibrated on 30
+    // geometries with d from 0.034 to 0.68, M 0.3-0.9)
+    const double d = neighbour_distance(p);
+    const double need = 2.5 + 6.5 / d;
+    if (!(need <= kMaxDefaultPoints))
+        throw InvalidArgument(
+            "n_points: the default collocation of this cascade would need " +
+            (std::isfinite(need) ? std::to_string(static_cast<long>(std::ceil(need))) : std::string("unbounded")) +
+            " > " + std::to_string(kMaxDefaultPoints) +
+            " points (the neighbouring blades' vortex images, at z = s sin(stagger) +- i sqrt(1 - M^2) s cos(stagger), "
+            "are " + to_string_prec(d) + " chords from the chord line; gap_chord, stagger and mach give it): "
+            "give n_points explicitly and check the convergence");
+    return static_cast<int>(std::max(static_cast<double>(base), std::ceil(need)));
 }
 
 double wrap_ibpa(double sigma) {
@@ -328,8 +352,31 @@ std::unique_ptr<detail::SweepTable> make_sweep_table(const CascadeParams& p) {
 CascadeResult linsub(const CascadeParams& params) { return solve(params, nullptr); }
 
 namespace {
+CascadeResult solve_at(const CascadeParams& params, const detail::SweepTable* table);
+
 CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table, bool validated) {
     if (!validated) params.validate();
+    if (params.n_points != 0 || default_calibrated(params)) return solve_at(params, table);
+    // outside the calibrated range of the default: verify it with 1.25 times the points and
+    // return the finer solve, or refuse when the two differ by more than 1e-8
+    CascadeResult coarse = solve_at(params, table);
+    const int n2 = std::min(kMaxDefaultPoints, static_cast<int>(std::ceil(1.25 * coarse.n_points)));
+    if (n2 <= coarse.n_points) return coarse;
+    CascadeParams q = params;
+    q.n_points = n2;
+    CascadeResult fine = solve_at(q, nullptr);
+    const double scale = fine.coefficients.cwiseAbs().maxCoeff();
+    const double change = (fine.coefficients - coarse.coefficients).cwiseAbs().maxCoeff() / std::max(scale, 1e-300);
+    if (!(change <= 1e-8))
+        throw InvalidArgument(
+            "n_points: the default collocation (" + std::to_string(coarse.n_points) + " points) is outside its calibrated "
+            "range (mach <= 0.95, reduced_frequency <= 5, neighbouring blades >= 0.034 chords from the chord line) and "
+            "does not verify: the coefficients change by " + to_string_prec(change) + " (relative) with " +
+            std::to_string(n2) + " points; give n_points explicitly and check the convergence");
+    return fine;
+}
+
+CascadeResult solve_at(const CascadeParams& params, const detail::SweepTable* table) {
     CascadeParams p = params;
     const double sigma = wrap_ibpa(p.ibpa);
     const int n = p.n_points == 0 ? default_n_points_for(p) : p.n_points;

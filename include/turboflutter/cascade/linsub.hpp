@@ -45,7 +45,7 @@ Kernel parse_kernel(const std::string& name);
 std::string kernel_name(Kernel k);
 
 /// Number of collocation points for an open cascade (neighbouring blades far from the chord):
-/// ceil(9 + 1.25 lambda / (1 - M^2)), at least 8, at most 256 — the chordwise acoustic
+/// ceil(9 + 1.25 lambda / (1 - M^2)), at least 8, at most 1024 — the chordwise acoustic
 /// wavenumber scale lambda / (1 - M^2) sets the resolution; calibrated for <= 1e-11 relative
 /// error of the coefficient matrix (the requirement is 1e-8 for lambda <= 2, 1e-6 up to 5).
 int default_n_points(double reduced_frequency, double mach = 0.0);
@@ -55,7 +55,7 @@ struct CascadeParams;
 /// for tight cascades, where the neighbouring blades' vortices (at z = +-s sin(theta) +-
 /// i B s cos(theta), B = sqrt(1 - M^2)) come close to the chord [0, 1] at a distance d and the
 /// error falls like exp(-4.3 d n): at least 2.5 + 6.5 / d.  Aims at <= 1e-11 relative error
-/// (measured); at most 256.
+/// (measured).  Throws InvalidArgument (naming n_points) when that exceeds 1024 points.
 int default_n_points_for(const CascadeParams& params);
 
 /// Inputs of one cascade solve.  Angles in radians.
@@ -95,7 +95,12 @@ double wrap_ibpa(double sigma);
 std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
                                          double reduced_frequency);
 
-/// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix.
+/// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix.  With n_points = 0 and
+/// the inputs outside the default's calibrated range (M <= 0.95, lambda <= 5, neighbouring-blade
+/// images >= 0.034 chords from the chord line) the default is verified by a second solve with
+/// 1.25 times the points: the finer result is returned when the two agree to 1e-8, otherwise
+/// InvalidArgument (naming n_points) is thrown - e.g. close to M = 1, where the subsonic
+/// collocation converges slowly, and at lambda M above ~40.  An explicit n_points is used as given.
 CascadeResult linsub(const CascadeParams& params);
 
 /// Conventional aerodynamic matrix H_am of eq. 4.14 about `params.pitch_axis`:

@@ -232,6 +232,38 @@ TEST_CASE("default n_points meets the accuracy targets on random cascades", "[ca
     }
 }
 
+TEST_CASE("default n_points beyond its calibrated range: tight cascades converge, the rest is refused",
+          "[cascade][convergence][errors]") {
+    // s/c 0.04: the neighbouring blades' images 0.02 chords from the chord line need ~410
+    // points (256, the former cap, gives ~1e-8); the default is verified by a second solve
+    CascadeParams p;
+    p.gap_chord = 0.04;
+    p.stagger = 55.0 * kDeg;
+    p.mach = 0.5;
+    p.reduced_frequency = 0.5;
+    p.ibpa = 72.0 * kDeg;
+    const CascadeResult d = linsub(p);
+    CHECK(d.n_points > 400);
+    CascadeParams q = p;
+    q.n_points = 3 * d.n_points / 2;
+    const Coeff5 fine = linsub(q).coefficients;
+    CHECK(maxdiff(d.coefficients, fine) <= 1e-11 * fine.cwiseAbs().maxCoeff());
+    // images closer than the 1024-point default can resolve: refused before any work
+    p.gap_chord = 0.75;
+    p.stagger = 89.5 * kDeg;
+    REQUIRE_THROWS_AS(linsub(p), turboflutter::InvalidArgument);
+    REQUIRE_THROWS_WITH(linsub(p), Catch::Contains("n_points") && Catch::Contains("> 1024"));
+    REQUIRE_THROWS_WITH(default_n_points_for(p), Catch::Contains("n_points"));
+    // M = 0.999 (outside the calibration M <= 0.95): the default does not verify and is refused
+    p.stagger = 55.0 * kDeg;
+    p.mach = 0.999;
+    p.reduced_frequency = 0.244;
+    REQUIRE_THROWS_WITH(linsub(p), Catch::Contains("n_points") && Catch::Contains("does not verify"));
+    // an explicit n_points is taken as given
+    p.n_points = 64;
+    CHECK_NOTHROW(linsub(p));
+}
+
 TEST_CASE("sigma -> sigma + 2 pi invariance and wrapping", "[cascade]") {
     const Coeff5 a = linsub(sc1(72.0, 12)).coefficients;
     const Coeff5 b = linsub(sc1(72.0 + 360.0, 12)).coefficients;
@@ -370,7 +402,7 @@ TEST_CASE("IBPA sweeps with the tabulated kernel tails agree with single solves"
     };
     const Case cases[] = {{0.75, 55.0, 0.18, 0.244, 0}, {1.0, 45.0, 0.7, 0.5, 0}, {0.3, 70.0, 0.5, 1.0, 0},
                           {3.0, 10.0, 0.9, 2.0, 0},    {0.6, -30.0, 0.8, 5.0, 0}, {0.75, 55.0, 0.18, 0.0, 20},
-                          {1.5, 20.0, 0.0, 0.7, 12},   {1.0, 0.0, 0.5, 80.0, 0}};  // (lambda 80: no usable table)
+                          {1.5, 20.0, 0.0, 0.7, 12},   {1.0, 0.0, 0.5, 80.0, 143}};  // (lambda 80: no usable table; beyond the verified default)
     std::vector<double> ibpa;
     for (int i = 0; i < static_cast<int>(kSweepTableMin) + 12; ++i) ibpa.push_back((-179.3 + 5.9 * i) * kDeg);
     for (const Case& c : cases) {
