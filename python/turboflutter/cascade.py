@@ -340,9 +340,9 @@ def linsub_grid(
         nthreads = max(1, min(os.cpu_count() or 1, 64))
     else:
         if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, numbers.Integral):
-            raise ValueError(f"threads must be None or an integer >= 1, got {threads!r}")
+            raise ValueError(f"threads must be None or an integer in [1, 256], got {threads!r}")
         nthreads = int(threads)
-        _check(nthreads >= 1, "threads", "None or an integer >= 1", nthreads)
+        _check(1 <= nthreads <= 256, "threads", "None or an integer in [1, 256]", nthreads)
     if lam.size == 0 or sig.size == 0:
         out = np.zeros((sig.size, lam.size, 5, 5), dtype=np.complex128)
     else:

@@ -152,7 +152,7 @@ def _require_cascade() -> None:
 
 def _resonance_note(err: ValueError, s, th, m, lam) -> ValueError:
     msg = str(err)
-    if "resonan" in msg.lower():
+    if "resonan" in msg.lower() and "resonance IBPAs" not in msg:
         try:
             from .cascade import resonance_ibpa_deg
 

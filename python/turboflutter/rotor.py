@@ -104,6 +104,13 @@ def _int(name: str, value, minimum: int = 1) -> int:
     return int(value)
 
 
+def _float(name: str, value) -> float:
+    """A real scalar, with a ValueError naming the parameter (None, text, complex, arrays)."""
+    if isinstance(value, (bool, str, bytes)) or not isinstance(value, numbers.Real):
+        raise ValueError(f"{name} must be a real number, got {value!r}")
+    return float(value)
+
+
 def _real_array(name: str, value) -> np.ndarray:
     try:
         a = np.asarray(value)
@@ -552,7 +559,9 @@ def frozen_eigenvalues(
     """Frozen-frequency roots of a tuned or mistuned rotor.
 
     Solves ``det(s**2 M + s C + K - A) = 0`` for the ``N*G`` physical roots (``Im s > 0``, motion
-    ``exp(s t)``, ``s ~ i w``) in individual-blade coordinates.
+    ``exp(s t)``, ``s ~ i w``) in individual-blade coordinates.  A statically divergent root
+    (``K - A`` not positive definite) has ``Im s = 0``: of such a pair the one with ``Re s > 0``
+    (the unstable one) is returned.
 
     Parameters
     ----------
@@ -741,7 +750,7 @@ def alternate_mistuning(n_blades: int, amplitude: float, zero_mean: bool = False
     numpy.ndarray
         ``(N,)``: blade ``m``'s property is ``(1 + eps[m])`` times the tuned one.
     """
-    return np.asarray(_r.alternate_mistuning(_int("n_blades", n_blades), float(amplitude), bool(zero_mean)))
+    return np.asarray(_r.alternate_mistuning(_int("n_blades", n_blades), _float("amplitude", amplitude), bool(zero_mean)))
 
 
 def random_mistuning(n_blades: int, std_dev: float, seed: int = 0, distribution: str = "normal") -> np.ndarray:
@@ -767,7 +776,7 @@ def random_mistuning(n_blades: int, std_dev: float, seed: int = 0, distribution:
     if seed >= 2**64:
         raise ValueError(f"seed must be < 2**64, got {seed}")
     return np.asarray(
-        _r.random_mistuning(_int("n_blades", n_blades), float(std_dev), seed, _distribution(distribution))
+        _r.random_mistuning(_int("n_blades", n_blades), _float("std_dev", std_dev), seed, _distribution(distribution))
     )
 
 
@@ -872,7 +881,7 @@ def predict_centroid(
     Kb = _blade_matrix("stiffness", stiffness)
     a = _complex_array("aero_self", aero_self)
     a = a.reshape(1, 1) if a.ndim == 0 else a
-    r = _r.predict_centroid(Mb, Kb, a, float(mean_mistuning), _kind(kind))
+    r = _r.predict_centroid(Mb, Kb, a, _float("mean_mistuning", mean_mistuning), _kind(kind))
     return CentroidPrediction(
         np.asarray(r.tuned_frequency), np.asarray(r.self_term), np.asarray(r.shift), np.asarray(r.centroid)
     )
@@ -962,7 +971,7 @@ def monte_carlo(
         raise ValueError(f"aero_stiffness must be a square (N*G, N*G) matrix with G = {g}, got shape {A.shape}")
     p.aero_stiffness = A
     p.n_blades = A.shape[0] // g
-    p.std_dev = float(std_dev)
+    p.std_dev = _float("std_dev", std_dev)
     p.n_samples = _int("n_samples", n_samples)
     seed = _int("seed", seed, 0)
     if seed >= 2**64:

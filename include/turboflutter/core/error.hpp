@@ -7,10 +7,13 @@
 /// Python bindings translate to ValueError) with a message that names the
 /// parameter and the allowed range.  No function returns NaN for bad input.
 
+#include <charconv>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <system_error>
+#include <type_traits>
 
 namespace turboflutter {
 
@@ -22,8 +25,14 @@ public:
 
 namespace detail {
 
+/// The shortest text that reads back as the same value (0.18, not 0.17999999999999999).
 template <class T>
 std::string to_string_prec(const T& v) {
+    if constexpr (std::is_floating_point_v<T>) {
+        char buf[64];
+        const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(v));
+        if (r.ec == std::errc()) return std::string(buf, r.ptr);
+    }
     std::ostringstream os;
     os.precision(17);
     os << v;

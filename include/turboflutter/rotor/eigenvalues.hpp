@@ -12,7 +12,8 @@
 /// LINSUB's normalisation), frozen at one reduced frequency.  The roots s of
 ///     det(s^2 M + s C + K - A) = 0
 /// with motion q exp(s t) (s = sigma + i w) are the aeroelastic eigenvalues; a rotor is stable when
-/// every Re s < 0.  Of the 2 N G roots the N G "physical" ones with Im s > 0 are returned.
+/// every Re s < 0.  Of the 2 N G roots the N G "physical" ones with Im s > 0 are returned (a
+/// statically divergent pair, Im s = 0, gives its root with Re s > 0).
 ///
 /// Undamped rotors (C absent or zero) are solved through the eigenvalues mu of M^{-1}(K - A),
 /// s = i sqrt(mu) (principal square root); damped ones through the 2NG x 2NG companion form,
