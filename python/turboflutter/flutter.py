@@ -705,16 +705,35 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
                 kernel: str = "auto") -> MistunedPkResult:
     """p-k of a (mistuned) rotor in individual-blade coordinates; each root iterates its own frequency.
 
-    The blades share ``model``'s strips and mode shapes.  Give either ``n_blades`` (tuned rotor),
-    ``stiffness_mistuning`` (length N: blade j has ``K_j = (1 + eps_j) K``), or ``blades``, a list of
-    N ``(mass, stiffness)`` or ``(mass, stiffness, damping)`` tuples.  IBPAs are
-    ``sigma_n = 360 n / N`` deg with blade j leading blade 0 by ``j sigma_n``.  The aerodynamic
-    stiffness and damping in blade coordinates are the influence-coefficient matrices of
-    ``Re A_n`` and ``Im A_n / w``, so a tuned rotor reproduces :func:`pk` at those IBPAs exactly.
+    The blades share ``model``'s strips and mode shapes.  IBPAs are ``sigma_n = 360 n / N`` deg
+    with blade j leading blade 0 by ``j sigma_n``.  The aerodynamic stiffness and damping in blade
+    coordinates are the influence-coefficient matrices of ``Re A_n`` and ``Im A_n / w``, so a tuned
+    rotor reproduces :func:`pk` at those IBPAs exactly.
+
+    Parameters
+    ----------
+    model : BladeModel
+        The nominal blade: its strips (shared by every blade) and its structure.
+    n_blades : int, optional
+        Tuned rotor of ``N = n_blades`` copies of ``model``'s structure.
+    stiffness_mistuning : array_like, shape (N,), optional
+        Blade j has ``K_j = (1 + eps_j) K`` (``eps_j > -1``), the nominal mass and damping.
+    blades : sequence of tuples, optional
+        N ``(mass, stiffness)`` or ``(mass, stiffness, damping)`` tuples, each (P, P).
+        Give exactly one of ``n_blades``, ``stiffness_mistuning`` and ``blades``.
+    tol, max_iter, threads, aero, n_points, kernel
+        As in :func:`pk`.
 
     Returns
     -------
     MistunedPkResult
+        ``N*P`` roots ordered by frequency, each with its own convergence status.
+
+    Raises
+    ------
+    ValueError
+        Not exactly one of the three rotor descriptions, mistuning ``<= -1`` or non-finite, an
+        invalid blade structure (the message names ``blades[j]``), or invalid options.
     """
     if not isinstance(model, BladeModel):
         raise ValueError("model must be a turboflutter.flutter.BladeModel")
@@ -752,20 +771,76 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
 
 
 def structural_roots(mass, stiffness, damping=None):
-    """Aerodynamics-off roots ``(eigenvalues (P,), modal vectors (P, P) as columns)`` by frequency."""
+    """Aerodynamics-off roots of a modal structure, by increasing frequency.
+
+    Parameters
+    ----------
+    mass, stiffness : array_like, shape (P, P)
+        Symmetric modal mass (positive definite) and stiffness.
+    damping : array_like, shape (P, P), optional
+        Structural damping (None: undamped).
+
+    Returns
+    -------
+    eigenvalues : ndarray of complex, shape (P,)
+        ``s`` [1/s] with ``Im s > 0``.
+    vectors : ndarray of complex, shape (P, P)
+        Modal vectors as columns (unit norm, largest entry real).
+
+    Raises
+    ------
+    ValueError
+        Invalid matrices, or fewer than P oscillatory roots (e.g. an indefinite stiffness).
+    """
     d = np.zeros((0, 0)) if damping is None else damping
     return _c.structural_roots(_c.StructuralModel(np.atleast_2d(mass), np.atleast_2d(stiffness), np.atleast_2d(d)))
 
 
 def generalized_aero_force(model: BladeModel, omega: float, ibpa_deg: float, aero: AeroSpec = None,
                            n_points: int = 0, kernel: str = "auto") -> np.ndarray:
-    """``A(w) = sum_m span_m U_m^T Q_m U_m`` (P, P) at angular frequency ``omega`` [rad/s]."""
+    """Generalized aerodynamic force matrix ``A(w) = sum_m span_m U_m^T Q_m U_m``.
+
+    Each strip's force matrix ``Q_m`` is evaluated at its own ``lambda_m = w c_m / V_m``; the p-k
+    splits ``A`` into aerodynamic stiffness ``Re A`` and damping ``Im A / w``.
+
+    Parameters
+    ----------
+    model : BladeModel
+    omega : float
+        Angular frequency ``w`` [rad/s], > 0.
+    ibpa_deg : float
+        Inter-blade phase angle [deg].
+    aero, n_points, kernel
+        As in :func:`pk`.
+
+    Returns
+    -------
+    ndarray of complex, shape (P, P)
+        Modal forces [N m per unit modal coordinate] for harmonic motion ``exp(i w t)``.
+    """
     return _c.generalized_aero_force(model._c, float(omega), float(np.deg2rad(ibpa_deg)), aero=_aero_arg(aero),
                                      n_points=n_points, kernel=kernel)
 
 
 def modal_structure(modal_mass, frequency_hz, damping_ratio=None):
-    """Diagonal ``(mass, stiffness, damping)`` from modal masses, frequencies [Hz] and ratios."""
+    """Diagonal modal matrices from modal masses, natural frequencies and damping ratios.
+
+    Parameters
+    ----------
+    modal_mass : array_like, shape (P,)
+        Modal masses, > 0.
+    frequency_hz : array_like, shape (P,)
+        Natural frequencies [Hz], > 0.
+    damping_ratio : array_like, shape (P,), optional
+        Structural damping ratios (None: undamped).
+
+    Returns
+    -------
+    mass, stiffness : ndarray, shape (P, P)
+        ``diag(m)`` and ``diag(m (2 pi f)^2)``.
+    damping : ndarray, shape (P, P) or None
+        ``diag(2 zeta m 2 pi f)``, or None without damping ratios.
+    """
     z = np.zeros(0) if damping_ratio is None else np.atleast_1d(np.asarray(damping_ratio, dtype=float))
     s = _c.modal_structure(np.atleast_1d(np.asarray(modal_mass, dtype=float)),
                            np.atleast_1d(np.asarray(frequency_hz, dtype=float)), z)
@@ -773,49 +848,165 @@ def modal_structure(modal_mass, frequency_hz, damping_ratio=None):
 
 
 def flat_plate_section(material_density, thickness, chord, pitch_axis):
-    """``(m', S', I')`` of a thin uniform plate about the pitch axis (see :func:`modal_mass`)."""
+    """Section inertia of a thin uniform plate about the pitch axis (see :func:`modal_mass`).
+
+    Parameters
+    ----------
+    material_density : float
+        [kg/m^3], > 0.
+    thickness, chord : float
+        [m], > 0.
+    pitch_axis : float
+        Chord fraction from the leading edge.
+
+    Returns
+    -------
+    tuple of float
+        ``(m', S', I')``: mass per unit span [kg/m], static moment about the pitch axis
+        (positive when the centre of mass lies aft of it) [kg], and moment of inertia about it
+        [kg m] - per unit span.
+    """
     s = _c.flat_plate_section(material_density, thickness, chord, pitch_axis)
     return s.mass_per_length, s.static_moment, s.inertia
 
 
 def modal_mass(strips: Sequence[Strip], sections) -> np.ndarray:
-    """``sum_m span_m U_m^T [[m', S'], [S', I']]_m U_m``; ``sections`` is a sequence of ``(m', S', I')``."""
+    """Modal mass matrix of a blade from its strips' section inertias.
+
+    Parameters
+    ----------
+    strips : sequence of Strip
+        The strips (their ``span`` and ``mode_shape``).
+    sections : sequence of tuple
+        Per strip ``(m', S', I')`` as returned by :func:`flat_plate_section`.
+
+    Returns
+    -------
+    ndarray, shape (P, P)
+        ``sum_m span_m U_m^T [[m', S'], [S', I']]_m U_m`` (symmetric).
+    """
     secs = [_c.SectionInertia(*map(float, s)) for s in sections]
     return np.array(_c.modal_mass([s._c for s in strips], secs))
 
 
 def cantilever_bending_shape(xi):
-    """First bending mode of a uniform clamped-free beam at ``xi in [0, 1]``, 1 at the tip."""
+    """First bending mode of a uniform clamped-free beam.
+
+    Parameters
+    ----------
+    xi : array_like
+        Spanwise position from the root, ``r / L`` in [0, 1].
+
+    Returns
+    -------
+    ndarray
+        The Euler-Bernoulli mode shape (``beta L = 1.8751``), normalised to 1 at the tip.
+    """
     return _c.cantilever_bending_shape(np.asarray(xi, dtype=float))
 
 
 def cantilever_torsion_shape(xi):
-    """First torsion mode of a uniform clamped-free shaft, ``sin(pi xi / 2)``."""
+    """First torsion mode of a uniform clamped-free shaft.
+
+    Parameters
+    ----------
+    xi : array_like
+        Spanwise position from the root, ``r / L`` in [0, 1].
+
+    Returns
+    -------
+    ndarray
+        ``sin(pi xi / 2)`` (1 at the tip).
+    """
     return _c.cantilever_torsion_shape(np.asarray(xi, dtype=float))
 
 
 def theodorsen_function(k: float) -> complex:
-    """Theodorsen's ``C(k) = H1(k) / (H1(k) + i H0(k))`` (Hankel, second kind), ``k = lambda / 2``."""
+    """Theodorsen's function.
+
+    Parameters
+    ----------
+    k : float
+        Reduced frequency on the semi-chord, ``k = w b / U = lambda / 2``, > 0.
+
+    Returns
+    -------
+    complex
+        ``C(k) = H1(k) / (H1(k) + i H0(k))`` with Hankel functions of the second kind
+        (time factor ``exp(+i w t)``).
+    """
     return _c.theodorsen_function(float(k))
 
 
 def theodorsen_coefficients(reduced_frequency: float, pitch_axis: float) -> np.ndarray:
-    """LINSUB 2x2 block of the isolated incompressible flat plate about ``pitch_axis``."""
+    """LINSUB 2x2 coefficient block of the isolated incompressible flat plate (Theodorsen).
+
+    Parameters
+    ----------
+    reduced_frequency : float
+        ``lambda = w c / V``, > 0.
+    pitch_axis : float
+        Pitch and moment axis, chord fraction from the leading edge.
+
+    Returns
+    -------
+    ndarray of complex, shape (2, 2)
+        Lift and moment due to plunge velocity and pitch in LINSUB's normalisation - the limit of
+        the cascade solver for large gap and M -> 0, used by ``aero='theodorsen'``.
+    """
     return np.array(_c.theodorsen_coefficients(float(reduced_frequency), float(pitch_axis)))
 
 
 def gap_chord_from_radius(radius: float, n_blades: int, chord: float) -> float:
-    """``s / c = 2 pi r / (N c)``."""
+    """Gap-to-chord ratio of a blade row at a radius.
+
+    Parameters
+    ----------
+    radius : float
+        [m], > 0.
+    n_blades : int
+        Number of blades, >= 1.
+    chord : float
+        [m], > 0.
+
+    Returns
+    -------
+    float
+        ``s / c = 2 pi r / (N c)``.
+    """
     return _c.gap_chord_from_radius(float(radius), int(n_blades), float(chord))
 
 
 def mac(a, b) -> float:
-    """Modal assurance criterion ``|a^H b|^2 / ((a^H a)(b^H b))``."""
+    """Modal assurance criterion of two vectors.
+
+    Parameters
+    ----------
+    a, b : array_like, shape (n,)
+        Real or complex vectors of equal length.
+
+    Returns
+    -------
+    float
+        ``|a^H b|^2 / ((a^H a)(b^H b))`` in [0, 1] (0 if either vector is zero or non-finite).
+        For the mass-weighted MAC pass ``L^T a`` and ``L^T b`` (``PkResult.mass_factor``).
+    """
     return _c.mac(np.asarray(a, dtype=complex), np.asarray(b, dtype=complex))
 
 
 def mac_matrix(reference, candidates) -> np.ndarray:
-    """MAC between the columns of ``reference`` and of ``candidates``."""
+    """MAC matrix between two sets of vectors.
+
+    Parameters
+    ----------
+    reference, candidates : array_like, shape (n, p) and (n, q)
+        Vectors as columns.
+
+    Returns
+    -------
+    ndarray, shape (p, q)
+        Entry ``(i, j) = mac(reference[:, i], candidates[:, j])``.
+    """
     return np.array(_c.mac_matrix(np.asarray(reference, dtype=complex), np.asarray(candidates, dtype=complex)))
 
 
