@@ -67,19 +67,26 @@ def _deg2rad(x):
 
 
 def _real(x, name):
-    """``float(x)``, with a ValueError naming the field for None, text or a complex value."""
-    if isinstance(x, (complex, np.complexfloating)) and np.imag(x) != 0:
-        raise ValueError(f"{name} must be a real number, got {x!r}")
+    """A real scalar as float, with a ValueError naming the field (None, text, bool, arrays, or a
+    complex value with a non-zero imaginary part)."""
+    bad = ValueError(f"{name} must be a real number, got {x!r}")
+    if x is None or isinstance(x, (str, bytes, bool, np.bool_)):
+        raise bad
     try:
-        return float(np.real(x))
-    except (TypeError, ValueError):
-        raise ValueError(f"{name} must be a real number, got {x!r}") from None
+        a = np.asarray(x)
+    except Exception:
+        raise bad from None
+    if a.ndim != 0 or a.dtype.kind not in "iufc":
+        raise bad
+    if a.dtype.kind == "c":
+        if a.imag != 0:
+            raise bad
+        a = a.real
+    return float(a)
 
 
 def _int(x, name, lo, hi=2**31 - 1):
     """An integer option in [lo, hi] (a float is accepted only when it is integral)."""
-    if isinstance(x, bool):
-        raise ValueError(f"{name} must be an integer, got {x!r}")
     v = _real(x, name)
     if not (np.isfinite(v) and v == int(v)):
         raise ValueError(f"{name} must be an integer, got {x!r}")
@@ -88,17 +95,27 @@ def _int(x, name, lo, hi=2**31 - 1):
     return int(v)
 
 
-def _matrix(x, name):
-    """A real (P, P)-shaped float array (ValueError for complex entries or more than 2 dimensions)."""
+def _numeric(x, name, what):
+    """np.asarray(x) as float64 when it holds real numbers (complex ones with zero imaginary
+    parts), else a ValueError naming the field."""
     try:
         a = np.asarray(x)
-        if np.iscomplexobj(a):
-            if np.any(np.imag(a) != 0):
-                raise ValueError(f"{name} must be real, got complex entries")
-            a = np.real(a)
-        a = np.atleast_2d(np.asarray(a, dtype=float))
-    except TypeError:
-        raise ValueError(f"{name} must be a real (P, P) matrix, got {type(x).__name__}") from None
+    except Exception:
+        raise ValueError(f"{name} must be {what}, got {type(x).__name__}") from None
+    if a.dtype.kind == "c":
+        if np.any(np.imag(a) != 0):
+            raise ValueError(f"{name} must be real, got complex entries")
+        a = np.real(a)
+    elif a.dtype.kind not in "iuf":
+        raise ValueError(f"{name} must be {what}, got {x!r}" if a.ndim == 0 else
+                         f"{name} must be {what}, got an array of dtype {a.dtype}")
+    return np.asarray(a, dtype=float)
+
+
+def _matrix(x, name):
+    """A real (P, P)-shaped float array (ValueError for None, text, complex entries or more than 2
+    dimensions)."""
+    a = np.atleast_2d(_numeric(x, name, "a real (P, P) matrix"))
     if a.ndim != 2:
         raise ValueError(f"{name} must be a (P, P) matrix, got shape {a.shape}")
     return a
@@ -108,10 +125,7 @@ def _ibpa_rad(ibpa_deg):
     """IBPAs [deg] -> 1-D radians, each finite (ValueError naming the entry)."""
     if ibpa_deg is None:
         raise ValueError("ibpa_deg must be given (IBPAs in degrees)")
-    try:
-        a = np.atleast_1d(np.asarray(ibpa_deg, dtype=float)).ravel()
-    except (TypeError, ValueError):
-        raise ValueError(f"ibpa_deg must be real numbers [deg], got {ibpa_deg!r}") from None
+    a = np.atleast_1d(_numeric(ibpa_deg, "ibpa_deg", "real numbers [deg]")).ravel()
     bad = np.flatnonzero(~np.isfinite(a))
     if bad.size:
         raise ValueError(f"ibpa_deg[{bad[0]}] must be finite [deg], got {a[bad[0]]}")

@@ -105,8 +105,11 @@ def _int(name: str, value, minimum: int = 1) -> int:
 
 
 def _float(name: str, value) -> float:
-    """A real scalar, with a ValueError naming the parameter (None, text, complex, arrays)."""
-    if isinstance(value, (bool, str, bytes)) or not isinstance(value, numbers.Real):
+    """A real scalar (also a 0-d numeric array), with a ValueError naming the parameter (None,
+    text, bool, complex, arrays)."""
+    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
+        value = value.item()
+    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, numbers.Real):
         raise ValueError(f"{name} must be a real number, got {value!r}")
     return float(value)
 

@@ -81,25 +81,35 @@ double neighbour_distance(const CascadeParams& p) {
 // the calibrated range of the default collocation (default_n_points*): outside it solve()
 // verifies the default by a second solve with 1.25 times the points
 bool default_calibrated(const CascadeParams& p) {
-    return p.mach <= 0.95 && neighbour_distance(p) >= 0.034 && p.reduced_frequency <= 5.0;
+    return p.mach <= 0.95 && neighbour_distance(p) >= 0.034 && p.reduced_frequency <= 25.0 &&
+           p.reduced_frequency * p.mach <= 15.0;
 }
 }  // namespace
 
 int default_n_points_for(const CascadeParams& p) {
-    const int base = default_n_points(p.reduced_frequency, p.mach);
+    const int base = default_n_points(p.reduced_frequency, p.mach);  // (validates lambda, M)
+    // the chordwise acoustic scale: 9 + 1.25 lambda / (1 - M^2), unclamped
+    const double need_k = std::ceil(9.0 + 1.25 * p.reduced_frequency / (1.0 - p.mach * p.mach));
+    if (!(need_k <= kMaxDefaultPoints))
+        throw InvalidArgument("n_points: the default collocation would need " + to_string_prec(need_k) + " > " +
+                              std::to_string(kMaxDefaultPoints) +
+                              " points to resolve the chordwise acoustic wavenumber scale reduced_frequency / "
+                              "(1 - mach^2) = " +
+                              to_string_prec(p.reduced_frequency / (1.0 - p.mach * p.mach)) +
+                              ": give n_points explicitly and check the convergence");
     // the error falls like exp(-4.3 d n); n = 2.5 + 6.5 / d gives <= 1e-11 (calibrated on 30
     // geometries with d from 0.034 to 0.68, M 0.3-0.9)
     const double d = neighbour_distance(p);
-    const double need = 2.5 + 6.5 / d;
+    const double need = std::ceil(2.5 + 6.5 / d);
     if (!(need <= kMaxDefaultPoints))
         throw InvalidArgument(
             "n_points: the default collocation of this cascade would need " +
-            (std::isfinite(need) ? std::to_string(static_cast<long>(std::ceil(need))) : std::string("unbounded")) +
-            " > " + std::to_string(kMaxDefaultPoints) +
+            (std::isfinite(need) && need < 1e15 ? to_string_prec(need) : std::string("more than 1e15")) + " > " +
+            std::to_string(kMaxDefaultPoints) +
             " points (the neighbouring blades' vortex images, at z = s sin(stagger) +- i sqrt(1 - M^2) s cos(stagger), "
             "are " + to_string_prec(d) + " chords from the chord line; gap_chord, stagger and mach give it): "
             "give n_points explicitly and check the convergence");
-    return static_cast<int>(std::max(static_cast<double>(base), std::ceil(need)));
+    return static_cast<int>(std::max(static_cast<double>(base), need));
 }
 
 double wrap_ibpa(double sigma) {
@@ -357,23 +367,27 @@ CascadeResult solve_at(const CascadeParams& params, const detail::SweepTable* ta
 CascadeResult solve(const CascadeParams& params, const detail::SweepTable* table, bool validated) {
     if (!validated) params.validate();
     if (params.n_points != 0 || default_calibrated(params)) return solve_at(params, table);
-    // outside the calibrated range of the default: verify it with 1.25 times the points and
-    // return the finer solve, or refuse when the two differ by more than 1e-8
-    CascadeResult coarse = solve_at(params, table);
-    const int n2 = std::min(kMaxDefaultPoints, static_cast<int>(std::ceil(1.25 * coarse.n_points)));
-    if (n2 <= coarse.n_points) return coarse;
+    // outside the calibrated range of the default: verify it by a second solve with 1.25 times
+    // the points (returning the finer one), or with 0.8 times when that would exceed the largest
+    // default, and refuse when the two differ by more than 1e-8
+    CascadeResult first = solve_at(params, table);
+    const int n1 = first.n_points;
+    const bool finer = std::ceil(1.25 * n1) <= kMaxDefaultPoints;
     CascadeParams q = params;
-    q.n_points = n2;
-    CascadeResult fine = solve_at(q, nullptr);
+    q.n_points = finer ? static_cast<int>(std::ceil(1.25 * n1)) : static_cast<int>(std::ceil(0.8 * n1));
+    CascadeResult second = solve_at(q, nullptr);
+    const CascadeResult& fine = finer ? second : first;
+    const CascadeResult& coarse = finer ? first : second;
     const double scale = fine.coefficients.cwiseAbs().maxCoeff();
     const double change = (fine.coefficients - coarse.coefficients).cwiseAbs().maxCoeff() / std::max(scale, 1e-300);
     if (!(change <= 1e-8))
         throw InvalidArgument(
-            "n_points: the default collocation (" + std::to_string(coarse.n_points) + " points) is outside its calibrated "
-            "range (mach <= 0.95, reduced_frequency <= 5, neighbouring blades >= 0.034 chords from the chord line) and "
-            "does not verify: the coefficients change by " + to_string_prec(change) + " (relative) with " +
-            std::to_string(n2) + " points; give n_points explicitly and check the convergence");
-    return fine;
+            "n_points: the default collocation (" + std::to_string(n1) + " points) is outside its calibrated range "
+            "(mach <= 0.95, reduced_frequency <= 25 with reduced_frequency * mach <= 15, neighbouring blades >= 0.034 "
+            "chords from the chord line) and does not verify: the coefficients change by " + to_string_prec(change) +
+            " (relative) between " + std::to_string(coarse.n_points) + " and " + std::to_string(fine.n_points) +
+            " points; give n_points explicitly and check the convergence");
+    return finer ? second : first;
 }
 
 CascadeResult solve_at(const CascadeParams& params, const detail::SweepTable* table) {

@@ -226,6 +226,12 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
         // reference eigenvectors: all P modes at the latest evaluated point
         Eigen::MatrixXcd ref(p, p);
         for (int k = 0; k < p; ++k) ref.col(k) = res.sweep[tk.j].root(tk.ibpa_index, k).eigenvector;
+        // mass-weighted MAC (PkResult::mass_factor): compare L^T v
+        const auto weighted = [p](const PkResult& r, const Eigen::MatrixXcd& v) -> Eigen::MatrixXcd {
+            if (r.mass_factor.rows() == p && r.mass_factor.cols() == p) return r.mass_factor.cast<cdouble>() * v;
+            return v;
+        };
+        Eigen::MatrixXcd ref_w = weighted(res.sweep[tk.j], ref);
         PkRoot best = std::abs(fa) < std::abs(fb) ? ra : rb;
         double xbest = std::abs(fa) < std::abs(fb) ? a : b;
         int side = 0;
@@ -246,7 +252,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                     const auto& e = r.root(0, k).eigenvector;
                     cand.col(k) = (e.size() == p && e.allFinite()) ? Eigen::VectorXcd(e) : Eigen::VectorXcd::Zero(p);
                 }
-                return assign_max(mac_matrix(ref, cand));
+                return assign_max(mac_matrix(ref_w, weighted(r, cand)));
             }();
             const PkRoot& rx = r.root(0, perm[static_cast<size_t>(tk.mode)]);
             if (!rx.converged) {
@@ -254,6 +260,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                 break;
             }
             for (int k = 0; k < p; ++k) ref.col(k) = r.root(0, perm[static_cast<size_t>(k)]).eigenvector;
+            ref_w = weighted(r, ref);
             const double fx = rx.eigenvalue.real();
             best = rx;
             xbest = x;

@@ -52,7 +52,7 @@ void rotor_roots(const RotorMatrices& s, const Eigen::LLT<Eigen::MatrixXd>& llt,
         cc -= li / omega;
     }
     // balanced first-order form (as pk's frozen_roots): y = L^T q with M = L L^T, state
-    // (y, y' / w_r), w_r^2 the mean |diagonal| of L^-1 K L^-T
+    // (y, y' / w_r), w_r^2 the mean |diagonal| of L^-1 K L^-T (K with the aerodynamic part)
     const Eigen::MatrixXcd lc = Eigen::MatrixXd(llt.matrixL()).cast<cdouble>();
     const auto congruence = [&](const Eigen::MatrixXcd& x) -> Eigen::MatrixXcd {
         const Eigen::MatrixXcd y = lc.triangularView<Eigen::Lower>().solve(x);

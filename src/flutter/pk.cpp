@@ -55,7 +55,8 @@ void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero
         c_ae -= aero_force.imag() / omega;
     }
     // balanced first-order form: with M = L L^T and y = L^T q, y'' + L^-1 C L^-T y' + L^-1 K L^-T y
-    // = 0, and the state (y, y' / w_r) with w_r^2 the mean |diagonal| of L^-1 K L^-T.  Its
+    // = 0, and the state (y, y' / w_r) with w_r^2 the mean |diagonal| of L^-1 K L^-T
+    // (K here includes the aerodynamic stiffness -Re A).  Its
     // eigenvalues are those of the textbook matrix [[0, I], [-M^-1 K, -M^-1 C]], but its entries
     // are all of the size of the frequencies (not of their squares, nor scaled by disparate modal
     // masses), so they come out with a relative error near machine precision.

@@ -445,8 +445,15 @@ def test_invalid_python_arguments_raise_value_error_naming_the_field():
         fl.BladeModel(mass=np.eye(2), stiffness=np.eye(2), strips=None)
     with pytest.raises(ValueError, match=r"mass must be a \(P, P\) matrix"):
         fl.BladeModel(mass=np.ones((2, 2, 2)), stiffness=np.eye(2), strips=[good])
+    with pytest.raises(ValueError, match=r"mass must be a real \(P, P\) matrix"):
+        fl.BladeModel(mass=None, stiffness=np.eye(2), strips=[good])
     m = two_mode_model()
-    for kwargs, match in [(dict(max_iter=2.7), "max_iter must be an integer"),
+    for kwargs, match in [(dict(tol=np.array(1e-6 + 1j)), "tol must be a real number"),
+                          (dict(tol="1e-6"), "tol must be a real number"),
+                          (dict(max_iter=np.True_), "max_iter must be a real number"),
+                          (dict(ibpa_deg=np.array([0.0 + 5j])), "ibpa_deg must be real"),
+                          (dict(ibpa_deg="30"), "ibpa_deg must be real numbers"),
+                          (dict(max_iter=2.7), "max_iter must be an integer"),
                           (dict(max_iter=2**40), r"max_iter must be in \[1, "),
                           (dict(threads=0), r"threads must be in \[1, 1024\]"),
                           (dict(ibpa_deg=[0.0, np.nan]), r"ibpa_deg\[1\] must be finite \[deg\]"),
@@ -454,6 +461,9 @@ def test_invalid_python_arguments_raise_value_error_naming_the_field():
         args = dict(dict(ibpa_deg=[0.0], aero=synthetic), **kwargs)
         with pytest.raises(ValueError, match=match):
             fl.pk(m, **args)
+    # numpy scalars and 0-d arrays are numbers
+    r = fl.pk(m, ibpa_deg=np.float32(30.0), tol=np.array(1e-8), max_iter=np.int64(50), aero=synthetic)
+    assert r.all_converged
 
 
 def test_boundary_callback_errors_are_value_errors():

@@ -311,6 +311,9 @@ def test_frozen_eigenvalues_errors():
 def test_patterns():
     assert np.array_equal(tf.rotor.alternate_mistuning(4, -0.1), [0.0, -0.1, 0.0, -0.1])
     assert np.array_equal(tf.rotor.alternate_mistuning(4, 0.1, zero_mean=True), [0.1, -0.1, 0.1, -0.1])
+    assert np.array_equal(tf.rotor.alternate_mistuning(4, np.array(0.1)), [0.0, 0.1, 0.0, 0.1])  # a 0-d array is a number
+    with pytest.raises(ValueError, match="amplitude must be a real number"):
+        tf.rotor.alternate_mistuning(4, "x")
     a = tf.rotor.random_mistuning(5000, 0.02, seed=3)
     assert np.array_equal(a, tf.rotor.random_mistuning(5000, 0.02, seed=3))
     assert not np.array_equal(a, tf.rotor.random_mistuning(5000, 0.02, seed=4))

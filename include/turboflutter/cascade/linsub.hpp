@@ -55,7 +55,8 @@ struct CascadeParams;
 /// for tight cascades, where the neighbouring blades' vortices (at z = +-s sin(theta) +-
 /// i B s cos(theta), B = sqrt(1 - M^2)) come close to the chord [0, 1] at a distance d and the
 /// error falls like exp(-4.3 d n): at least 2.5 + 6.5 / d.  Aims at <= 1e-11 relative error
-/// (measured).  Throws InvalidArgument (naming n_points) when that exceeds 1024 points.
+/// (measured).  Throws InvalidArgument (naming n_points) when either rule asks for more than 1024
+/// points.
 int default_n_points_for(const CascadeParams& params);
 
 /// Inputs of one cascade solve.  Angles in radians.
@@ -96,11 +97,14 @@ std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, doubl
                                          double reduced_frequency);
 
 /// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix.  With n_points = 0 and
-/// the inputs outside the default's calibrated range (M <= 0.95, lambda <= 5, neighbouring-blade
-/// images >= 0.034 chords from the chord line) the default is verified by a second solve with
-/// 1.25 times the points: the finer result is returned when the two agree to 1e-8, otherwise
+/// the inputs outside the default's calibrated range (M <= 0.95, lambda <= 25 with lambda M <= 15,
+/// neighbouring-blade images >= 0.034 chords from the chord line; measured there to <= 1e-12) the
+/// default is verified by a second solve with 1.25 times the points (0.8 times when that would
+/// exceed 1024): the finer result is returned when the two agree to 1e-8, otherwise
 /// InvalidArgument (naming n_points) is thrown - e.g. close to M = 1, where the subsonic
-/// collocation converges slowly, and at lambda M above ~40.  An explicit n_points is used as given.
+/// collocation converges slowly, and from lambda M of about 30 on, where it does not converge
+/// (README, "Known limit").  Outside the calibrated range a sweep thus costs two solves per
+/// point.  An explicit n_points is used as given.
 CascadeResult linsub(const CascadeParams& params);
 
 /// Conventional aerodynamic matrix H_am of eq. 4.14 about `params.pitch_axis`:

@@ -10,6 +10,11 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#if defined(__has_include)
+#if __has_include(<version>)
+#include <version>  // __cpp_lib_to_chars
+#endif
+#endif
 #include <stdexcept>
 #include <string>
 #include <system_error>
@@ -29,9 +34,22 @@ namespace detail {
 template <class T>
 std::string to_string_prec(const T& v) {
     if constexpr (std::is_floating_point_v<T>) {
+#if defined(__cpp_lib_to_chars) && __cpp_lib_to_chars >= 201611L
         char buf[64];
-        const auto r = std::to_chars(buf, buf + sizeof buf, static_cast<double>(v));
+        const auto r = std::to_chars(buf, buf + sizeof buf, v);
         if (r.ec == std::errc()) return std::string(buf, r.ptr);
+#else
+        // (standard libraries without floating-point to_chars) the first of 15..17 significant
+        // digits that reads back exactly
+        for (int prec = 15; prec <= 17; ++prec) {
+            std::ostringstream os;
+            os.precision(prec);
+            os << v;
+            std::istringstream is(os.str());
+            T back{};
+            if (prec == 17 || ((is >> back) && back == v)) return os.str();
+        }
+#endif
     }
     std::ostringstream os;
     os.precision(17);

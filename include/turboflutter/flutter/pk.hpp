@@ -155,7 +155,7 @@ Eigen::MatrixXcd generalized_aero_force(const BladeModel& model, double omega, d
 /// Eigenvalues (2P) and modal parts of the eigenvectors (P x 2P) of the frozen-frequency
 /// state matrix of eq. 6.10 for a given generalized force A evaluated at w > 0.  Solved in the
 /// balanced form (mass-orthonormal coordinates y = L^T q, M = L L^T, and the state (y, y'/w_r)
-/// with w_r a mean structural frequency): the same eigenvalues, to near machine precision also
+/// with w_r^2 the mean |diagonal| of L^-1 (K - Re A) L^-T): the same eigenvalues, to near machine precision also
 /// for kHz modes with disparate modal masses.
 void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero_force, double omega,
                   Eigen::VectorXcd& eigenvalues, Eigen::MatrixXcd& eigenvectors);

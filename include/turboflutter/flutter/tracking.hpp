@@ -2,7 +2,10 @@
 /// \file tracking.hpp
 /// Mode tracking by eigenvector correlation (MAC) with a one-to-one assignment.
 ///
-/// MAC(a, b) = |a^H b|^2 / ((a^H a)(b^H b)) in [0, 1] (plain, unweighted modal coordinates).
+/// MAC(a, b) = |a^H b|^2 / ((a^H a)(b^H b)) in [0, 1] (mac(), mac_matrix(): of the vectors as
+/// given).  track_ibpa, track_sweep, p-k's MAC selection and the flutter boundary's refinement
+/// compare modal vectors by the mass-weighted MAC, the MAC of L^T a and L^T b with M = L L^T
+/// (PkResult::mass_factor), which does not depend on how the modal coordinates are scaled.
 /// The assignment maximises the summed MAC over all one-to-one pairings (Hungarian algorithm),
 /// so two curves can never be given the same mode.
 

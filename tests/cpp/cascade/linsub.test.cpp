@@ -259,9 +259,45 @@ TEST_CASE("default n_points beyond its calibrated range: tight cascades converge
     p.mach = 0.999;
     p.reduced_frequency = 0.244;
     REQUIRE_THROWS_WITH(linsub(p), Catch::Contains("n_points") && Catch::Contains("does not verify"));
+    // the acoustic-scale rule beyond 1024 points (M = 0.99, lambda = 20): refused before any solve
+    p.mach = 0.99;
+    p.reduced_frequency = 20.0;
+    p.gap_chord = 1.0;
+    p.stagger = 30.0 * kDeg;
+    REQUIRE_THROWS_WITH(default_n_points_for(p), Catch::Contains("n_points") && Catch::Contains("> 1024"));
     // an explicit n_points is taken as given
     p.n_points = 64;
     CHECK_NOTHROW(linsub(p));
+}
+
+TEST_CASE("default n_points in its extended calibrated range (lambda 5-25, lambda M <= 15)", "[cascade][convergence]") {
+    // the range in which linsub takes the default without a verification solve: seeded random
+    // cascades against a reference with 1.5 times the points plus 8
+    std::mt19937 rng(2027);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    while (checked < 12) {
+        CascadeParams p;
+        p.gap_chord = 0.4 + 2.6 * u(rng);
+        p.stagger = (-70.0 + 140.0 * u(rng)) * kDeg;
+        p.mach = 0.95 * u(rng);
+        p.reduced_frequency = 5.0 + 20.0 * u(rng);
+        p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+        if (p.reduced_frequency * p.mach > 15.0) continue;
+        CascadeResult d;
+        try {
+            d = linsub(p);
+        } catch (const turboflutter::InvalidArgument&) {
+            continue;  // an exact resonance (practically never)
+        }
+        if (d.n_points > 120) continue;  // keep the references affordable
+        p.n_points = 3 * d.n_points / 2 + 8;
+        const Coeff5 fine = linsub(p).coefficients;
+        INFO("s=" << p.gap_chord << " th=" << p.stagger / kDeg << " M=" << p.mach << " lam=" << p.reduced_frequency
+                  << " sig=" << p.ibpa / kDeg << " n=" << d.n_points);
+        CHECK(maxdiff(d.coefficients, fine) <= 1e-10 * fine.cwiseAbs().maxCoeff());
+        ++checked;
+    }
 }
 
 TEST_CASE("sigma -> sigma + 2 pi invariance and wrapping", "[cascade]") {
