@@ -582,12 +582,12 @@ void SmithKernel::setup_tail(Lattice& L) const {
         double scale = 0.0, zp = 1.0;
         for (std::size_t m = 0; m < c.size(); ++m, zp *= zh2)
             scale = std::max(scale, std::max(std::norm(c[m]), std::norm(d[m])) * zp);
-        std::size_t keep = c.size();
-        zp = std::pow(zh2, static_cast<double>(c.size() - 1));
-        while (keep > 1 && std::max(std::norm(c[keep - 1]), std::norm(d[keep - 1])) * zp < 1e-38 * scale) {
-            --keep;
-            zp /= zh2;
-        }
+        // (scanned upwards: zh^(2m) underflows to 0 for the largest m when zh is small, which
+        // must drop those terms, not every term)
+        std::size_t keep = 1;
+        zp = 1.0;
+        for (std::size_t m = 0; m < c.size(); ++m, zp *= zh2)
+            if (std::max(std::norm(c[m]), std::norm(d[m])) * zp >= 1e-38 * scale) keep = m + 1;
         c.resize(keep);
         d.resize(keep);
     }
@@ -1018,7 +1018,11 @@ SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
                 out.k.push_back(b.kappa);
             }
         }
-        // poles of 1/N at beta_p = -lambda sin +- i lambda cos
+        // poles of 1/N at beta_p = -lambda sin +- i lambda cos; of the four (pole, branch) pairs
+        // two have residues that vanish analytically: their rounding-level weights (~1e-17) are
+        // dropped, since their exponents can grow like exp(2.2 lambda |z|) (at stagger 30 deg,
+        // M = 0.9) and would swamp D(z) at large lambda |z|
+        const std::size_t first_pole = out.w.size();
         for (int sgn = -1; sgn <= 1; sgn += 2) {
             const cdouble bp(-lambda_ * sin_, sgn * lambda_ * cos_);
             const cdouble rho = bp - beta_c_;
@@ -1036,6 +1040,17 @@ SmithKernel::LogRep SmithKernel::log_rep_uncached(double zext) const {
                 out.k.push_back(kI * (alpha * cos_ + bp * sin_));
             }
         }
+        double wmax = 0.0;
+        for (std::size_t i = first_pole; i < out.w.size(); ++i) wmax = std::max(wmax, std::abs(out.w[i]));
+        std::size_t kept = first_pole;
+        for (std::size_t i = first_pole; i < out.w.size(); ++i)
+            if (std::abs(out.w[i]) > 1e-12 * wmax) {
+                out.w[kept] = out.w[i];
+                out.k[kept] = out.k[i];
+                ++kept;
+            }
+        out.w.resize(kept);
+        out.k.resize(kept);
     };
     std::vector<double> xr, xi, er, ei;
     auto eval = [&](const LogRep& ex, double z) {

@@ -101,10 +101,8 @@ std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, doubl
 /// neighbouring-blade images >= 0.034 chords from the chord line; measured there to <= 1e-12) the
 /// default is verified by a second solve with 1.25 times the points (0.8 times when that would
 /// exceed 1024): the finer result is returned when the two agree to 1e-8, otherwise
-/// InvalidArgument (naming n_points) is thrown - e.g. close to M = 1, where the subsonic
-/// collocation converges slowly, and from lambda M of about 30 on, where it does not converge
-/// (README, "Known limit").  Outside the calibrated range a sweep thus costs two solves per
-/// point.  An explicit n_points is used as given.
+/// InvalidArgument (naming n_points) is thrown.  Outside the calibrated range a sweep thus costs
+/// two solves per point.  An explicit n_points is used as given.
 CascadeResult linsub(const CascadeParams& params);
 
 /// Conventional aerodynamic matrix H_am of eq. 4.14 about `params.pitch_axis`:

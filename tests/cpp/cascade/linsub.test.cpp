@@ -254,11 +254,18 @@ TEST_CASE("default n_points beyond its calibrated range: tight cascades converge
     REQUIRE_THROWS_AS(linsub(p), turboflutter::InvalidArgument);
     REQUIRE_THROWS_WITH(linsub(p), Catch::Contains("n_points") && Catch::Contains("> 1024"));
     REQUIRE_THROWS_WITH(default_n_points_for(p), Catch::Contains("n_points"));
-    // M = 0.999 (outside the calibration M <= 0.95): the default does not verify and is refused
+    // M = 0.97 (outside the calibration M <= 0.95): verified by a second solve with 1.25 times
+    // the points, which is returned, and converged
     p.stagger = 55.0 * kDeg;
-    p.mach = 0.999;
-    p.reduced_frequency = 0.244;
-    REQUIRE_THROWS_WITH(linsub(p), Catch::Contains("n_points") && Catch::Contains("does not verify"));
+    p.mach = 0.97;
+    p.reduced_frequency = 0.5;
+    const int n_default = default_n_points_for(p);
+    const CascadeResult v = linsub(p);
+    CHECK(v.n_points == static_cast<int>(std::ceil(1.25 * n_default)));
+    q = p;
+    q.n_points = 2 * v.n_points;
+    const Coeff5 ref = linsub(q).coefficients;
+    CHECK(maxdiff(v.coefficients, ref) <= 1e-11 * ref.cwiseAbs().maxCoeff());
     // the acoustic-scale rule beyond 1024 points (M = 0.99, lambda = 20): refused before any solve
     p.mach = 0.99;
     p.reduced_frequency = 20.0;
@@ -438,7 +445,7 @@ TEST_CASE("IBPA sweeps with the tabulated kernel tails agree with single solves"
     };
     const Case cases[] = {{0.75, 55.0, 0.18, 0.244, 0}, {1.0, 45.0, 0.7, 0.5, 0}, {0.3, 70.0, 0.5, 1.0, 0},
                           {3.0, 10.0, 0.9, 2.0, 0},    {0.6, -30.0, 0.8, 5.0, 0}, {0.75, 55.0, 0.18, 0.0, 20},
-                          {1.5, 20.0, 0.0, 0.7, 12},   {1.0, 0.0, 0.5, 80.0, 143}};  // (lambda 80: no usable table; beyond the verified default)
+                          {1.5, 20.0, 0.0, 0.7, 12},   {1.0, 0.0, 0.5, 80.0, 143}};  // (lambda 80: no usable table)
     std::vector<double> ibpa;
     for (int i = 0; i < static_cast<int>(kSweepTableMin) + 12; ++i) ibpa.push_back((-179.3 + 5.9 * i) * kDeg);
     for (const Case& c : cases) {

@@ -36,6 +36,23 @@ TEST_CASE("kernel equals a brute-force sum of 1e6 harmonics", "[cascade][kernel]
     }
 }
 
+TEST_CASE("kernel near z = 0 at high reduced frequency equals the brute-force sum", "[cascade][kernel]") {
+    // a long window of exact harmonics (a' > 200) makes the Hurwitz region |z| < z_h tiny; the
+    // trimming of its power series must survive z_h^(2m) underflowing to zero (it dropped every
+    // term but the first, a 20-30 % error of the collocation matrix, from lambda ~ 80 at M = 0.5)
+    struct Case { double s, th, M, lam, sig; };
+    for (const Case& c : {Case{1.0, 0, 0.5, 79.8, 30.0}, Case{1.0, 0, 0.5, 100.0, -75.0}, Case{3.0, 0, 0.3, 100.0, 30.0},
+                          Case{1.0, 20, 0.6, 60.0, 150.0}}) {
+        const SmithKernel k(c.s, c.th * kDeg, c.M, c.lam, c.sig * kDeg);
+        for (double z : {-0.005, -0.002, -0.001, 0.001, 0.002, 0.005}) {
+            const cd v = k.value(z);
+            const cd b = k.partial_sum(z, 200000);  // the terms decay like exp(-7 |j z|): converged
+            INFO("case s=" << c.s << " M=" << c.M << " lam=" << c.lam << " z=" << z << " v=" << v << " b=" << b);
+            CHECK(std::abs(v - b) <= 1e-12 * std::abs(b));
+        }
+    }
+}
+
 TEST_CASE("kernel: Cauchy coefficient sqrt(1-M^2)/(2 pi) and a log singularity without a jump", "[cascade][kernel]") {
     const SmithKernel k(0.75, 55 * kDeg, 0.5, 0.8, 0.4);
     auto H = [&](double z) { return k.value(z) - k.cauchy_coefficient() / z - k.log_coefficient(z) * std::log(std::abs(z)); };
@@ -67,6 +84,15 @@ TEST_CASE("log coefficient is a property of the isolated blade (independent of s
     for (double z : {-0.8, 0.1, 0.9}) {
         CHECK(std::abs(a.log_coefficient(z) - b.log_coefficient(z)) < 1e-12);
         CHECK(std::abs(a.log_coefficient(z) - c.log_coefficient(z)) < 1e-12);
+    }
+    // the same at high lambda |z| and M = 0.9 (there the vanishing pole residues of the branch-cut
+    // representation, at rounding level, multiplied exponentials growing like exp(2.2 lambda |z|))
+    const SmithKernel h0(1.0, 0.0, 0.9, 30.0, 0.7), h1(1.0, 30 * kDeg, 0.9, 30.0, 0.7), h2(0.6, -40 * kDeg, 0.9, 30.0, -1.0);
+    for (double z : {-0.9, -0.5, 0.5, 0.8, 0.95}) {
+        const cd ref = h0.log_coefficient(z);
+        INFO("z " << z << " D " << ref << " stagger 30: " << h1.log_coefficient(z) << " stagger -40: " << h2.log_coefficient(z));
+        CHECK(std::abs(h1.log_coefficient(z) - ref) < 1e-10 * std::abs(ref));
+        CHECK(std::abs(h2.log_coefficient(z) - ref) < 1e-10 * std::abs(ref));
     }
     // incompressible: -(i lambda / 2 pi) exp(-i lambda z) (wake of the bound vortex)
     const SmithKernel d(0.9, 20 * kDeg, 0.0, 1.7, 0.5);
