@@ -228,10 +228,11 @@ def linsub(
         Number of collocation points (>= 2).  None (default) selects the converged default:
         ceil(9 + 1.25 lambda / (1 - M^2)), raised for tight cascades whose neighbouring blades
         come close to the chord (``_core.cascade.default_n_points_for``); it aims at 1e-11
-        relative error.  Outside its calibrated range (mach <= 0.95, reduced_frequency <= 5,
-        neighbouring blades' images >= 0.034 chords from the chord line) the default is verified
-        by a second solve with 1.25 times the points and a ValueError naming ``n_points`` is
-        raised when the two differ by more than 1e-8 or more than 1024 points would be needed.
+        relative error.  Outside its calibrated range (mach <= 0.95, reduced_frequency <= 25 with
+        reduced_frequency * mach <= 15, neighbouring blades' images >= 0.034 chords from the chord
+        line) the default is verified by a second solve with 1.25 times the points (0.8 times near
+        the 1024-point cap) and a ValueError naming ``n_points`` is raised when the two differ by
+        more than 1e-8 or more than 1024 points would be needed.
     pitch_axis : float, optional
         Pitch and moment axis as a chord fraction from the leading edge (LINSUB: 0), in [-1e4, 1e4].
     kernel : {"auto", "smith", "whitehead"}, optional
