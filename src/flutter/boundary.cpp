@@ -227,11 +227,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
         Eigen::MatrixXcd ref(p, p);
         for (int k = 0; k < p; ++k) ref.col(k) = res.sweep[tk.j].root(tk.ibpa_index, k).eigenvector;
         // mass-weighted MAC (PkResult::mass_factor): compare L^T v
-        const auto weighted = [p](const PkResult& r, const Eigen::MatrixXcd& v) -> Eigen::MatrixXcd {
-            if (r.mass_factor.rows() == p && r.mass_factor.cols() == p) return r.mass_factor.cast<cdouble>() * v;
-            return v;
-        };
-        Eigen::MatrixXcd ref_w = weighted(res.sweep[tk.j], ref);
+        Eigen::MatrixXcd ref_w = detail::mac_coordinates(res.sweep[tk.j].mass_factor, ref);
         PkRoot best = std::abs(fa) < std::abs(fb) ? ra : rb;
         double xbest = std::abs(fa) < std::abs(fb) ? a : b;
         int side = 0;
@@ -252,7 +248,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                     const auto& e = r.root(0, k).eigenvector;
                     cand.col(k) = (e.size() == p && e.allFinite()) ? Eigen::VectorXcd(e) : Eigen::VectorXcd::Zero(p);
                 }
-                return assign_max(mac_matrix(ref_w, weighted(r, cand)));
+                return assign_max(mac_matrix(ref_w, detail::mac_coordinates(r.mass_factor, cand)));
             }();
             const PkRoot& rx = r.root(0, perm[static_cast<size_t>(tk.mode)]);
             if (!rx.converged) {
@@ -260,7 +256,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                 break;
             }
             for (int k = 0; k < p; ++k) ref.col(k) = r.root(0, perm[static_cast<size_t>(k)]).eigenvector;
-            ref_w = weighted(r, ref);
+            ref_w = detail::mac_coordinates(r.mass_factor, ref);
             const double fx = rx.eigenvalue.real();
             best = rx;
             xbest = x;

@@ -23,7 +23,6 @@ using turboflutter::detail::to_string_prec;
 namespace {
 using ::turboflutter::detail::kPi;
 
-using detail::normalise;
 
 struct RotorMatrices {
     Eigen::MatrixXd m, k, c;
@@ -51,20 +50,9 @@ void rotor_roots(const RotorMatrices& s, const Eigen::LLT<Eigen::MatrixXd>& llt,
         kk -= lr;
         cc -= li / omega;
     }
-    // balanced first-order form (as pk's frozen_roots): y = L^T q with M = L L^T, state
-    // (y, y' / w_r), w_r^2 the mean |diagonal| of L^-1 K L^-T (K with the aerodynamic part)
-    const Eigen::MatrixXcd lc = Eigen::MatrixXd(llt.matrixL()).cast<cdouble>();
-    const auto congruence = [&](const Eigen::MatrixXcd& x) -> Eigen::MatrixXcd {
-        const Eigen::MatrixXcd y = lc.triangularView<Eigen::Lower>().solve(x);
-        return lc.triangularView<Eigen::Lower>().solve(y.transpose()).transpose();
-    };
-    const Eigen::MatrixXcd kt = congruence(kk), ct = congruence(cc);
-    double wr = std::sqrt(kt.diagonal().cwiseAbs().mean());
-    if (!(wr > 0) || !std::isfinite(wr)) wr = 1.0;
-    Eigen::MatrixXcd a = Eigen::MatrixXcd::Zero(2 * n, 2 * n);
-    a.topRightCorner(n, n) = wr * Eigen::MatrixXcd::Identity(n, n);
-    a.bottomLeftCorner(n, n) = -kt / wr;
-    a.bottomRightCorner(n, n) = -ct;
+    // balanced first-order form (detail::balanced_state_matrix, as pk's frozen_roots)
+    const Eigen::MatrixXd lower = llt.matrixL();
+    const Eigen::MatrixXcd a = detail::balanced_state_matrix(lower, kk, cc);
     Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(a, true);
     if (es.info() != Eigen::Success) throw std::runtime_error("complex eigenvalue solver failed");
     std::vector<int> idx;
@@ -76,8 +64,7 @@ void rotor_roots(const RotorMatrices& s, const Eigen::LLT<Eigen::MatrixXd>& llt,
     vec.clear();
     for (int j : idx) {
         ev.push_back(es.eigenvalues()(j));
-        const Eigen::VectorXcd q = lc.adjoint().triangularView<Eigen::Upper>().solve(es.eigenvectors().col(j).head(n));
-        vec.push_back(normalise(q));  // q = L^-T y
+        vec.push_back(detail::modal_from_balanced(lower, es.eigenvectors().col(j).head(n)));
     }
 }
 

@@ -28,7 +28,6 @@ using ::turboflutter::detail::kPi;
 // (a power of 2; each later pass halves the spacing)
 constexpr size_t kSeedStride = 4;
 
-using detail::normalise;
 
 }  // namespace
 
@@ -54,34 +53,16 @@ void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero
         k_ae -= aero_force.real();
         c_ae -= aero_force.imag() / omega;
     }
-    // balanced first-order form: with M = L L^T and y = L^T q, y'' + L^-1 C L^-T y' + L^-1 K L^-T y
-    // = 0, and the state (y, y' / w_r) with w_r^2 the mean |diagonal| of L^-1 K L^-T
-    // (K here includes the aerodynamic stiffness -Re A).  Its
-    // eigenvalues are those of the textbook matrix [[0, I], [-M^-1 K, -M^-1 C]], but its entries
-    // are all of the size of the frequencies (not of their squares, nor scaled by disparate modal
-    // masses), so they come out with a relative error near machine precision.
-    Eigen::LLT<Eigen::MatrixXd> llt(structure.mass);
-    const auto L = llt.matrixL();
-    const auto congruence = [&](const Eigen::MatrixXd& x) -> Eigen::MatrixXd {
-        const Eigen::MatrixXd y = L.solve(x);                    // L^-1 X
-        return L.solve(y.transpose()).transpose();               // L^-1 X L^-T
-    };
-    const Eigen::MatrixXd kt = congruence(k_ae), ct = congruence(c_ae);
-    double wr = std::sqrt(kt.diagonal().cwiseAbs().mean());
-    if (!(wr > 0) || !std::isfinite(wr)) wr = 1.0;
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(2 * p, 2 * p);
-    a.topRightCorner(p, p) = wr * Eigen::MatrixXd::Identity(p, p);
-    a.bottomLeftCorner(p, p) = -kt / wr;
-    a.bottomRightCorner(p, p) = -ct;
-    Eigen::EigenSolver<Eigen::MatrixXd> es(a, true);
+    // balanced first-order form (detail::balanced_state_matrix): the same eigenvalues as
+    // [[0, I], [-M^-1 K, -M^-1 C]] (K and C here include the aerodynamic parts), to near machine
+    // precision also for kHz modes with disparate modal masses
+    const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(structure.mass).matrixL();
+    Eigen::EigenSolver<Eigen::MatrixXd> es(detail::balanced_state_matrix(lower, k_ae, c_ae), true);
     if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalue solver of the state matrix failed");
     eigenvalues = es.eigenvalues();
     eigenvectors.resize(p, 2 * p);
-    const Eigen::MatrixXcd lt = Eigen::MatrixXd(llt.matrixU()).cast<cdouble>();  // L^T: q = L^-T y
-    for (Eigen::Index j = 0; j < 2 * p; ++j) {
-        const Eigen::VectorXcd q = lt.triangularView<Eigen::Upper>().solve(es.eigenvectors().col(j).head(p));
-        eigenvectors.col(j) = normalise(q);
-    }
+    for (Eigen::Index j = 0; j < 2 * p; ++j)
+        eigenvectors.col(j) = detail::modal_from_balanced(lower, es.eigenvectors().col(j).head(p));
 }
 
 void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenvalues,
@@ -156,8 +137,8 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     Eigen::VectorXcd ev;
     Eigen::MatrixXcd vec;
     // coordinates of the mass-weighted MAC (PkResult::mass_factor): L^T q
-    const Eigen::MatrixXcd wf = Eigen::MatrixXd(Eigen::LLT<Eigen::MatrixXd>(model.structure.mass).matrixU()).cast<cdouble>();
-    const Eigen::MatrixXcd v0w = wf * v0;
+    const Eigen::MatrixXd wf = detail::mass_factor(model.structure.mass);
+    const Eigen::MatrixXcd v0w = detail::mac_coordinates(wf, v0);
     for (int it = 1; it <= max_iter; ++it) {
         try {
             const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, aero);
@@ -182,8 +163,8 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
             // some roots are not oscillatory (a pair went real, e.g. beyond a flutter point), the
             // branches assigned to the zero columns have no root and fail below
             Eigen::MatrixXcd cand = Eigen::MatrixXcd::Zero(p, p);
-            for (int k = 0; k < std::min(n_osc, p); ++k) cand.col(k) = wf * vec.col(osc[static_cast<size_t>(k)]);
-            const int col = assign_max(mac_matrix(v0w, cand))[static_cast<size_t>(branch)];
+            for (int k = 0; k < std::min(n_osc, p); ++k) cand.col(k) = vec.col(osc[static_cast<size_t>(k)]);
+            const int col = assign_max(mac_matrix(v0w, detail::mac_coordinates(wf, cand)))[static_cast<size_t>(branch)];
             best = col < n_osc ? osc[static_cast<size_t>(col)] : -1;
         }
         root.iterations = it;
@@ -289,7 +270,7 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
 
     PkResult res;
     res.ibpa = ibpa;
-    res.mass_factor = Eigen::MatrixXd(Eigen::LLT<Eigen::MatrixXd>(model.structure.mass).matrixU());
+    res.mass_factor = detail::mass_factor(model.structure.mass);
     res.n_modes = model.n_modes();
     res.n_strips = model.n_strips();
     const int p = res.n_modes;

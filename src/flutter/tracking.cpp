@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/tracking.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/flutter/detail/common.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -87,11 +88,7 @@ std::vector<int> assign_max(const Eigen::Ref<const Eigen::MatrixXd>& score) {
 namespace {
 
 // the vectors in the coordinates of the mass-weighted MAC (L^T v), or as they are
-Eigen::MatrixXcd weighted(const PkResult& r, const Eigen::MatrixXcd& v) {
-    if (r.mass_factor.rows() == v.rows() && r.mass_factor.cols() == v.rows())
-        return r.mass_factor.cast<std::complex<double>>() * v;
-    return v;
-}
+Eigen::MatrixXcd weighted(const PkResult& r, const Eigen::MatrixXcd& v) { return detail::mac_coordinates(r.mass_factor, v); }
 
 // the (weighted) eigenvectors of IBPA i, `fallback` (weighted) columns where a root has none
 Eigen::MatrixXcd vectors_of(const PkResult& r, int i, const Eigen::MatrixXcd& fallback) {

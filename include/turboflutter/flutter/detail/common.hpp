@@ -2,6 +2,7 @@
 /// \file common.hpp
 /// Helpers shared by the flutter sources (internal).
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <atomic>
@@ -28,6 +29,51 @@ inline Eigen::VectorXcd normalise(const Eigen::VectorXcd& v) {
     if (!(a > 0)) return v;
     Eigen::VectorXcd out = v * (std::conj(v(imax)) / a);
     return out / out.norm();
+}
+
+/// Upper Cholesky factor L^T of a modal mass M = L L^T (PkResult::mass_factor).
+inline Eigen::MatrixXd mass_factor(const Eigen::MatrixXd& mass) {
+    return Eigen::MatrixXd(Eigen::LLT<Eigen::MatrixXd>(mass).matrixU());
+}
+
+/// Modal vectors (columns) in the coordinates of the mass-weighted MAC: L^T v with L^T =
+/// `factor` (PkResult::mass_factor), or v as it is when the factor is empty or of another size.
+inline Eigen::MatrixXcd mac_coordinates(const Eigen::MatrixXd& factor, const Eigen::MatrixXcd& v) {
+    if (factor.rows() == v.rows() && factor.cols() == v.rows()) return factor.cast<std::complex<double>>() * v;
+    return v;
+}
+
+/// Balanced first-order state matrix of M q'' + C q' + K q = 0 (real or complex K, C), given
+/// the lower Cholesky factor L of M = L L^T: with y = L^T q, y'' + L^-1 C L^-T y' + L^-1 K L^-T y
+/// = 0, and the state (y, y' / w_r), w_r^2 the mean |diagonal| of L^-1 K L^-T (1 if that is zero).
+/// Its eigenvalues are those of the textbook matrix [[0, I], [-M^-1 K, -M^-1 C]], but its entries
+/// are all of the size of the frequencies (not of their squares, nor scaled by disparate modal
+/// masses), so they come out with a relative error near machine precision.  The modal part of an
+/// eigenvector is q = L^-T y (modal_from_balanced).
+template <class Matrix>
+Matrix balanced_state_matrix(const Eigen::MatrixXd& lower, const Matrix& k, const Matrix& c) {
+    using Scalar = typename Matrix::Scalar;
+    const Matrix l = lower.cast<Scalar>();
+    const auto congruence = [&](const Matrix& x) -> Matrix {
+        const Matrix y = l.template triangularView<Eigen::Lower>().solve(x);           // L^-1 X
+        return l.template triangularView<Eigen::Lower>().solve(y.transpose()).transpose();  // L^-1 X L^-T
+    };
+    const Matrix kt = congruence(k), ct = congruence(c);
+    double wr = std::sqrt(kt.diagonal().cwiseAbs().mean());
+    if (!(wr > 0) || !std::isfinite(wr)) wr = 1.0;
+    const Eigen::Index n = k.rows();
+    Matrix a = Matrix::Zero(2 * n, 2 * n);
+    a.topRightCorner(n, n) = wr * Matrix::Identity(n, n);
+    a.bottomLeftCorner(n, n) = -kt / wr;
+    a.bottomRightCorner(n, n) = -ct;
+    return a;
+}
+
+/// Modal vector q = L^-T y from the head y (length P) of an eigenvector of
+/// balanced_state_matrix, normalised (normalise()).
+inline Eigen::VectorXcd modal_from_balanced(const Eigen::MatrixXd& lower, const Eigen::VectorXcd& y) {
+    const Eigen::MatrixXcd lt = lower.transpose().cast<std::complex<double>>();
+    return normalise(lt.triangularView<Eigen::Upper>().solve(y));
 }
 
 /// Step rule of the p-k frequency iteration (eq. 6.12) on the residual r(w) = Im s(w) - w:
