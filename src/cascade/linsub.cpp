@@ -55,6 +55,13 @@ std::string kernel_name(Kernel k) {
     return "auto";
 }
 
+namespace {
+// 9 + 1.25 lambda / (1 - M^2) rounded up, at least 8, unclamped (default_n_points)
+double acoustic_points(double reduced_frequency, double mach) {
+    return std::max(8.0, std::ceil(9.0 + 1.25 * reduced_frequency / (1.0 - mach * mach)));
+}
+}  // namespace
+
 int default_n_points(double reduced_frequency, double mach) {
     // The solution varies along the chord on the scale of the acoustic wavenumbers, about
     // lambda / (1 - M^2), and the collocation error falls super-geometrically once n_points
@@ -65,8 +72,7 @@ int default_n_points(double reduced_frequency, double mach) {
     require(reduced_frequency >= 0.0, "reduced_frequency", ">= 0", reduced_frequency);
     require_finite(mach, "mach");
     require(mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
-    const double k = reduced_frequency / (1.0 - mach * mach);
-    return static_cast<int>(std::min(static_cast<double>(kMaxDefaultPoints), std::max(8.0, std::ceil(9.0 + 1.25 * k))));
+    return static_cast<int>(std::min(static_cast<double>(kMaxDefaultPoints), acoustic_points(reduced_frequency, mach)));
 }
 
 namespace {
@@ -88,8 +94,7 @@ bool default_calibrated(const CascadeParams& p) {
 
 int default_n_points_for(const CascadeParams& p) {
     const int base = default_n_points(p.reduced_frequency, p.mach);  // (validates lambda, M)
-    // the chordwise acoustic scale: 9 + 1.25 lambda / (1 - M^2), unclamped
-    const double need_k = std::ceil(9.0 + 1.25 * p.reduced_frequency / (1.0 - p.mach * p.mach));
+    const double need_k = acoustic_points(p.reduced_frequency, p.mach);  // (base unclamped)
     if (!(need_k <= kMaxDefaultPoints))
         throw InvalidArgument("n_points: the default collocation would need " + to_string_prec(need_k) + " > " +
                               std::to_string(kMaxDefaultPoints) +
