@@ -62,12 +62,14 @@ void bind_cascade(py::module_& m) {
         .def_readwrite("n_points", &tc::CascadeParams::n_points, "collocation points (>= 2); 0: default")
         .def_readwrite("pitch_axis", &tc::CascadeParams::pitch_axis, "pitch/moment axis, chord fraction")
         .def_readwrite("kernel", &tc::CascadeParams::kernel)
+        .def_readwrite("series_tol", &tc::CascadeParams::series_tol,
+                       "relative summation target of the kernel series, in [1e-13, 1e-6]")
         .def("validate", &tc::CascadeParams::validate, "Raise ValueError for invalid inputs.")
         .def("__repr__", [](const tc::CascadeParams& p) {
             return py::str("CascadeParams(gap_chord={}, stagger={}, mach={}, reduced_frequency={}, ibpa={}, "
-                           "n_points={}, pitch_axis={}, kernel='{}')")
+                           "n_points={}, pitch_axis={}, kernel='{}', series_tol={})")
                 .format(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, p.ibpa, p.n_points,
-                        p.pitch_axis, tc::kernel_name(p.kernel));
+                        p.pitch_axis, tc::kernel_name(p.kernel), p.series_tol);
         });
 
     py::class_<tc::CascadeResult>(m, "CascadeResult", "Result of one cascade solve (angles in radians).")

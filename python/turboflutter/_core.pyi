@@ -30,6 +30,7 @@ class _CascadeModule(ModuleType):
         n_points: int
         pitch_axis: float
         kernel: "_CascadeModule.Kernel"
+        series_tol: float
         def __init__(self) -> None: ...
         def validate(self) -> None: ...
 

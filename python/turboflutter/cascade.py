@@ -208,6 +208,7 @@ def linsub(
     n_points: Optional[int] = None,
     pitch_axis: float = 0.0,
     kernel: str = "auto",
+    series_tol: float = 1e-13,
 ) -> CascadeResult:
     """Unsteady coefficients of a subsonic flat-plate cascade (LINSUB's 5x5 matrix).
 
@@ -238,6 +239,10 @@ def linsub(
     kernel : {"auto", "smith", "whitehead"}, optional
         Kernel function: Smith's compressible series, Whitehead's incompressible closed form
         (M = 0 only), or "auto" (Smith, except M = 0 and IBPA = 0, where Whitehead's is used).
+    series_tol : float, optional
+        Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default sums
+        the collocation entries to about 1e-12; a looser value is faster (1e-9, the p-k default:
+        the coefficients within about 1e-10 of the default, a p-k sweep about 15 % faster).
 
     Returns
     -------
@@ -261,6 +266,7 @@ def linsub(
     ((5, 5), dtype('complex128'))
     """
     p = _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel)
+    p.series_tol = _real("series_tol", series_tol)
     try:
         res = _c.linsub(p)
     except ValueError as err:

@@ -146,6 +146,8 @@ void CascadeParams::validate() const {
     require_finite(ibpa, "ibpa");
     turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     if (n_points != 0) require(n_points >= 2 && n_points <= 1024, "n_points", "in [2, 1024] (or 0 for the default)", n_points);
+    require(series_tol >= detail::kDefaultSeriesTol && series_tol <= detail::kMaxSeriesTol, "series_tol",
+            "in [1e-13, 1e-6]", series_tol);
     const double sw = wrap_ibpa(ibpa);
     if (reduced_frequency == 0.0 && sw == 0.0)
         throw InvalidArgument(
@@ -324,7 +326,7 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     km.used = k;
     const int n = col.n_points;
     if (k == Kernel::Smith) {
-        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma, table);
+        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma, table, p.series_tol);
         detail::KernelStats st;
         if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill_direct(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;

@@ -136,12 +136,12 @@ TF_DISPATCH(hurwitz_products, (const double* Pr, const double* Pi, const double*
 }  // namespace
 
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
-                         double sigma)
-    : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, true) {}
+                         double sigma, double series_tol)
+    : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, true, series_tol) {}
 
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
-                         double sigma, const SweepTable* table)
-    : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, table == nullptr) {
+                         double sigma, const SweepTable* table, double series_tol)
+    : SmithKernel(gap_chord, stagger, mach, reduced_frequency, sigma, table == nullptr, series_tol) {
     if (table == nullptr) return;
     if (!table->matches_geometry(s_, theta_, mach_, lambda_))
         throw std::logic_error("SmithKernel: sweep table of another geometry or reduced frequency");
@@ -151,8 +151,13 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
 }
 
 SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency,
-                         double sigma, bool with_lattices)
+                         double sigma, bool with_lattices, double series_tol)
     : s_(gap_chord), theta_(stagger), mach_(mach), lambda_(reduced_frequency), sigma_(sigma) {
+    if (!(series_tol >= kDefaultSeriesTol && series_tol <= kMaxSeriesTol))
+        throw InvalidArgument("series_tol must be in [" + ::turboflutter::detail::to_string_prec(kDefaultSeriesTol) + ", " +
+                              ::turboflutter::detail::to_string_prec(kMaxSeriesTol) + "], got " +
+                              ::turboflutter::detail::to_string_prec(series_tol));
+    series_slack_ = std::log(series_tol / kDefaultSeriesTol);
     sin_ = std::sin(theta_);
     cos_ = std::cos(theta_);
     B_ = std::sqrt(1.0 - mach_ * mach_);
@@ -460,7 +465,7 @@ void SmithKernel::setup_tail(Lattice& L) const {
     const double rho_first = (kTwoPi / s_) * L.a_tail;
     const double ratio = r_sing_ / rho_first;  // <= 1/16
     int na = 0;
-    if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-38.0 / std::log(ratio)))));
+    if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-(38.0 - series_slack_) / std::log(ratio)))));
     L.n_asym = na;
     const int Ls = na + 1;
     // the asymptotic coefficients (independent of sigma): P[n][p] = lambda^(n+p) P1[n Lh + p]
@@ -490,7 +495,10 @@ void SmithKernel::setup_tail(Lattice& L) const {
     // cancel, so |t| is kept below 4/a' (at most a factor e^4 of cancellation)
     L.t_h = std::min(2.5, 4.0 / ap);
     // (the zeta(-m, a') grow like a'^m / m, so the terms also behave like (a' |t|)^k / k! <= 4^k / k!)
-    const int K = std::max(33, static_cast<int>(std::ceil(37.0 / std::log(kTwoPi / L.t_h))));
+    // (the constants 38, 37, 33 and 35 below are the exponents for the default series_tol 1e-13;
+    // a looser series_tol lowers each by log(series_tol / 1e-13): series_slack_)
+    const int K = std::max(static_cast<int>(std::ceil(33.0 - series_slack_)),
+                           static_cast<int>(std::ceil((37.0 - series_slack_) / std::log(kTwoPi / L.t_h))));
     // zeta(n-k, ap) for n-k in [-(K), na]
     const int zmin = -K, zmax = std::max(na, 2);
     thread_local std::vector<double> zeta;  // per-thread scratch
@@ -587,7 +595,7 @@ void SmithKernel::setup_tail(Lattice& L) const {
         std::size_t keep = 1;
         zp = 1.0;
         for (std::size_t m = 0; m < c.size(); ++m, zp *= zh2)
-            if (std::max(std::norm(c[m]), std::norm(d[m])) * zp >= 1e-38 * scale) keep = m + 1;
+            if (std::max(std::norm(c[m]), std::norm(d[m])) * zp >= 1e-38 * std::exp(2.0 * series_slack_) * scale) keep = m + 1;
         c.resize(keep);
         d.resize(keep);
     }
@@ -903,7 +911,7 @@ void SmithKernel::fill(const Eigen::Ref<const Eigen::VectorXd>& xp, const Eigen:
             // Exponentials by recurrence: kappa_j = kappa_lin |rho_j| + kappa_0 + kappa_c(u_j) with
             // |rho_j| = (2 pi/s)(j + a); the step is kappa_lin 2pi/s plus a small correction.
             const double re_first = decay_rate * L.a_tail * zmin;
-            const long n_extra = std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 35.0 - re_first) / (decay_rate * zmin))) + 1);
+            const long n_extra = std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 35.0 - series_slack_ - re_first) / (decay_rate * zmin))) + 1);
             const cdouble step = L.kappa_lin[wi] * (kTwoPi / s_);
             const double sw = wave == 1 ? -1.0 : 1.0;
             auto kappa_c = [&](double u) {  // -sw B cos (sqrt(1 - d^2 u^2) - 1)/u / (1 - Mx^2), no cancellation
@@ -1302,7 +1310,7 @@ void SmithKernel::add_lattice_tail(const Lattice& L, const double* z, int n, cdo
             for (std::size_t k = 0; k < nd; ++k) {
                 const double az = std::abs(z[direct[k]]);
                 const double re_first = decay_rate * L.a_tail * az;
-                jend[k] = j0 + std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 35.0 - re_first) / (decay_rate * az))) + 1);
+                jend[k] = j0 + std::min<long>(2000000, static_cast<long>(std::ceil(std::max(0.0, 35.0 - series_slack_ - re_first) / (decay_rate * az))) + 1);
             }
             auto kappa_c = [&](double u) {  // -sw B cos (sqrt(1 - d^2 u^2) - 1)/u / (1 - Mx^2), no cancellation
                 return sw * B_ * cos_ * delta_ * delta_ * u / ((1.0 + std::sqrt(1.0 - delta_ * delta_ * u * u)) * (1.0 - mx2_));
@@ -1643,6 +1651,8 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
     const double C = cauchy_coefficient();
     std::vector<double> nodev[2];  // per node: R re, R im, D re, D im
     double interp_err = 0.0;
+    // the entries are summed to 10 series_tol (1e-12 by default)
+    const double interp_tol = 1e-12 * std::exp(series_slack_);
     long terms = 0;
     LogRep rep;
     bool have_rep = false, tabled = false;
@@ -1710,9 +1720,9 @@ bool SmithKernel::fill_interpolated(const Eigen::Ref<const Eigen::VectorXd>& xp,
             interp_err = std::max(interp_err, rtail / scale);
             if (dmax > 0.0) interp_err = std::max(interp_err, dtail / std::sqrt(dmax));
         }
-        if (interp_err <= 1e-12) break;
+        if (interp_err <= interp_tol) break;
     }
-    if (interp_err > 1e-12) return false;
+    if (interp_err > interp_tol) return false;
     // K = C/z + D log|z| + R at every entry
     const InterpPlan& plan = interp_plan(xp, x, nc, zlen);
     K.resize(nm, nl);

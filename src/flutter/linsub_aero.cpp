@@ -8,13 +8,16 @@ void LinsubAeroOptions::validate() const {
     turboflutter::detail::require(n_points == 0 || n_points >= 2, "n_points", "0 (default) or >= 2",
                                   n_points);
     (void)cascade::parse_kernel(kernel);
+    turboflutter::detail::require(series_tol >= 1e-13 && series_tol <= 1e-6, "series_tol", "in [1e-13, 1e-6]",
+                                  series_tol);
 }
 
 AeroProvider linsub_aero(const LinsubAeroOptions& options) {
     options.validate();
     const cascade::Kernel kernel = cascade::parse_kernel(options.kernel);
     const int n_points = options.n_points;
-    return [kernel, n_points](const Strip& strip, int, double lambda, double sigma) -> Eigen::Matrix2cd {
+    const double series_tol = options.series_tol;
+    return [kernel, n_points, series_tol](const Strip& strip, int, double lambda, double sigma) -> Eigen::Matrix2cd {
         cascade::CascadeParams p;
         p.gap_chord = strip.gap_chord;
         p.stagger = strip.stagger;
@@ -24,6 +27,7 @@ AeroProvider linsub_aero(const LinsubAeroOptions& options) {
         p.n_points = n_points;
         p.pitch_axis = strip.pitch_axis;
         p.kernel = kernel;
+        p.series_tol = series_tol;
         const cascade::CascadeResult r = cascade::linsub(p);
         return r.coefficients.topLeftCorner<2, 2>();
     };

@@ -312,3 +312,22 @@ def test_docstrings_are_numpydoc():
     for f in (tf.linsub, tf.linsub_grid, tf.aero_matrix, tf.resonance_ibpa_deg):
         doc = f.__doc__
         assert "Parameters\n    ----------" in doc and "Returns\n    -------" in doc
+
+
+# --------------------------------------------------------------------------- series_tol
+@pytest.mark.parametrize("ibpa_deg", [-150.0, 30.0, 72.0])
+def test_linsub_series_tol_stays_within_its_target(ibpa_deg):
+    # the same case from C++ (tests/cpp/cascade/linsub.test.cpp, random cascades): a looser
+    # summation target changes the coefficients by less than itself and sums no more terms
+    kw = sc1(ibpa_deg=ibpa_deg, mach=0.6, reduced_frequency=1.7)
+    ref = tf.linsub(**kw)
+    for tol in (1e-9, 1e-7):
+        loose = tf.linsub(**kw, series_tol=tol)
+        assert np.max(np.abs(loose.coefficients - ref.coefficients)) <= tol * np.max(np.abs(ref.coefficients))
+        assert loose.series_terms <= ref.series_terms
+
+
+@pytest.mark.parametrize("value", [1e-14, 1e-5, NAN, INF, "1e-9", None, True])
+def test_linsub_series_tol_out_of_range_raises_value_error(value):
+    with pytest.raises(ValueError, match="series_tol"):
+        tf.linsub(**sc1(), series_tol=value)

@@ -69,6 +69,12 @@ struct CascadeParams {
     int n_points = 0;                ///< collocation points in [2, 1024]; 0 selects default_n_points_for()
     double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE, in [-1e4, 1e4]
     Kernel kernel = Kernel::Auto;
+    /// Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default 1e-13
+    /// sums the collocation entries to about 1e-12; a looser value shortens the series tails
+    /// (asymptotic order, Hurwitz terms, direct-tail cut-off) for speed, e.g. 1e-9 for the p-k
+    /// iteration (flutter::LinsubAeroOptions).  Not used by the Whitehead kernel, nor by the
+    /// IBPA sweeps, whose shared tail tables are built at the default.
+    double series_tol = 1e-13;
 
     /// Throws InvalidArgument naming the parameter and the allowed range.
     /// Also rejects lambda = sigma = 0 (actuator-disc limit) and an exact acoustic resonance.

@@ -37,6 +37,11 @@ using AeroProvider =
 struct LinsubAeroOptions {
     int n_points = 0;         ///< collocation points, 0 = cascade::default_n_points_for (the converged default)
     std::string kernel = "auto";  ///< "auto" | "smith" | "whitehead"
+    /// Summation target of the kernel series (cascade::CascadeParams::series_tol), in [1e-13, 1e-6].
+    /// The p-k default 1e-9 keeps the coefficients within about 1e-10 of the full summation (the
+    /// Table 6.1 rotor's p-k eigenvalues move by < 1e-12 of Re s against 1e-13) and makes its
+    /// sweep about 15 % faster; 1e-13 gives the cascade solver's full accuracy.
+    double series_tol = 1e-9;
     void validate() const;
 };
 

@@ -487,6 +487,46 @@ TEST_CASE("IBPA sweeps with the tabulated kernel tails agree with single solves"
     CHECK_THROWS_AS(linsub_ibpa_sweep(base, {0.1, std::nan("")}, 1), turboflutter::InvalidArgument);
 }
 
+TEST_CASE("series_tol: a looser summation target stays within it and sums fewer terms", "[cascade][convergence]") {
+    // seeded random cascades: the coefficients at series_tol = 1e-9 and 1e-7 against the default
+    // (1e-13) are within series_tol of the largest coefficient, and the looser tails take fewer
+    // series terms
+    std::mt19937 rng(917);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int checked = 0;
+    long terms_default = 0, terms_loose = 0;
+    while (checked < 60) {
+        CascadeParams p;
+        p.gap_chord = 0.4 + 2.6 * u(rng);
+        p.stagger = (-65.0 + 130.0 * u(rng)) * kDeg;
+        p.mach = 0.9 * u(rng);
+        p.reduced_frequency = 0.05 + 6.0 * u(rng);
+        p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+        CascadeResult ref;
+        try {
+            ref = linsub(p);
+        } catch (const turboflutter::InvalidArgument&) {
+            continue;  // an exact resonance (practically never)
+        }
+        const double scale = ref.coefficients.cwiseAbs().maxCoeff();
+        for (double tol : {1e-9, 1e-7}) {
+            CascadeParams q = p;
+            q.series_tol = tol;
+            const CascadeResult r = linsub(q);
+            INFO("s=" << p.gap_chord << " th=" << p.stagger / kDeg << " M=" << p.mach << " lam="
+                      << p.reduced_frequency << " sig=" << p.ibpa / kDeg << " series_tol=" << tol);
+            CHECK(r.n_points == ref.n_points);
+            CHECK(maxdiff(r.coefficients, ref.coefficients) <= tol * scale);
+            if (tol == 1e-9) {
+                terms_default += ref.series_terms;
+                terms_loose += r.series_terms;
+            }
+        }
+        ++checked;
+    }
+    CHECK(terms_loose < terms_default);
+}
+
 TEST_CASE("invalid input raises InvalidArgument naming the parameter", "[cascade][errors]") {
     using turboflutter::InvalidArgument;
     auto expect = [](CascadeParams p, const std::string& word) {
@@ -516,6 +556,9 @@ TEST_CASE("invalid input raises InvalidArgument naming the parameter", "[cascade
     q = p; q.pitch_axis = 1e200; expect(q, "pitch_axis");  // |x| <= 1e4: the axis transfer would overflow
     q = p; q.n_points = 1; expect(q, "n_points");
     q = p; q.n_points = -3; expect(q, "n_points");
+    q = p; q.series_tol = 1e-14; expect(q, "series_tol");
+    q = p; q.series_tol = 1e-5; expect(q, "series_tol");
+    q = p; q.series_tol = nan; expect(q, "series_tol");
     q = p; q.reduced_frequency = 0.0; q.ibpa = 0.0; expect(q, "actuator-disc");
     q = p; q.reduced_frequency = 0.0; q.ibpa = 2 * kPi; expect(q, "actuator-disc");
     q = p; q.kernel = Kernel::Whitehead; expect(q, "kernel");

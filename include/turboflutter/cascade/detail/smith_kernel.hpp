@@ -30,6 +30,11 @@ namespace turboflutter::cascade::detail {
 
 using cdouble = std::complex<double>;
 
+/// Default relative summation target of the kernel series (the entries to about 1e-12).
+constexpr double kDefaultSeriesTol = 1e-13;
+/// Loosest accepted series_tol.
+constexpr double kMaxSeriesTol = 1e-6;
+
 /// Counters of one kernel evaluation.
 struct KernelStats {
     long terms = 0;                 ///< exact series terms evaluated (window + direct tail)
@@ -66,12 +71,17 @@ public:
     /// Angles in radians; sigma is used as given (wrap before).  Throws InvalidArgument at an
     /// exact acoustic resonance (a harmonic with a vanishing axial wavenumber discriminant) and
     /// for M = 0 with sigma = 0 (where the r = 0 harmonic is singular).
-    SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma);
+    /// `series_tol` in [kDefaultSeriesTol, kMaxSeriesTol]: relative summation target of the
+    /// series tails (asymptotic order, Hurwitz terms, direct-tail cut-off, interpolation check:
+    /// each exponent of the default is lowered by log(series_tol / 1e-13)); the log coefficient
+    /// and the interpolation node plan keep their full accuracy.
+    SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
+                double series_tol = kDefaultSeriesTol);
     /// The same kernel with the tails taken from a sweep table of the same geometry and lambda
     /// (at the table's points; elsewhere they are set up on demand).  The table must outlive the
     /// kernel.
     SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
-                const SweepTable* table);
+                const SweepTable* table, double series_tol = kDefaultSeriesTol);
     /// Sweep table for the collocation point sets xp, x: the tails at the points `sweep_points`
     /// returns, and the log coefficient there and at the entries.
     static SweepTable build_sweep_table(double gap_chord, double stagger, double mach, double reduced_frequency,
@@ -140,7 +150,7 @@ private:
     /// with_lattices = false: the scalar parameters only (no resonance checks, no tails), for the
     /// reduced-frequency-independent series evaluated at lambda = 1 (see `asymptotic_series`).
     SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
-                bool with_lattices);
+                bool with_lattices, double series_tol = kDefaultSeriesTol);
     struct Lattice {
         int g = 1;          // side: rho = beta - beta_c has sign g
         double a = 0.0;     // offset: |rho_j| = (2 pi / s) (j + a), j >= 0
@@ -208,6 +218,7 @@ private:
     void values(const double* z, int n, cdouble* out, long& terms) const;
 
     double s_, theta_, mach_, lambda_, sigma_;
+    double series_slack_ = 0.0;  // log(series_tol / kDefaultSeriesTol) >= 0
     double sin_, cos_, B_, mx2_, beta_c_, delta_, r_sing_;
     cdouble kappa0_;
     double wake_factor_ = 0.0;
