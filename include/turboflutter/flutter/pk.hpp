@@ -16,8 +16,9 @@
 ///      both rules use the MAC assignment of the oscillatory roots: the branches left without
 ///      one fail with a message, the others go on;
 ///   5. w_k <- Im s (eq. 6.12), accelerated by a secant step on r(w) = Im s(w) - w after the
-///      second solve; once two solves bracket the root of r (opposite signs), a step that leaves
-///      the bracket or does not halve |r| is replaced by the Illinois regula falsi step (near an
+///      second solve and, once two solves bracket the root of r (opposite signs), by the inverse
+///      quadratic interpolation of the last three solves when it falls inside the bracket; a step
+///      that leaves the bracket or does not halve |r| is replaced by the Illinois regula falsi step (near an
 ///      acoustic resonance the coefficients vary like a square root of lambda and the plain
 ///      steps can cycle); stop when |Im s - w| <= tol * w.
 /// Starting frequency (pk()): the distinct requested IBPAs are sorted by their value wrapped to

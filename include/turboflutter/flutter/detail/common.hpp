@@ -77,7 +77,9 @@ inline Eigen::VectorXcd modal_from_balanced(const Eigen::MatrixXd& lower, const 
 }
 
 /// Step rule of the p-k frequency iteration (eq. 6.12) on the residual r(w) = Im s(w) - w:
-/// the fixed point w <- Im s; with `secant`, a secant step on r after the second solve and, once
+/// the fixed point w <- Im s; with `secant`, a secant step on r after the second solve, from the
+/// third solve on the inverse quadratic interpolation of the last three (w, r) when it lands inside
+/// the bracket below (r is curved near an acoustic resonance: the secant alone then creeps), and, once
 /// two solves bracket the root of r (opposite signs), the Illinois regula falsi step whenever
 /// the other step leaves the bracket or does not halve |r| (near an acoustic resonance the
 /// coefficients vary like a square root of lambda and the plain steps can cycle).
@@ -106,6 +108,14 @@ public:
             const double w_sec = w - r * (w - w_old_) / (r - r_old_);
             if (std::isfinite(w_sec) && w_sec > 0.5 * w && w_sec < 2.0 * w) w_next = w_sec;
         }
+        if (secant_ && n_ >= 2 && r != r_old_ && r != r_old2_ && r_old_ != r_old2_) {
+            // w as the quadratic in r through the last three points, at r = 0
+            const double w_iqi = w * r_old_ * r_old2_ / ((r - r_old_) * (r - r_old2_)) +
+                                 w_old_ * r * r_old2_ / ((r_old_ - r) * (r_old_ - r_old2_)) +
+                                 w_old2_ * r * r_old_ / ((r_old2_ - r) * (r_old2_ - r_old_));
+            const double lo = std::min(w_pos_, w_neg_), hi = std::max(w_pos_, w_neg_);
+            if (have_pos_ && have_neg_ && w_iqi > lo && w_iqi < hi) w_next = w_iqi;
+        }
         if (secant_ && have_pos_ && have_neg_) {
             const double lo = std::min(w_pos_, w_neg_), hi = std::max(w_pos_, w_neg_);
             const bool stalled = n_ >= 1 && std::abs(r) > 0.5 * std::abs(r_old_);
@@ -114,6 +124,8 @@ public:
                 if (!(w_next > lo && w_next < hi)) w_next = 0.5 * (lo + hi);
             }
         }
+        w_old2_ = w_old_;
+        r_old2_ = r_old_;
         w_old_ = w;
         r_old_ = r;
         ++n_;
@@ -123,7 +135,7 @@ public:
 private:
     bool secant_;
     int n_ = 0;  // solves so far
-    double w_old_ = NAN, r_old_ = NAN;
+    double w_old_ = NAN, r_old_ = NAN, w_old2_ = NAN, r_old2_ = NAN;
     double w_pos_ = NAN, r_pos_ = NAN, w_neg_ = NAN, r_neg_ = NAN;
     bool have_pos_ = false, have_neg_ = false;
     int pos_kept_ = 0, neg_kept_ = 0;
