@@ -1,7 +1,8 @@
 // Benchmark of the flutter module on the Table 6.1 rotor (24 IBPAs x 2 modes x 10 strips):
 //  1. the full p-k sweep on one thread (issue 5 target: <= 50 ms), with the number and cost of the
 //     cascade-solver calls, and the same sweep with a closed-form aerodynamic provider (the p-k
-//     machinery alone), with fewer collocation points and with a looser frequency tolerance;
+//     machinery alone), with fewer collocation points, with the cascade solver's full summation
+//     target (series_tol 1e-13 instead of linsub_aero's 1e-9) and with a looser frequency tolerance;
 //  2. a 50-point rpm flutter boundary (12000..22000 rpm) on two threads (target: <= 3 s).
 //
 // Usage: bench_flutter [repetitions=3] [boundary_points=50]   (boundary_points 0 skips part 2)
@@ -89,6 +90,20 @@ int main(int argc, char** argv) {
                 err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
                                         std::abs(ref.roots[i].eigenvalue.real()));
             std::printf("  with n_points = %2d: %.1f ms, max |ds| / |Re s| vs default = %.1e\n", np, 1e3 * t, err);
+        }
+        // the cascade solver's full summation target instead of the p-k default series_tol 1e-9
+        {
+            tf::LinsubAeroOptions lo;
+            lo.series_tol = 1e-13;
+            const auto t0 = std::chrono::steady_clock::now();
+            const tf::PkResult r = tf::pk(model, ibpa, o, tf::linsub_aero(lo));
+            const double t = seconds_since(t0);
+            double err = 0;
+            for (size_t i = 0; i < r.roots.size(); ++i)
+                err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
+                                        std::abs(ref.roots[i].eigenvalue.real()));
+            std::printf("  with series_tol = 1e-13 (full summation): %.1f ms, max |ds| / |Re s| vs default = %.1e\n",
+                        1e3 * t, err);
         }
         // and a looser frequency tolerance
         for (double tol : {1e-6, 1e-4}) {
