@@ -326,7 +326,9 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     km.used = k;
     const int n = col.n_points;
     if (k == Kernel::Smith) {
-        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma, table, p.series_tol);
+        // a sweep table's solves sum at the default target (the table's node set is the default's)
+        detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma, table,
+                               table != nullptr ? detail::kDefaultSeriesTol : p.series_tol);
         detail::KernelStats st;
         if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill_direct(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;

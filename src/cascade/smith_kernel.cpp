@@ -594,8 +594,9 @@ void SmithKernel::setup_tail(Lattice& L) const {
         // must drop those terms, not every term)
         std::size_t keep = 1;
         zp = 1.0;
+        const double floor = 1e-38 * std::exp(2.0 * series_slack_) * scale;
         for (std::size_t m = 0; m < c.size(); ++m, zp *= zh2)
-            if (std::max(std::norm(c[m]), std::norm(d[m])) * zp >= 1e-38 * std::exp(2.0 * series_slack_) * scale) keep = m + 1;
+            if (std::max(std::norm(c[m]), std::norm(d[m])) * zp >= floor) keep = m + 1;
         c.resize(keep);
         d.resize(keep);
     }
@@ -1200,27 +1201,42 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
 }
 
 namespace {
-// One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2,
-// |dk z| < 1e-2: Taylor series to sixth order, remainder below (1e-2)^7 / 7! ~ 2e-18), then
-// acc += amp e.  Split real/imaginary arrays, vectorised.
-TF_KERNEL_INLINE void direct_step_body(std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
+// One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2:
+// the Taylor series of exp(dk z) to `order` (1..6) terms, chosen by the caller so that the
+// remainder |dk z|^(order+1) / (order+1)! is below 2e-18 times series_tol / 1e-13; |dk z| < 1e-2
+// needs at most the sixth order), then acc += amp e.  Split real/imaginary arrays, vectorised.
+// e *= es exp(dk z) with the Taylor series of exp(dk z) to order O (a constant: the Horner loop
+// unrolls and the loop over the points vectorises)
+template <int O>
+TF_KERNEL_INLINE void taylor_step(std::size_t n, double dkr, double dki, const double* __restrict z, double* __restrict er,
+                                  double* __restrict ei, const double* __restrict esr, const double* __restrict esi) {
+    for (std::size_t k = 0; k < n; ++k) {
+        const double wr = dkr * z[k], wi = dki * z[k];
+        // p = 1 + w (1 + w/2 (1 + ... (1 + w/O)))
+        double pr = 1.0 + wr * (1.0 / O), pi = wi * (1.0 / O);
+        for (int m = O - 1; m >= 1; --m) {
+            const double inv = 1.0 / m;
+            const double tr = (wr * pr - wi * pi) * inv, ti = (wr * pi + wi * pr) * inv;
+            pr = 1.0 + tr;
+            pi = ti;
+        }
+        const double fr = esr[k] * pr - esi[k] * pi, fi = esr[k] * pi + esi[k] * pr;
+        const double nr = er[k] * fr - ei[k] * fi, ni = er[k] * fi + ei[k] * fr;
+        er[k] = nr;
+        ei[k] = ni;
+    }
+}
+TF_KERNEL_INLINE void direct_step_body(std::size_t n, int mode, int order, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
                  double* __restrict er, double* __restrict ei, const double* __restrict esr, const double* __restrict esi,
                  double* __restrict ar, double* __restrict ai) {
     if (mode == 2) {
-        for (std::size_t k = 0; k < n; ++k) {
-            const double wr = dkr * z[k], wi = dki * z[k];
-            // p = 1 + w (1 + w/2 (1 + w/3 (1 + w/4 (1 + w/5 (1 + w/6)))))
-            double pr = 1.0 + wr * (1.0 / 6.0), pi = wi * (1.0 / 6.0);
-            for (int m = 5; m >= 1; --m) {
-                const double inv = 1.0 / m;
-                const double tr = (wr * pr - wi * pi) * inv, ti = (wr * pi + wi * pr) * inv;
-                pr = 1.0 + tr;
-                pi = ti;
-            }
-            const double fr = esr[k] * pr - esi[k] * pi, fi = esr[k] * pi + esi[k] * pr;
-            const double nr = er[k] * fr - ei[k] * fi, ni = er[k] * fi + ei[k] * fr;
-            er[k] = nr;
-            ei[k] = ni;
+        switch (order) {
+            case 1: taylor_step<1>(n, dkr, dki, z, er, ei, esr, esi); break;
+            case 2: taylor_step<2>(n, dkr, dki, z, er, ei, esr, esi); break;
+            case 3: taylor_step<3>(n, dkr, dki, z, er, ei, esr, esi); break;
+            case 4: taylor_step<4>(n, dkr, dki, z, er, ei, esr, esi); break;
+            case 5: taylor_step<5>(n, dkr, dki, z, er, ei, esr, esi); break;
+            default: taylor_step<6>(n, dkr, dki, z, er, ei, esr, esi); break;
         }
     } else if (mode == 1) {
         for (std::size_t k = 0; k < n; ++k) {
@@ -1234,7 +1250,7 @@ TF_KERNEL_INLINE void direct_step_body(std::size_t n, int mode, double dkr, doub
         ai[k] += ampr * ei[k] + ampi * er[k];
     }
 }
-TF_DISPATCH(direct_step, (std::size_t n, int mode, double dkr, double dki, double ampr, double ampi, const double* z, double* er, double* ei, const double* esr, const double* esi, double* ar, double* ai), (n, mode, dkr, dki, ampr, ampi, z, er, ei, esr, esi, ar, ai))
+TF_DISPATCH(direct_step, (std::size_t n, int mode, int order, double dkr, double dki, double ampr, double ampi, const double* z, double* er, double* ei, const double* esr, const double* esi, double* ar, double* ai), (n, mode, order, dkr, dki, ampr, ampi, z, er, ei, esr, esi, ar, ai))
 }  // namespace
 
 void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) const {
@@ -1338,11 +1354,14 @@ void SmithKernel::add_lattice_tail(const Lattice& L, const double* z, int n, cdo
             for (std::size_t k = 0; k < nd; ++k) ar[k] = ai[k] = 0.0;
             cdouble kcv_prev = kappa_c(1.0 / rho0);
             std::size_t active = nd;
+            // remainder bound of the Taylor step (direct_step) for this series_tol
+            const double taylor_bound = 2e-18 * std::exp(series_slack_);
             for (long j = j0; active > 0; ++j) {
                 while (active > 0 && jend[active - 1] <= j) --active;
                 if (active == 0) break;
                 cdouble dk = 0.0;
                 int mode = j > j0 ? 2 : 0;  // 0: e as is, 1: e *= es, 2: e *= es exp(dk z)
+                int order = 6;
                 if (j > j0) {
                     const double rho = (kTwoPi / s_) * (L.a + j);
                     const cdouble kcv = kappa_c(1.0 / rho);
@@ -1357,11 +1376,19 @@ void SmithKernel::add_lattice_tail(const Lattice& L, const double* z, int n, cdo
                         mode = 0;
                     } else if (dk == 0.0) {
                         mode = 1;
+                    } else {
+                        // the active points are those of smallest |z| (sorted)
+                        const double x = (std::abs(dk.real()) + std::abs(dk.imag())) * std::abs(zd[active - 1]);
+                        double rem = x;  // x^(m+1) / (m+1)!
+                        for (order = 1; order < 6; ++order) {
+                            rem *= x / (order + 1);
+                            if (rem <= taylor_bound) break;
+                        }
                     }
                 }
                 const double beta = beta_c_ + L.g * (kTwoPi / s_) * (L.a + static_cast<double>(j));  // = beta_r(r0 - g j)
                 const cdouble amp = tail_amplitude(beta, wave);
-                direct_step(active, mode, dk.real(), dk.imag(), amp.real(), amp.imag(), zd, er, ei, esr, esi, ar, ai);
+                direct_step(active, mode, order, dk.real(), dk.imag(), amp.real(), amp.imag(), zd, er, ei, esr, esi, ar, ai);
                 ++terms;
             }
             for (std::size_t k = 0; k < nd; ++k) out[direct[k]] += cdouble(ar[k], ai[k]);
@@ -1627,7 +1654,7 @@ bool SmithKernel::plan_nodes(const Eigen::Ref<const Eigen::VectorXd>& xp, const 
     for (int si = 0; si < 2; ++si) {
         nc[si] = 0;
         if (count[si] == 0) continue;
-        const double need = (attempt == 0 ? 30.0 : 37.0) / std::log(rho[si]) + (attempt == 0 ? 3.0 : 6.0);
+        const double need = (attempt == 0 ? 30.0 - 0.9 * series_slack_ : 37.0) / std::log(rho[si]) + (attempt == 0 ? 3.0 : 6.0);
         if (!(need <= kInterpShare * static_cast<double>(count[si]) && need <= 160.0)) return false;
         nc[si] = std::max(8, static_cast<int>(std::ceil(need)));
     }

@@ -71,9 +71,12 @@ struct CascadeParams {
     Kernel kernel = Kernel::Auto;
     /// Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default 1e-13
     /// sums the collocation entries to about 1e-12; a looser value shortens the series tails
-    /// (asymptotic order, Hurwitz terms, direct-tail cut-off) for speed, e.g. 1e-9 for the p-k
+    /// (asymptotic order, Hurwitz terms, direct-tail cut-off) and takes fewer Chebyshev nodes for
+    /// the interpolated entries, for speed; the coefficients stay within about series_tol of the
+    /// default (measured over 2000 random cascades, tested over 60).  E.g. 1e-9 for the p-k
     /// iteration (flutter::LinsubAeroOptions).  Not used by the Whitehead kernel, nor by the
-    /// IBPA sweeps, whose shared tail tables are built at the default.
+    /// IBPA sweeps that share tail tables (linsub_ibpa_sweep, linsub_grid per reduced frequency,
+    /// from kSweepTableMin IBPAs on): they sum at the default.
     double series_tol = 1e-13;
 
     /// Throws InvalidArgument naming the parameter and the allowed range.

@@ -525,6 +525,21 @@ TEST_CASE("series_tol: a looser summation target stays within it and sums fewer 
         ++checked;
     }
     CHECK(terms_loose < terms_default);
+    // IBPA sweeps that share tail tables sum at the default target whatever series_tol says
+    CascadeParams base = sc1(0.0);
+    base.mach = 0.6;
+    base.reduced_frequency = 1.3;
+    base.series_tol = 1e-7;
+    std::vector<double> ibpa;
+    for (std::size_t i = 0; i < kSweepTableMin; ++i) ibpa.push_back(-3.0 + 6.0 * (i + 0.5) / kSweepTableMin);
+    const std::vector<CascadeResult> sweep = linsub_ibpa_sweep(base, ibpa, 1);
+    for (std::size_t i = 0; i < ibpa.size(); i += 7) {
+        CascadeParams p = base;
+        p.ibpa = ibpa[i];
+        p.series_tol = 1e-13;
+        const Coeff5 single = linsub(p).coefficients;
+        CHECK(maxdiff(sweep[i].coefficients, single) <= 1e-12 * single.cwiseAbs().maxCoeff());
+    }
 }
 
 TEST_CASE("invalid input raises InvalidArgument naming the parameter", "[cascade][errors]") {

@@ -72,9 +72,9 @@ public:
     /// exact acoustic resonance (a harmonic with a vanishing axial wavenumber discriminant) and
     /// for M = 0 with sigma = 0 (where the r = 0 harmonic is singular).
     /// `series_tol` in [kDefaultSeriesTol, kMaxSeriesTol]: relative summation target of the
-    /// series tails (asymptotic order, Hurwitz terms, direct-tail cut-off, interpolation check:
-    /// each exponent of the default is lowered by log(series_tol / 1e-13)); the log coefficient
-    /// and the interpolation node plan keep their full accuracy.
+    /// series tails (asymptotic order, Hurwitz terms, direct-tail cut-off and its Taylor steps,
+    /// interpolation check: each exponent of the default is lowered by log(series_tol / 1e-13);
+    /// the Chebyshev node count's by 0.9 times that); the log coefficient keeps its full accuracy.
     SmithKernel(double gap_chord, double stagger, double mach, double reduced_frequency, double sigma,
                 double series_tol = kDefaultSeriesTol);
     /// The same kernel with the tails taken from a sweep table of the same geometry and lambda
