@@ -52,8 +52,15 @@ int main(int argc, char** argv) {
         calls.fetch_add(1, std::memory_order_relaxed);
         return linsub(s, m, l, sg);
     };
+    // the coarse first solve of each root (PkOptions::start_aero), counted as well
+    const tf::AeroProvider linsub_start = tf::linsub_start_aero();
+    const tf::AeroProvider counted_start = [&](const tf::Strip& s, int m, double l, double sg) {
+        calls.fetch_add(1, std::memory_order_relaxed);
+        return linsub_start(s, m, l, sg);
+    };
     tf::PkOptions o;
     o.threads = 1;
+    o.start_aero = counted_start;
     std::vector<double> t_lin, t_th;
     int max_it = 0;
     bool conv = true;
@@ -65,7 +72,9 @@ int main(int argc, char** argv) {
         max_it = res.iterations;
         conv = conv && res.converged;
         t0 = std::chrono::steady_clock::now();
-        const tf::PkResult th = tf::pk(model, ibpa, o, tf::theodorsen_aero());
+        tf::PkOptions oth = o;
+        oth.start_aero = tf::AeroProvider();  // the closed form throughout
+        const tf::PkResult th = tf::pk(model, ibpa, oth, tf::theodorsen_aero());
         t_th.push_back(seconds_since(t0));
     }
     std::sort(t_lin.begin(), t_lin.end());
@@ -82,8 +91,10 @@ int main(int argc, char** argv) {
         for (int np : {6, 8, 12}) {
             tf::LinsubAeroOptions lo;
             lo.n_points = np;
+            tf::PkOptions ov = o;
+            ov.start_aero = tf::linsub_start_aero(lo);
             const auto t0 = std::chrono::steady_clock::now();
-            const tf::PkResult r = tf::pk(model, ibpa, o, tf::linsub_aero(lo));
+            const tf::PkResult r = tf::pk(model, ibpa, ov, tf::linsub_aero(lo));
             const double t = seconds_since(t0);
             double err = 0;
             for (size_t i = 0; i < r.roots.size(); ++i)
@@ -95,8 +106,10 @@ int main(int argc, char** argv) {
         {
             tf::LinsubAeroOptions lo;
             lo.series_tol = 1e-13;
+            tf::PkOptions ov = o;
+            ov.start_aero = tf::AeroProvider();  // every solve at the full summation target
             const auto t0 = std::chrono::steady_clock::now();
-            const tf::PkResult r = tf::pk(model, ibpa, o, tf::linsub_aero(lo));
+            const tf::PkResult r = tf::pk(model, ibpa, ov, tf::linsub_aero(lo));
             const double t = seconds_since(t0);
             double err = 0;
             for (size_t i = 0; i < r.roots.size(); ++i)
@@ -127,6 +140,7 @@ int main(int argc, char** argv) {
         for (int j = 0; j < npts; ++j) rpm.push_back(12000.0 + 10000.0 * j / (npts - 1));
         tf::BoundaryOptions bo;
         bo.threads = 2;
+        bo.pk.start_aero = counted_start;
         calls = 0;
         const auto t0 = std::chrono::steady_clock::now();
         const tf::BoundaryResult br = tf::flutter_boundary(

@@ -66,4 +66,17 @@ inline turboflutter::flutter::AeroProvider make_aero(const py::object& aero, int
     };
 }
 
+// PkOptions::start_aero for the same argument: the coarse LINSUB companion for None / 'linsub'
+// (as pk's own default in C++), else none (the main provider throughout)
+inline turboflutter::flutter::AeroProvider make_start_aero(const py::object& aero, int n_points,
+                                                           const std::string& kernel) {
+    if (aero.is_none() || (py::isinstance<py::str>(aero) && aero.cast<std::string>() == "linsub")) {
+        turboflutter::flutter::LinsubAeroOptions o;
+        o.n_points = n_points;
+        o.kernel = kernel;
+        return turboflutter::flutter::linsub_start_aero(o);
+    }
+    return turboflutter::flutter::AeroProvider();
+}
+
 }  // namespace turboflutter_py

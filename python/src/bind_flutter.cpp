@@ -272,8 +272,9 @@ void bind_flutter(py::module_& m) {
         [](const tf::BladeModel& model, const std::vector<double>& ibpa, double tol, int max_iter, int threads,
            bool secant, bool track, const std::string& selection, const py::object& aero, int n_points,
            const std::string& kernel, const py::object& start) {
-            const tf::PkOptions o = pk_options(tol, max_iter, threads, secant, track, selection);
+            tf::PkOptions o = pk_options(tol, max_iter, threads, secant, track, selection);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            o.start_aero = turboflutter_py::make_start_aero(aero, n_points, kernel);
             const bool has_start = !start.is_none();
             const Eigen::MatrixXd w0 = has_start ? start.cast<Eigen::MatrixXd>() : Eigen::MatrixXd();
             tf::PkResult r;
@@ -312,6 +313,7 @@ void bind_flutter(py::module_& m) {
             o.max_refine = max_refine;
             o.threads = threads;
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            o.pk.start_aero = turboflutter_py::make_start_aero(aero, n_points, kernel);
             tf::BoundaryResult r;
             {
                 py::gil_scoped_release release;

@@ -516,7 +516,11 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     aero : None, 'linsub', 'theodorsen', 'none' or callable
         Aerodynamic provider: the cascade solver (default), the isolated flat plate, no
         aerodynamics, or ``f(strip_index, reduced_frequency, ibpa_deg) -> (2, 2) complex`` LINSUB
-        block about the strip's pitch axis.
+        block about the strip's pitch axis.  The cascade solver sums its kernel series to a
+        relative 1e-9 (coefficients within about 1e-10 of the full summation), and the first
+        eigen-solve of a root started from the structural root or from its neighbours uses a
+        coarser solve (half the collocation points, 1e-6) that only steers the iteration: the
+        convergence test always uses the full provider.
     n_points, kernel
         Cascade-solver options (collocation points, 0 = default; 'auto' | 'smith' | 'whitehead').
     start_frequency_hz : None or array_like, shape (n_ibpa, P)

@@ -1,4 +1,7 @@
 #include "turboflutter/cascade/linsub.hpp"
+
+#include <algorithm>
+
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter/aero.hpp"
 
@@ -28,6 +31,28 @@ AeroProvider linsub_aero(const LinsubAeroOptions& options) {
         p.pitch_axis = strip.pitch_axis;
         p.kernel = kernel;
         p.series_tol = series_tol;
+        const cascade::CascadeResult r = cascade::linsub(p);
+        return r.coefficients.topLeftCorner<2, 2>();
+    };
+}
+
+AeroProvider linsub_start_aero(const LinsubAeroOptions& options) {
+    options.validate();
+    const cascade::Kernel kernel = cascade::parse_kernel(options.kernel);
+    const int n_points = options.n_points;
+    const double series_tol = std::max(options.series_tol, 1e-6);
+    return [kernel, n_points, series_tol](const Strip& strip, int, double lambda, double sigma) -> Eigen::Matrix2cd {
+        cascade::CascadeParams p;
+        p.gap_chord = strip.gap_chord;
+        p.stagger = strip.stagger;
+        p.mach = strip.mach;
+        p.reduced_frequency = lambda;
+        p.ibpa = sigma;
+        p.pitch_axis = strip.pitch_axis;
+        p.kernel = kernel;
+        p.series_tol = series_tol;
+        const int n = n_points > 0 ? n_points : cascade::default_n_points_for(p);
+        p.n_points = std::max(std::min(n, 8), (n + 1) / 2);
         const cascade::CascadeResult r = cascade::linsub(p);
         return r.coefficients.topLeftCorner<2, 2>();
     };

@@ -117,7 +117,7 @@ void check_branch(const BladeModel& model, int branch, const Eigen::VectorXcd& s
 // eigen-solves; *omega_out receives the frequency of the last solve when it converged (else NAN).
 PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
                     const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
-                    double* omega_out) {
+                    double* omega_out, const AeroProvider* start_aero = nullptr) {
     const int p = model.n_modes();
     if (omega_out) *omega_out = NAN;
     PkRoot root;
@@ -140,8 +140,10 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     const Eigen::MatrixXd wf = detail::mass_factor(model.structure.mass);
     const Eigen::MatrixXcd v0w = detail::mac_coordinates(wf, v0);
     for (int it = 1; it <= max_iter; ++it) {
+        // the first solve from a rough start with the coarse start provider (PkOptions::start_aero)
+        const bool coarse = it == 1 && start_aero != nullptr && *start_aero;
         try {
-            const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, aero);
+            const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, coarse ? *start_aero : aero);
             frozen_roots(model.structure, a, omega, ev, vec);
         } catch (const std::exception& e) {
             root.iterations = it;
@@ -184,13 +186,13 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
         root.reduced_frequency = lambdas(omega);
         root.eigenvector = vec.col(best);
         root.residual = std::abs(r) / omega;
-        if (std::abs(r) <= options.tol * omega) {
+        if (std::abs(r) <= options.tol * omega && !coarse) {
             root.converged = true;
             root.message.clear();
             if (omega_out) *omega_out = omega;
             return root;
         }
-        omega = step.next(omega, g);
+        omega = step.next(omega, g, !coarse);
     }
     root.converged = false;
     root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +
@@ -203,7 +205,7 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
 // not converge within its budget falls back to the structural start with the eigen-solves left.
 PkRoot solve_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
                   const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero,
-                  double start_omega, double* omega_out) {
+                  double start_omega, double* omega_out, const AeroProvider* start_aero) {
     const double w_struct = s0(branch).imag();
     if (!(w_struct > 0) || !std::isfinite(w_struct)) {
         if (omega_out) *omega_out = NAN;
@@ -212,11 +214,12 @@ PkRoot solve_root(const BladeModel& model, double ibpa, int branch, const Eigen:
         return root;
     }
     if (std::isnan(start_omega))
-        return iterate_root(model, ibpa, branch, v0, options, aero, w_struct, options.max_iter, omega_out);
-    PkRoot seeded = iterate_root(model, ibpa, branch, v0, options, aero, start_omega, options.max_iter, omega_out);
+        return iterate_root(model, ibpa, branch, v0, options, aero, w_struct, options.max_iter, omega_out, start_aero);
+    PkRoot seeded =
+        iterate_root(model, ibpa, branch, v0, options, aero, start_omega, options.max_iter, omega_out, start_aero);
     if (seeded.converged || seeded.iterations >= options.max_iter) return seeded;
     PkRoot root = iterate_root(model, ibpa, branch, v0, options, aero, w_struct,
-                               options.max_iter - seeded.iterations, omega_out);
+                               options.max_iter - seeded.iterations, omega_out, start_aero);
     root.iterations += seeded.iterations;
     if (!root.converged)
         root.message = "started from the structural root after the start at w = " + to_string_prec(start_omega) +
@@ -230,7 +233,8 @@ PkRoot solve_root(const BladeModel& model, double ibpa, int branch, const Eigen:
 PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
                const Eigen::MatrixXcd& v0, const PkOptions& options, const AeroProvider& aero) {
     check_branch(model, branch, s0, v0);
-    return solve_root(model, ibpa, branch, s0, v0, options, aero, NAN, nullptr);
+    return solve_root(model, ibpa, branch, s0, v0, options, aero, NAN, nullptr,
+                      options.start_aero ? &options.start_aero : nullptr);
 }
 
 PkRoot pk_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
@@ -264,6 +268,8 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
             }
     }
     const AeroProvider aero = aero_in ? aero_in : linsub_aero();
+    // the first solve of a root from the structural or the neighbours' start (PkOptions::start_aero)
+    const AeroProvider start_aero = options.start_aero ? options.start_aero : aero_in ? AeroProvider() : linsub_start_aero();
     Eigen::VectorXcd s0;
     Eigen::MatrixXcd v0;
     structural_roots(model.structure, s0, v0);
@@ -347,8 +353,10 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
             const size_t t = tasks[q];
             const size_t i = t / up;
             const int k = static_cast<int>(t % up);
-            const double w0 = !std::isnan(given[t]) ? given[t] : pass == 0 ? NAN : seed(i, k);
-            PkRoot r = solve_root(model, uniq[i], k, s0, v0, options, aero, w0, &omega[t]);
+            const bool is_given = !std::isnan(given[t]);
+            const double w0 = is_given ? given[t] : pass == 0 ? NAN : seed(i, k);
+            PkRoot r = solve_root(model, uniq[i], k, s0, v0, options, aero, w0, &omega[t],
+                                  !is_given && start_aero ? &start_aero : nullptr);
             r.start_mode = k;
             solved[t] = std::move(r);
         });

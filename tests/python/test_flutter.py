@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 from scipy import linalg, optimize, special
 
+import turboflutter as tf
 import turboflutter.flutter as fl
 
 
@@ -482,3 +483,23 @@ def test_boundary_callback_errors_are_value_errors():
 
     with pytest.raises(RuntimeError, match="no such case"):
         fl.flutter_boundary(failing, [1.0, 2.0], [180.0])
+
+
+def test_default_cascade_provider_matches_a_callable_linsub():
+    # the same case from C++ (pk.test.cpp, start_aero): the built-in provider sums to 1e-9 and
+    # starts each root with a coarser solve; a callable calling the full-accuracy cascade solver
+    # (no coarse start) gives the same roots to the frequency tolerance's effect
+    m = two_mode_model()
+    strips = m.strips
+
+    def full(i, lam, sigma_deg):
+        s = strips[i]
+        c = tf.linsub(s.gap_chord, s.stagger_deg, s.mach, lam, sigma_deg, pitch_axis=s.pitch_axis).coefficients
+        return c[:2, :2]
+
+    ib = [-120.0, 30.0]
+    r0 = fl.pk(m, ibpa_deg=ib)
+    r1 = fl.pk(m, ibpa_deg=ib, aero=full)
+    assert r0.converged.all() and r1.converged.all()
+    np.testing.assert_allclose(r0.eigenvalues, r1.eigenvalues, rtol=0,
+                               atol=1e-6 * np.abs(r1.eigenvalues.real).min())

@@ -48,6 +48,12 @@ struct LinsubAeroOptions {
 /// Provider that calls cascade::linsub with the strip's gap_chord, stagger, mach, pitch_axis.
 AeroProvider linsub_aero(const LinsubAeroOptions& options = {});
 
+/// The coarse companion of linsub_aero(options) for the first eigen-solve of a p-k root
+/// (PkOptions::start_aero): half the collocation points (of options.n_points, or of the default,
+/// at least 8) and series_tol 1e-6.  On the Table 6.1 rotor its coefficients are within about 1e-6
+/// of linsub_aero's at about 70 % of the cost.
+AeroProvider linsub_start_aero(const LinsubAeroOptions& options = {});
+
 /// Isolated incompressible flat plate (Theodorsen; Sears is not needed for motion), converted
 /// to the LINSUB normalisation about strip.pitch_axis: the limit s/c -> infinity, M = 0 of LINSUB.
 /// Ignores gap, stagger, Mach and IBPA.  Requires lambda > 0.

@@ -37,6 +37,13 @@
 /// changes where the iteration begins: a root is converged only when a solve at the returned w
 /// gave |Im s - w| <= tol * w.  pk_root() starts from the structural root, or from a given
 /// frequency.
+/// First solve: a root started from the structural root or from its neighbours is typically
+/// 1e-4..5e-2 off, and its first eigen-solve only measures how far: it uses
+/// PkOptions::start_aero (by default, for pk's own LINSUB provider, linsub_start_aero: half the
+/// collocation points, series_tol 1e-6, about 60 % of a solve's cost), whose solve never passes
+/// the convergence test and serves the secant step but not the bracket (a start provider that is
+/// wrong only costs eigen-solves, tested with the isolated plate).  Given starts use the main
+/// provider throughout.
 /// When fewer than P roots of the state matrix are oscillatory (a root went real, e.g. a heavily
 /// damped plunge branch far above the flutter speed) the branch stops with converged = false and a
 /// message.
@@ -44,7 +51,8 @@
 /// from the structural modes); PkRoot::start_mode tells which branch produced it.
 /// Cost: one aerodynamic evaluation per strip and eigen-solve: about 4.3 eigen-solves per root from
 /// the structural root, about 3 from the neighbours' frequencies (Table 6.1 rotor, 24 IBPAs: 3.8 on
-/// average over the sweep, against 4.3 with every root from the structural root).
+/// average over the sweep, against 4.3 with every root from the structural root), the first of
+/// each root with the start provider.
 /// Sign convention: time factor exp(s t), stable when Re s < 0; damping ratio zeta = -Re s / |s|.
 
 #include "turboflutter/flutter/aero.hpp"
@@ -72,6 +80,13 @@ struct PkOptions {
     bool secant = true;    ///< secant acceleration with the bracket safeguard (false: plain fixed-point iteration of eq. 6.12)
     bool track = true;     ///< relabel modes along the sorted IBPAs by MAC (tracking.hpp)
     RootSelection selection = RootSelection::Frequency;  ///< branch rule (file comment, step 4)
+    /// Provider of the first eigen-solve of a root started from the structural root or from the
+    /// neighbouring IBPAs (not of a given start_frequency, which may already be converged).  That
+    /// start is typically 1e-4..5e-2 off the root and its solve only steers the iteration: a
+    /// cheaper, coarser model serves, and its solve never passes the convergence test (the next
+    /// solve, with the main provider, decides).  Empty: the main provider, except for pk's own
+    /// default (an empty `aero`), which starts with linsub_start_aero().
+    AeroProvider start_aero;
     void validate() const;
 };
 

@@ -561,6 +561,65 @@ TEST_CASE("linsub_aero's default series_tol (1e-9) moves the p-k roots by far le
     CHECK_THROWS_WITH(linsub_aero(bad), Catch::Contains("series_tol"));
 }
 
+TEST_CASE("PkOptions::start_aero only steers: its solve never converges a root, a wrong one changes no root",
+          "[flutter][pk]") {
+    const BladeModel m = two_strip_model();
+    const std::vector<double> ibpa = {-2.0, 0.4, 1.5};
+    // aerodynamics off: the structural start is the root; without a start provider it converges in
+    // one eigen-solve, with one the start's solve is not accepted and the next one (the same
+    // frequency) converges
+    PkOptions with_start;
+    with_start.start_aero = no_aero();
+    const PkResult a = pk(m, ibpa, PkOptions{}, no_aero());
+    const PkResult b = pk(m, ibpa, with_start, no_aero());
+    REQUIRE(a.converged);
+    REQUIRE(b.converged);
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+            CHECK(a.root(static_cast<int>(i), k).iterations == 1);
+            CHECK(b.root(static_cast<int>(i), k).iterations == 2);
+            CHECK(b.root(static_cast<int>(i), k).eigenvalue == a.root(static_cast<int>(i), k).eigenvalue);
+        }
+    // a start provider without the cascade effect (the isolated plate) or the coarse LINSUB
+    // companion: the cascade roots of the main provider, to the frequency tolerance's effect
+    const PkResult ref = pk(m, ibpa, PkOptions{}, linsub_aero());
+    PkOptions wrong;
+    wrong.start_aero = theodorsen_aero();
+    PkOptions coarse;
+    coarse.start_aero = linsub_start_aero();
+    const PkResult w = pk(m, ibpa, wrong, linsub_aero());
+    const PkResult c = pk(m, ibpa, coarse, linsub_aero());
+    const PkResult d = pk(m, ibpa);  // pk's default: linsub_aero() with linsub_start_aero() first
+    REQUIRE(ref.converged);
+    INFO(w.message);
+    REQUIRE(w.converged);
+    REQUIRE(c.converged);
+    REQUIRE(d.converged);
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+            const cd s0 = ref.root(static_cast<int>(i), k).eigenvalue;
+            INFO("ibpa " << ibpa[i] << " mode " << k);
+            CHECK(std::abs(w.root(static_cast<int>(i), k).eigenvalue - s0) <= 1e-6 * std::abs(s0.real()));
+            CHECK(std::abs(c.root(static_cast<int>(i), k).eigenvalue - s0) <= 1e-6 * std::abs(s0.real()));
+            CHECK(d.root(static_cast<int>(i), k).eigenvalue == c.root(static_cast<int>(i), k).eigenvalue);
+        }
+}
+
+TEST_CASE("linsub_start_aero: the coarse LINSUB companion is within 1e-5 of linsub_aero on the Table 6.1 strips",
+          "[flutter][aero]") {
+    const BladeModel model = table61::model();
+    const AeroProvider fine = linsub_aero(), coarse = linsub_start_aero();
+    for (size_t j = 0; j < model.strips.size(); j += 3)
+        for (double lambda : {0.55, 1.25})
+            for (double sigma : {-2.6, -0.5, 1.3}) {
+                const Eigen::Matrix2cd f = fine(model.strips[j], static_cast<int>(j), lambda, sigma);
+                const Eigen::Matrix2cd g = coarse(model.strips[j], static_cast<int>(j), lambda, sigma);
+                INFO("strip " << j << " lambda " << lambda << " sigma " << sigma);
+                CHECK((f - g).cwiseAbs().maxCoeff() <= 1e-5 * f.cwiseAbs().maxCoeff());
+                CHECK((f - g).cwiseAbs().maxCoeff() > 0.0);  // it is a different (cheaper) solve
+            }
+}
+
 TEST_CASE("p-k converges where the frequency steps cycle near an acoustic resonance", "[flutter][pk]") {
     // Table 6.1 rotor at 19959 rpm, IBPA -150 deg, torsion branch: the strips' reduced
     // frequencies sit next to an acoustic resonance, where the coefficients vary like a square

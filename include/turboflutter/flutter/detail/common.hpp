@@ -87,12 +87,15 @@ class FrequencyIteration {
 public:
     explicit FrequencyIteration(bool secant) : secant_(secant) {}
 
-    /// The next frequency after a solve at w gave Im s = g (w > 0).
-    double next(double w, double g) {
+    /// The next frequency after a solve at w gave Im s = g (w > 0).  `bracket` = false (a solve
+    /// with a coarser provider, PkOptions::start_aero): the point serves the secant step but not
+    /// the bracket, which must hold points of the same function r.
+    double next(double w, double g, bool bracket = true) {
         const double r = g - w;
         // the bracket: the latest points with r > 0 and with r < 0 (Illinois: the value of an
         // end kept twice in a row is halved)
-        if (r > 0) {
+        if (!bracket) {
+        } else if (r > 0) {
             if (neg_kept_ >= 1 && have_neg_) r_neg_ *= 0.5;
             w_pos_ = w, r_pos_ = r, have_pos_ = true;
             ++neg_kept_;
