@@ -241,8 +241,8 @@ def linsub(
         (M = 0 only), or "auto" (Smith, except M = 0 and IBPA = 0, where Whitehead's is used).
     series_tol : float, optional
         Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default sums
-        the collocation entries to about 1e-12; a looser value is faster (1e-9, the p-k default:
-        the coefficients within about 1e-10 of the default, a p-k sweep about 15 % faster).
+        the collocation entries to about 1e-12; a looser value is faster, the coefficients staying
+        within about ``series_tol`` of the default (1e-7, the p-k's: a solve about 30 % cheaper).
 
     Returns
     -------

@@ -517,7 +517,8 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
         Aerodynamic provider: the cascade solver (default), the isolated flat plate, no
         aerodynamics, or ``f(strip_index, reduced_frequency, ibpa_deg) -> (2, 2) complex`` LINSUB
         block about the strip's pitch axis.  The cascade solver sums its kernel series to a
-        relative 1e-9 (coefficients within about 1e-10 of the full summation), and the first
+        relative 1e-7 (coefficients within about 1e-7 of the full summation, below the frequency
+        tolerance's effect on the roots), and the first
         eigen-solve of a root started from the structural root or from its neighbours uses a
         coarser solve (half the collocation points, 1e-6) that only steers the iteration: the
         convergence test always uses the full provider.

@@ -73,7 +73,7 @@ struct CascadeParams {
     /// sums the collocation entries to about 1e-12; a looser value shortens the series tails
     /// (asymptotic order, Hurwitz terms, direct-tail cut-off) and takes fewer Chebyshev nodes for
     /// the interpolated entries, for speed; the coefficients stay within about series_tol of the
-    /// default (measured over 2000 random cascades, tested over 60).  E.g. 1e-9 for the p-k
+    /// default (measured over 2000 random cascades, tested over 60).  E.g. 1e-7 for the p-k
     /// iteration (flutter::LinsubAeroOptions).  Not used by the Whitehead kernel, nor by the
     /// IBPA sweeps that share tail tables (linsub_ibpa_sweep, linsub_grid per reduced frequency,
     /// from kSweepTableMin IBPAs on): they sum at the default.

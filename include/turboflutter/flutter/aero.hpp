@@ -38,10 +38,13 @@ struct LinsubAeroOptions {
     int n_points = 0;         ///< collocation points, 0 = cascade::default_n_points_for (the converged default)
     std::string kernel = "auto";  ///< "auto" | "smith" | "whitehead"
     /// Summation target of the kernel series (cascade::CascadeParams::series_tol), in [1e-13, 1e-6].
-    /// The p-k default 1e-9 keeps the coefficients within about 1e-10 of the full summation (the
-    /// Table 6.1 rotor's p-k eigenvalues move by < 1e-12 of Re s against 1e-13) and makes its
-    /// sweep about 15 % faster; 1e-13 gives the cascade solver's full accuracy.
-    double series_tol = 1e-9;
+    /// The p-k default 1e-7 keeps the coefficients within about 1e-7 of the full summation, so
+    /// that their effect on a root's frequency (its aerodynamic part, a few % of Im s) stays below
+    /// pk's default frequency tolerance 1e-8: the Table 6.1 rotor's p-k eigenvalues move by
+    /// 2.6e-10 of Re s against 1e-13 (the tolerance itself leaves them ~1e-7 of Re s apart
+    /// between iteration paths), and its sweep takes about 30 % fewer instructions.  1e-13 gives
+    /// the cascade solver's full accuracy.
+    double series_tol = 1e-7;
     void validate() const;
 };
 

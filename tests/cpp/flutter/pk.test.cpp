@@ -536,15 +536,15 @@ TEST_CASE("invalid models and options name the strip and field", "[flutter][pk][
     REQUIRE_THROWS_WITH(pk(m, {NAN}, PkOptions{}, aero), Catch::Contains("ibpa[0]"));
 }
 
-TEST_CASE("linsub_aero's default series_tol (1e-9) moves the p-k roots by far less than the frequency tolerance",
+TEST_CASE("linsub_aero's default series_tol (1e-7) moves the p-k roots by less than the frequency tolerance",
           "[flutter][pk]") {
-    // the cascade coefficients at series_tol 1e-9 are within 1e-9 of those at the full summation
+    // the cascade coefficients at series_tol 1e-7 are within 1e-7 of those at the full summation
     // target 1e-13 (cascade tests); the p-k roots of a three-strip cascade model with each agree
-    // to 1e-9 of |Re s|, and both converge
+    // to 1e-7 of |Re s| and their frequencies to the tolerance 1e-8, and both converge
     const BladeModel m = two_strip_model();
     LinsubAeroOptions full;
     full.series_tol = 1e-13;
-    CHECK(LinsubAeroOptions{}.series_tol == 1e-9);
+    CHECK(LinsubAeroOptions{}.series_tol == 1e-7);
     const std::vector<double> ibpa = {-2.5, -0.4, 0.0, 1.1, 3.0};
     const PkResult a = pk(m, ibpa, PkOptions{}, linsub_aero());
     const PkResult b = pk(m, ibpa, PkOptions{}, linsub_aero(full));
@@ -554,7 +554,8 @@ TEST_CASE("linsub_aero's default series_tol (1e-9) moves the p-k roots by far le
         for (int k = 0; k < 2; ++k) {
             const cd sa = a.root(static_cast<int>(i), k).eigenvalue, sb = b.root(static_cast<int>(i), k).eigenvalue;
             INFO("ibpa " << ibpa[i] << " mode " << k << ": " << sa << " vs " << sb);
-            CHECK(std::abs(sa - sb) <= 1e-9 * std::abs(sb.real()));
+            CHECK(std::abs(sa - sb) <= 1e-7 * std::abs(sb.real()));
+            CHECK(std::abs(sa.imag() - sb.imag()) <= 1e-8 * sb.imag());
         }
     LinsubAeroOptions bad;
     bad.series_tol = 1e-3;
