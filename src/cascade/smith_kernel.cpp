@@ -216,6 +216,18 @@ void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
     // per-thread scratch (no reentrancy: this function calls nothing that uses it)
     thread_local std::vector<double> zz, xr, xi, er, ei, pr, pi, ar, ai, br, bi;
     thread_local std::vector<int> idx;
+    // order of the Taylor series of 1 - exp(-t) for |t| < 1/2: remainder 2^-J / J! below 1e-20
+    // times series_tol / 1e-13 (J = 17 at the default)
+    int jmax = 17;
+    {
+        const double bound = 1e-20 * std::exp(series_slack_);
+        double rem = 1.0;  // 2^-J / J! for J = jmax - 1
+        for (int j = 1; j <= jmax - 1; ++j) rem *= 0.5 / j;
+        while (jmax > 4 && rem <= bound) {
+            rem *= 2.0 * (jmax - 1);  // -> 2^-(J-1) / (J-1)!
+            --jmax;
+        }
+    }
     for (int wave = 1; wave <= 2; ++wave) {
         const int wi = wave - 1;
         idx.clear();
@@ -236,7 +248,7 @@ void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
             }
             cexp_many(xr.data(), xi.data(), m, er.data(), ei.data());
             // 1 - exp(-t): exp(-t) where |t| >= 1/2 (no cancellation), else the Taylor series
-            // t (1 - t/2 (1 - t/3 (1 - ...))) to t^17 (error < 1e-20)
+            // t (1 - t/2 (1 - t/3 (1 - ...))) to t^jmax
             for (std::size_t k = 0; k < m; ++k) {
                 xr[k] = -tau.real() * zz[k];
                 xi[k] = -tau.imag() * zz[k];
@@ -246,7 +258,7 @@ void SmithKernel::near_tail(const double* z, int n, cdouble* out) const {
                 ar[k] = 1.0;  // ar, ai: scratch here
                 ai[k] = 0.0;
             }
-            for (int j = 17; j >= 2; --j) {
+            for (int j = jmax; j >= 2; --j) {
                 const double inv = 1.0 / j;
                 for (std::size_t k = 0; k < m; ++k) {  // t = -x
                     const double nr = 1.0 + inv * (xr[k] * ar[k] - xi[k] * ai[k]);
@@ -485,7 +497,7 @@ void SmithKernel::setup_tail(Lattice& L) const {
         // estimate of the truncation of the asymptotic expansion (relative to |A0|)
         const std::vector<cdouble>& P = P1[1];
         double last = 0.0;
-        for (int p = 0; p <= na; ++p) last = std::max(last, std::abs(P[static_cast<std::size_t>(na * Lh + p)]) * lp[na + p]);
+        for (int p = 0; p <= na; ++p) last = std::max(last, std::sqrt(std::norm(P[static_cast<std::size_t>(na * Lh + p)])) * lp[na + p]);
         const double scale = std::pow(s_ / (kTwoPi * L.a_tail), na) * ratio;
         L.asym_error = std::abs(P[0]) > 0 ? last * scale / std::abs(P[0]) : 0.0;
     }
@@ -1628,12 +1640,24 @@ bool SmithKernel::plan_nodes(const Eigen::Ref<const Eigen::VectorXd>& xp, const 
     }
     // Bernstein parameter per side of the nearest image singularity z = n s (sin th +- i B cos th):
     // the Chebyshev coefficients of R decay like rho^-k (farther images have larger rho)
-    // (a property of the geometry: the last one is kept per thread)
+    // (a property of the geometry: the last 16 geometries are kept per thread, e.g. a p-k's strips)
     double rho[2] = {0.0, 0.0};
-    thread_local double rho_key[5] = {-1, 0, 0, 0, 0}, rho_val[2] = {0, 0};
-    if (rho_key[0] == s_ && rho_key[1] == theta_ && rho_key[2] == mach_ && rho_key[3] == zlen[0] && rho_key[4] == zlen[1]) {
-        rho[0] = rho_val[0];
-        rho[1] = rho_val[1];
+    struct RhoEntry {
+        double key[5] = {-1, 0, 0, 0, 0};
+        double val[2] = {0, 0};
+    };
+    thread_local RhoEntry rho_cache[16];
+    thread_local int rho_next = 0;
+    const double key[5] = {s_, theta_, mach_, zlen[0], zlen[1]};
+    const RhoEntry* hit = nullptr;
+    for (const RhoEntry& e : rho_cache)
+        if (std::equal(key, key + 5, e.key)) {
+            hit = &e;
+            break;
+        }
+    if (hit != nullptr) {
+        rho[0] = hit->val[0];
+        rho[1] = hit->val[1];
     } else {
         for (int si = 0; si < 2; ++si) {
             if (count[si] == 0) continue;
@@ -1645,10 +1669,11 @@ bool SmithKernel::plan_nodes(const Eigen::Ref<const Eigen::VectorXd>& xp, const 
                 rho[si] = std::min(rho[si], bernstein_rho(2.0 * sg * zs / zlen[si] - 1.0));
             }
         }
-        const double key[5] = {s_, theta_, mach_, zlen[0], zlen[1]};
-        std::copy(key, key + 5, rho_key);
-        rho_val[0] = rho[0];
-        rho_val[1] = rho[1];
+        RhoEntry& e = rho_cache[rho_next];
+        rho_next = (rho_next + 1) % 16;
+        std::copy(key, key + 5, e.key);
+        e.val[0] = rho[0];
+        e.val[1] = rho[1];
     }
     // attempt 0 aims at rho^-N ~ 1e-13, attempt 1 at 1e-16
     for (int si = 0; si < 2; ++si) {
