@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
     const tf::BladeModel model = table61::model();
     const std::vector<double> ibpa = table61::ibpa_15deg();
 
-    std::atomic<long> calls{0};
+    std::atomic<long> calls{0}, start_calls{0};
     const tf::AeroProvider linsub = tf::linsub_aero();
     const tf::AeroProvider counted = [&](const tf::Strip& s, int m, double l, double sg) {
         calls.fetch_add(1, std::memory_order_relaxed);
@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
     const tf::AeroProvider linsub_start = tf::linsub_start_aero();
     const tf::AeroProvider counted_start = [&](const tf::Strip& s, int m, double l, double sg) {
         calls.fetch_add(1, std::memory_order_relaxed);
+        start_calls.fetch_add(1, std::memory_order_relaxed);
         return linsub_start(s, m, l, sg);
     };
     tf::PkOptions o;
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
     bool conv = true;
     for (int r = 0; r < reps; ++r) {
         calls = 0;
+        start_calls = 0;
         auto t0 = std::chrono::steady_clock::now();
         const tf::PkResult res = tf::pk(model, ibpa, o, counted);
         t_lin.push_back(seconds_since(t0));
@@ -80,8 +82,9 @@ int main(int argc, char** argv) {
     std::sort(t_lin.begin(), t_lin.end());
     std::sort(t_th.begin(), t_th.end());
     std::printf("full p-k sweep (24 IBPAs x 2 modes x 10 strips, 1 thread, LINSUB): min %.1f ms, median %.1f ms "
-                "(target 50 ms); %ld cascade solves, %.0f us each; max %d eigen-solves per root; converged %s\n",
-                1e3 * t_lin.front(), 1e3 * t_lin[t_lin.size() / 2], calls.load(),
+                "(target 50 ms); %ld cascade solves (%ld of them the coarse first solves of the roots), %.0f us each "
+                "on average; max %d eigen-solves per root; converged %s\n",
+                1e3 * t_lin.front(), 1e3 * t_lin[t_lin.size() / 2], calls.load(), start_calls.load(),
                 1e6 * t_lin.front() / std::max(1L, calls.load()), max_it, conv ? "yes" : "no");
     std::printf("same sweep, closed-form isolated-plate aerodynamics (p-k machinery alone): min %.2f ms\n",
                 1e3 * t_th.front());
