@@ -2,7 +2,7 @@
 //  1. the full p-k sweep on one thread (issue 5 target: <= 50 ms), with the number and cost of the
 //     cascade-solver calls, and the same sweep with a closed-form aerodynamic provider (the p-k
 //     machinery alone), with fewer collocation points, with the cascade solver's full summation
-//     target (series_tol 1e-13 instead of linsub_aero's 1e-9) and with a looser frequency tolerance;
+//     target (series_tol 1e-13 instead of linsub_aero's 1e-7, no coarse first solves) and with a looser frequency tolerance;
 //  2. a 50-point rpm flutter boundary (12000..22000 rpm) on two threads (target: <= 3 s).
 //
 // Usage: bench_flutter [repetitions=3] [boundary_points=50]   (boundary_points 0 skips part 2)
@@ -91,6 +91,14 @@ int main(int argc, char** argv) {
     {
         // accuracy / speed trade-off: fewer collocation points in the cascade solver
         const tf::PkResult ref = tf::pk(model, ibpa, o);
+        // largest |ds| / |Re s| against the default's roots
+        auto deviation = [&](const tf::PkResult& r) {
+            double err = 0;
+            for (size_t i = 0; i < r.roots.size(); ++i)
+                err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
+                                        std::abs(ref.roots[i].eigenvalue.real()));
+            return err;
+        };
         for (int np : {6, 8, 12}) {
             tf::LinsubAeroOptions lo;
             lo.n_points = np;
@@ -99,13 +107,10 @@ int main(int argc, char** argv) {
             const auto t0 = std::chrono::steady_clock::now();
             const tf::PkResult r = tf::pk(model, ibpa, ov, tf::linsub_aero(lo));
             const double t = seconds_since(t0);
-            double err = 0;
-            for (size_t i = 0; i < r.roots.size(); ++i)
-                err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
-                                        std::abs(ref.roots[i].eigenvalue.real()));
+            const double err = deviation(r);
             std::printf("  with n_points = %2d: %.1f ms, max |ds| / |Re s| vs default = %.1e\n", np, 1e3 * t, err);
         }
-        // the cascade solver's full summation target instead of the p-k default series_tol 1e-9
+        // the cascade solver's full summation target instead of the p-k default series_tol 1e-7
         {
             tf::LinsubAeroOptions lo;
             lo.series_tol = 1e-13;
@@ -114,10 +119,7 @@ int main(int argc, char** argv) {
             const auto t0 = std::chrono::steady_clock::now();
             const tf::PkResult r = tf::pk(model, ibpa, ov, tf::linsub_aero(lo));
             const double t = seconds_since(t0);
-            double err = 0;
-            for (size_t i = 0; i < r.roots.size(); ++i)
-                err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
-                                        std::abs(ref.roots[i].eigenvalue.real()));
+            const double err = deviation(r);
             std::printf("  with series_tol = 1e-13 (full summation): %.1f ms, max |ds| / |Re s| vs default = %.1e\n",
                         1e3 * t, err);
         }
@@ -129,10 +131,7 @@ int main(int argc, char** argv) {
             const auto t0 = std::chrono::steady_clock::now();
             const tf::PkResult r = tf::pk(model, ibpa, ot, counted);
             const double t = seconds_since(t0);
-            double err = 0;
-            for (size_t i = 0; i < r.roots.size(); ++i)
-                err = std::max(err, std::abs(r.roots[i].eigenvalue - ref.roots[i].eigenvalue) /
-                                        std::abs(ref.roots[i].eigenvalue.real()));
+            const double err = deviation(r);
             std::printf("  with tol = %.0e: %.1f ms, %ld cascade solves, max |ds| / |Re s| vs default = %.1e\n", tol,
                         1e3 * t, calls.load(), err);
         }
