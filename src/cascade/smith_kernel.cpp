@@ -507,8 +507,9 @@ void SmithKernel::setup_tail(Lattice& L) const {
     // cancel, so |t| is kept below 4/a' (at most a factor e^4 of cancellation)
     L.t_h = std::min(2.5, 4.0 / ap);
     // (the zeta(-m, a') grow like a'^m / m, so the terms also behave like (a' |t|)^k / k! <= 4^k / k!)
-    // (the constants 38, 37, 33 and 35 below are the exponents for the default series_tol 1e-13;
-    // a looser series_tol lowers each by log(series_tol / 1e-13): series_slack_)
+    // (the exponents 38 (na above), 37 and 33 here and 35 in the direct tails are those of the
+    // default series_tol 1e-13; a looser series_tol lowers each by log(series_tol / 1e-13), the
+    // member series_slack_)
     const int K = std::max(static_cast<int>(std::ceil(33.0 - series_slack_)),
                            static_cast<int>(std::ceil((37.0 - series_slack_) / std::log(kTwoPi / L.t_h))));
     // zeta(n-k, ap) for n-k in [-(K), na]
@@ -1213,10 +1214,6 @@ void SmithKernel::fill_log(const Eigen::Ref<const Eigen::VectorXd>& xp, const Ei
 }
 
 namespace {
-// One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2:
-// the Taylor series of exp(dk z) to `order` (1..6) terms, chosen by the caller so that the
-// remainder |dk z|^(order+1) / (order+1)! is below 2e-18 times series_tol / 1e-13; |dk z| < 1e-2
-// needs at most the sixth order), then acc += amp e.  Split real/imaginary arrays, vectorised.
 // e *= es exp(dk z) with the Taylor series of exp(dk z) to order O (a constant: the Horner loop
 // unrolls and the loop over the points vectorises)
 template <int O>
@@ -1238,6 +1235,10 @@ TF_KERNEL_INLINE void taylor_step(std::size_t n, double dkr, double dki, const d
         ei[k] = ni;
     }
 }
+// One term of the direct tail sum for n points: e *= es (mode 1) or e *= es exp(dk z) (mode 2:
+// the Taylor series of exp(dk z) to `order` (1..6) terms, chosen by the caller so that the
+// remainder |dk z|^(order+1) / (order+1)! is below 2e-18 times series_tol / 1e-13; |dk z| < 1e-2
+// needs at most the sixth order), then acc += amp e.  Split real/imaginary arrays, vectorised.
 TF_KERNEL_INLINE void direct_step_body(std::size_t n, int mode, int order, double dkr, double dki, double ampr, double ampi, const double* __restrict z,
                  double* __restrict er, double* __restrict ei, const double* __restrict esr, const double* __restrict esi,
                  double* __restrict ar, double* __restrict ai) {

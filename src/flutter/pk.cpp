@@ -139,13 +139,20 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     // coordinates of the mass-weighted MAC (PkResult::mass_factor): L^T q
     const Eigen::MatrixXd wf = detail::mass_factor(model.structure.mass);
     const Eigen::MatrixXcd v0w = detail::mac_coordinates(wf, v0);
+    // the first solve from a rough start with the coarse start provider (PkOptions::start_aero);
+    // when it fails (an error, or no root for this branch) that solve is redone with `aero`
+    bool use_start = start_aero != nullptr && *start_aero;
     for (int it = 1; it <= max_iter; ++it) {
-        // the first solve from a rough start with the coarse start provider (PkOptions::start_aero)
-        const bool coarse = it == 1 && start_aero != nullptr && *start_aero;
+        const bool coarse = it == 1 && use_start;
         try {
             const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, coarse ? *start_aero : aero);
             frozen_roots(model.structure, a, omega, ev, vec);
         } catch (const std::exception& e) {
+            if (coarse) {
+                use_start = false;
+                --it;
+                continue;
+            }
             root.iterations = it;
             root.converged = false;
             root.message = std::string("aerodynamics/eigen-solve failed at iteration ") + std::to_string(it) +
@@ -168,6 +175,11 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
             for (int k = 0; k < std::min(n_osc, p); ++k) cand.col(k) = vec.col(osc[static_cast<size_t>(k)]);
             const int col = assign_max(mac_matrix(v0w, detail::mac_coordinates(wf, cand)))[static_cast<size_t>(branch)];
             best = col < n_osc ? osc[static_cast<size_t>(col)] : -1;
+        }
+        if (best < 0 && coarse) {
+            use_start = false;
+            --it;
+            continue;
         }
         root.iterations = it;
         if (best < 0) {

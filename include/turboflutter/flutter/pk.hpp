@@ -84,7 +84,8 @@ struct PkOptions {
     /// neighbouring IBPAs (not of a given start_frequency, which may already be converged).  That
     /// start is typically 1e-4..5e-2 off the root and its solve only steers the iteration: a
     /// cheaper, coarser model serves, and its solve never passes the convergence test (the next
-    /// solve, with the main provider, decides).  Empty: the main provider, except for pk's own
+    /// solve, with the main provider, decides; a start solve that fails, by an error or without a
+    /// root for the branch, is redone with the main provider).  Empty: the main provider, except for pk's own
     /// default (an empty `aero`), which starts with linsub_start_aero().
     AeroProvider start_aero;
     void validate() const;

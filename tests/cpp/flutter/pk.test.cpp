@@ -604,6 +604,19 @@ TEST_CASE("PkOptions::start_aero only steers: its solve never converges a root, 
             CHECK(std::abs(c.root(static_cast<int>(i), k).eigenvalue - s0) <= 1e-6 * std::abs(s0.real()));
             CHECK(d.root(static_cast<int>(i), k).eigenvalue == c.root(static_cast<int>(i), k).eigenvalue);
         }
+    // a start provider that fails: that solve is redone with the main provider (the same roots
+    // and eigen-solve counts as without one)
+    PkOptions failing;
+    failing.start_aero = [](const Strip&, int, double, double) -> Eigen::Matrix2cd {
+        throw std::runtime_error("start provider failure");
+    };
+    const PkResult f = pk(m, ibpa, failing, linsub_aero());
+    REQUIRE(f.converged);
+    for (size_t i = 0; i < ibpa.size(); ++i)
+        for (int k = 0; k < 2; ++k) {
+            CHECK(f.root(static_cast<int>(i), k).eigenvalue == ref.root(static_cast<int>(i), k).eigenvalue);
+            CHECK(f.root(static_cast<int>(i), k).iterations == ref.root(static_cast<int>(i), k).iterations);
+        }
 }
 
 TEST_CASE("linsub_start_aero: the coarse LINSUB companion is within 1e-5 of linsub_aero on the Table 6.1 strips",
