@@ -18,8 +18,11 @@ using ::turboflutter::detail::kTwoPi;
 constexpr cdouble kI(0.0, 1.0);
 // The window of exact harmonics reaches kWindowRadii acoustic radii (10 and 8 were measured: no
 // faster); the asymptotic order the tail then needs, ceil(38 / log(kWindowRadii)) = 14, is below
-// the order kept by the lambda = 1 cache
+// the order kept by the lambda = 1 cache.  From series_tol 1e-11 on the shorter asymptotic series
+// make a window of kLooseWindowRadii cheaper (Table 6.1 p-k sweep at 1e-7: 2.4 % fewer
+// instructions).
 constexpr double kWindowRadii = 16.0;
+constexpr double kLooseWindowRadii = 10.0;
 constexpr int kMaxAsymOrder = 14;
 
 // Truncated power series in u of length L.
@@ -158,6 +161,7 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
                               ::turboflutter::detail::to_string_prec(kMaxSeriesTol) + "], got " +
                               ::turboflutter::detail::to_string_prec(series_tol));
     series_slack_ = std::log(series_tol / kDefaultSeriesTol);
+    window_radii_ = series_tol >= 1e-11 ? kLooseWindowRadii : kWindowRadii;
     sin_ = std::sin(theta_);
     cos_ = std::cos(theta_);
     B_ = std::sqrt(1.0 - mach_ * mach_);
@@ -457,9 +461,9 @@ void SmithKernel::lattice_offsets(Lattice& L, int g) const {
         L.a = 1.0 - f;  // rho_j = -(2pi/s)(1 - f + j), r = fl + 1 + j
         L.r0 = static_cast<long>(fl) + 1;
     }
-    // exact harmonics out to 16 times the acoustic radius: a short asymptotic expansion (the
-    // exact terms are cheap at the interpolation nodes)
-    const double rho_w = kWindowRadii * r_sing_;
+    // exact harmonics out to 16 (10 from series_tol 1e-11 on) times the acoustic radius: a short
+    // asymptotic expansion (the exact terms are cheap at the interpolation nodes)
+    const double rho_w = window_radii_ * r_sing_;
     int window = 1;
     while ((kTwoPi / s_) * (L.a + window) < rho_w) ++window;
     L.window = window;
@@ -467,15 +471,15 @@ void SmithKernel::lattice_offsets(Lattice& L, int g) const {
 }
 
 double SmithKernel::tail_start() const {
-    // a' = a + window lies in [a_lo, a_lo + 1] (lattice_offsets: the window reaches 16 acoustic
-    // radii and holds at least one harmonic)
-    return std::max(1.0, kWindowRadii * r_sing_ * s_ / kTwoPi);
+    // a' = a + window lies in [a_lo, a_lo + 1] (lattice_offsets: the window reaches window_radii_
+    // acoustic radii and holds at least one harmonic)
+    return std::max(1.0, window_radii_ * r_sing_ * s_ / kTwoPi);
 }
 
 void SmithKernel::setup_tail(Lattice& L) const {
     const int g = L.g;
     const double rho_first = (kTwoPi / s_) * L.a_tail;
-    const double ratio = r_sing_ / rho_first;  // <= 1/16
+    const double ratio = r_sing_ / rho_first;  // <= 1 / window_radii_
     int na = 0;
     if (ratio > 0.0) na = std::min(40, std::max(2, static_cast<int>(std::ceil(-(38.0 - series_slack_) / std::log(ratio)))));
     L.n_asym = na;

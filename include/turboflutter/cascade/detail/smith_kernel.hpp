@@ -219,6 +219,7 @@ private:
 
     double s_, theta_, mach_, lambda_, sigma_;
     double series_slack_ = 0.0;  // log(series_tol / kDefaultSeriesTol) >= 0
+    double window_radii_ = 16.0;  // the window of exact harmonics, in acoustic radii
     double sin_, cos_, B_, mx2_, beta_c_, delta_, r_sing_;
     cdouble kappa0_;
     double wake_factor_ = 0.0;
