@@ -242,7 +242,7 @@ def linsub(
     series_tol : float, optional
         Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default sums
         the collocation entries to about 1e-12; a looser value is faster, the coefficients staying
-        within about ``series_tol`` of the default (1e-7, the p-k's: a solve about 30 % cheaper).
+        within about ``series_tol`` of the default (1e-7, the p-k's: a third fewer operations).
 
     Returns
     -------

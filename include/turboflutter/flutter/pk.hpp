@@ -40,7 +40,7 @@
 /// First solve: a root started from the structural root or from its neighbours is typically
 /// 1e-4..5e-2 off, and its first eigen-solve only measures how far: it uses
 /// PkOptions::start_aero (by default, for pk's own LINSUB provider, linsub_start_aero: half the
-/// collocation points, series_tol 1e-6, about 60 % of a solve's cost), whose solve never passes
+/// collocation points, series_tol 1e-6, about two thirds of a solve's cost), whose solve never passes
 /// the convergence test and serves the secant step but not the bracket (a start provider that is
 /// wrong only costs eigen-solves, tested with the isolated plate).  Given starts use the main
 /// provider throughout.
