@@ -34,6 +34,20 @@ template <class A, class B>
 double maxdiff(const A& a, const B& b) { return (a - b).cwiseAbs().maxCoeff(); }
 
 using turboflutter_test::theodorsen;  // Theodorsen C(k) (closed_forms.hpp)
+
+// a seeded random cascade: s/c in [0.4, 3], stagger in [-stagger_max, stagger_max] deg, M in
+// [0, mach_max], lambda in [lam_lo, lam_lo + lam_span], IBPA in [-180, 180] deg (drawn in that order)
+CascadeParams random_cascade(std::mt19937& rng, double stagger_max_deg, double mach_max, double lam_lo,
+                             double lam_span) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    CascadeParams p;
+    p.gap_chord = 0.4 + 2.6 * u(rng);
+    p.stagger = (-stagger_max_deg + 2.0 * stagger_max_deg * u(rng)) * kDeg;
+    p.mach = mach_max * u(rng);
+    p.reduced_frequency = lam_lo + lam_span * u(rng);
+    p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+    return p;
+}
 }  // namespace
 
 TEST_CASE("SC1 at sigma = 0 reproduces the reference LINSUB matrix", "[cascade][reference]") {
@@ -206,15 +220,9 @@ TEST_CASE("default n_points meets the accuracy targets on random cascades", "[ca
     // with twice the points plus 16 (<= 1e-8 relative for lambda <= 2, <= 1e-6 up to lambda = 5;
     // the rule aims at 1e-11)
     std::mt19937 rng(2026);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
     int checked = 0;
     while (checked < 40) {
-        CascadeParams p;
-        p.gap_chord = 0.4 + 2.6 * u(rng);
-        p.stagger = (-70.0 + 140.0 * u(rng)) * kDeg;
-        p.mach = 0.95 * u(rng);
-        p.reduced_frequency = 5.0 * u(rng);
-        p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+        CascadeParams p = random_cascade(rng, 70.0, 0.95, 0.0, 5.0);
         CascadeResult d;
         try {
             d = linsub(p);
@@ -281,15 +289,9 @@ TEST_CASE("default n_points in its extended calibrated range (lambda 5-25, lambd
     // the range in which linsub takes the default without a verification solve: seeded random
     // cascades against a reference with 1.5 times the points plus 8
     std::mt19937 rng(2027);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
     int checked = 0;
     while (checked < 12) {
-        CascadeParams p;
-        p.gap_chord = 0.4 + 2.6 * u(rng);
-        p.stagger = (-70.0 + 140.0 * u(rng)) * kDeg;
-        p.mach = 0.95 * u(rng);
-        p.reduced_frequency = 5.0 + 20.0 * u(rng);
-        p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+        CascadeParams p = random_cascade(rng, 70.0, 0.95, 5.0, 20.0);
         if (p.reduced_frequency * p.mach > 15.0) continue;
         CascadeResult d;
         try {
@@ -492,16 +494,10 @@ TEST_CASE("series_tol: a looser summation target stays within it and sums fewer 
     // (1e-13) are within series_tol of the largest coefficient, and the looser tails take fewer
     // series terms
     std::mt19937 rng(917);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
     int checked = 0;
     long terms_default = 0, terms_loose = 0;
     while (checked < 60) {
-        CascadeParams p;
-        p.gap_chord = 0.4 + 2.6 * u(rng);
-        p.stagger = (-65.0 + 130.0 * u(rng)) * kDeg;
-        p.mach = 0.9 * u(rng);
-        p.reduced_frequency = 0.05 + 6.0 * u(rng);
-        p.ibpa = (-180.0 + 360.0 * u(rng)) * kDeg;
+        CascadeParams p = random_cascade(rng, 65.0, 0.9, 0.05, 6.0);
         CascadeResult ref;
         try {
             ref = linsub(p);
