@@ -26,22 +26,23 @@ inline std::shared_ptr<py::function> share(py::function f) {
     });
 }
 
+// the cascade-solver options of the LINSUB providers (aero None or 'linsub')
+inline turboflutter::flutter::LinsubAeroOptions linsub_options(int n_points, const std::string& kernel) {
+    turboflutter::flutter::LinsubAeroOptions o;
+    o.n_points = n_points;
+    o.kernel = kernel;
+    return o;
+}
+
+inline bool is_linsub(const py::object& aero) {
+    return aero.is_none() || (py::isinstance<py::str>(aero) && aero.cast<std::string>() == "linsub");
+}
+
 // aero: None -> LINSUB; "linsub" | "theodorsen" | "none"; or callable(strip_index, lambda, sigma_rad)
 inline turboflutter::flutter::AeroProvider make_aero(const py::object& aero, int n_points, const std::string& kernel) {
-    if (aero.is_none()) {
-        turboflutter::flutter::LinsubAeroOptions o;
-        o.n_points = n_points;
-        o.kernel = kernel;
-        return turboflutter::flutter::linsub_aero(o);
-    }
+    if (is_linsub(aero)) return turboflutter::flutter::linsub_aero(linsub_options(n_points, kernel));
     if (py::isinstance<py::str>(aero)) {
         const std::string name = aero.cast<std::string>();
-        if (name == "linsub") {
-            turboflutter::flutter::LinsubAeroOptions o;
-            o.n_points = n_points;
-            o.kernel = kernel;
-            return turboflutter::flutter::linsub_aero(o);
-        }
         if (name == "theodorsen") return turboflutter::flutter::theodorsen_aero();
         if (name == "none") return turboflutter::flutter::no_aero();
         throw turboflutter::InvalidArgument("aero must be None, 'linsub', 'theodorsen', 'none' or a callable, got '" +
@@ -70,12 +71,7 @@ inline turboflutter::flutter::AeroProvider make_aero(const py::object& aero, int
 // (as pk's own default in C++), else none (the main provider throughout)
 inline turboflutter::flutter::AeroProvider make_start_aero(const py::object& aero, int n_points,
                                                            const std::string& kernel) {
-    if (aero.is_none() || (py::isinstance<py::str>(aero) && aero.cast<std::string>() == "linsub")) {
-        turboflutter::flutter::LinsubAeroOptions o;
-        o.n_points = n_points;
-        o.kernel = kernel;
-        return turboflutter::flutter::linsub_start_aero(o);
-    }
+    if (is_linsub(aero)) return turboflutter::flutter::linsub_start_aero(linsub_options(n_points, kernel));
     return turboflutter::flutter::AeroProvider();
 }
 
