@@ -560,6 +560,10 @@ TEST_CASE("linsub_aero's default series_tol (1e-7) moves the p-k roots by less t
     LinsubAeroOptions bad;
     bad.series_tol = 1e-3;
     CHECK_THROWS_WITH(linsub_aero(bad), Catch::Contains("series_tol"));
+    CHECK_THROWS_WITH(linsub_start_aero(bad), Catch::Contains("series_tol"));
+    LinsubAeroOptions bad_points;
+    bad_points.n_points = 1;
+    CHECK_THROWS_WITH(linsub_start_aero(bad_points), Catch::Contains("n_points"));
 }
 
 TEST_CASE("PkOptions::start_aero only steers: its solve never converges a root, a wrong one changes no root",
