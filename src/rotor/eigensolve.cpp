@@ -3,6 +3,7 @@
 
 #include "turboflutter/rotor/detail/checks.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
+#include "turboflutter/core/error.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -36,6 +37,12 @@ namespace {
 
 using cdouble = std::complex<double>;
 
+// balance(): largest scaling factor 2^400 (the entries of a matrix accepted by check_scaled stay
+// within the double range)
+constexpr double kMaxBalance = 0x1p400;
+// range of max |entry| of the scaled matrices M^-1 F, M^-1 C handed to the eigensolver
+constexpr double kMaxScaled = 1e300, kMinScaled = 1e-290;
+
 // Diagonal similarity B -> D^{-1} B D with powers of two (Parlett-Reinsch balancing): returns D.
 Eigen::VectorXd balance(Eigen::MatrixXcd& b) {
     const Eigen::Index n = b.rows();
@@ -50,15 +57,16 @@ Eigen::VectorXd balance(Eigen::MatrixXcd& b) {
                     c += std::abs(b(j, i));
                     r += std::abs(b(i, j));
                 }
-            if (c == 0.0 || r == 0.0) continue;
+            if (c == 0.0 || r == 0.0 || !std::isfinite(c + r)) continue;
             double f = 1.0;
             const double s = c + r;
-            while (c < r / 2.0) {
+            // factors bounded to 2^+-kMaxBalanceExp (LAPACK's zgebal bounds them by its safe minimum)
+            while (c < r / 2.0 && f < kMaxBalance) {
                 c *= 2.0;
                 r /= 2.0;
                 f *= 2.0;
             }
-            while (c >= r * 2.0) {
+            while (c >= r * 2.0 && f > 1.0 / kMaxBalance) {
                 c /= 2.0;
                 r *= 2.0;
                 f /= 2.0;
@@ -128,13 +136,37 @@ Eigen::LLT<Eigen::MatrixXd> checked_cholesky(const Eigen::Ref<const Eigen::Matri
     return llt;
 }
 
+// Throws InvalidArgument unless every entry of the scaled system matrix `a` (M^-1 F, or the
+// companion form) is finite and max |entry| is 0 or within [kMinScaled, kMaxScaled]: beyond, the
+// balancing and the eigensolver (LAPACK's xerbla exits the process on a NaN) would overflow or
+// lose every digit to underflow.
+void check_scaled(const Eigen::MatrixXcd& a, const std::string& what, const std::string& inputs) {
+    double amax = 0.0;
+    bool finite = true;
+    for (Eigen::Index j = 0; j < a.cols(); ++j)
+        for (Eigen::Index i = 0; i < a.rows(); ++i) {
+            const cdouble v = a(i, j);
+            if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) {
+                finite = false;
+            } else {
+                amax = std::max(amax, std::max(std::abs(v.real()), std::abs(v.imag())));
+            }
+        }
+    if (finite && amax <= kMaxScaled && (amax == 0.0 || amax >= kMinScaled)) return;
+    const std::string got = finite ? "an entry of magnitude " + turboflutter::detail::to_string_prec(amax)
+                                   : "a non-finite entry (overflow)";
+    throw InvalidArgument(what + " has " + got + ", outside the range [1e-290, 1e300] (or 0) that the eigensolver "
+                          "handles: rescale " + inputs + " (other units)");
+}
+
 }  // namespace
 
 void require_spd(const Eigen::Ref<const Eigen::MatrixXd>& M, const std::string& name) { checked_cholesky(M, name); }
 
 QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& C,
                                const Eigen::Ref<const Eigen::MatrixXcd>& F, bool compute_vectors,
-                               const std::string& mass_name) {
+                               const std::string& mass_name, const std::string& force_name,
+                               const std::string& damping_name) {
     const Eigen::Index n = M.rows();
     const Eigen::LLT<Eigen::MatrixXd> llt = checked_cholesky(M, mass_name);
     // B = M^{-1} F, real and imaginary parts separately (real Cholesky factor).
@@ -146,6 +178,7 @@ QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const
         B.imag() = im;
     }
     const bool damped = C.size() > 0 && !C.isZero(0.0);
+    check_scaled(B, mass_name + "^-1 (" + force_name + ")", mass_name + " and " + force_name);
     QuadraticRoots out;
     Eigen::VectorXcd values;
     Eigen::MatrixXcd vecs;
@@ -164,6 +197,7 @@ QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const
         Z.topRightCorner(n, n).setIdentity();
         Z.bottomLeftCorner(n, n) = -B;
         Z.bottomRightCorner(n, n) = -llt.solve(Eigen::MatrixXd(C)).cast<cdouble>();
+        check_scaled(Z.bottomRightCorner(n, n), mass_name + "^-1 " + damping_name, mass_name + " and " + damping_name);
         out.converged = complex_eig(Z, compute_vectors, values, vecs);
         std::vector<Eigen::Index> idx(static_cast<std::size_t>(2 * n));
         std::iota(idx.begin(), idx.end(), Eigen::Index(0));
@@ -188,6 +222,10 @@ QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const
         }
     }
     if (!out.converged) out.message = "the eigenvalue iteration did not converge";
+    if (out.converged && !out.s.allFinite()) {
+        out.converged = false;
+        out.message = "the eigensolver returned non-finite roots";
+    }
     // Sort by ascending Im s, then Re s.
     std::vector<Eigen::Index> order(static_cast<std::size_t>(n));
     std::iota(order.begin(), order.end(), Eigen::Index(0));

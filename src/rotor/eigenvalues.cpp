@@ -10,6 +10,8 @@ namespace {
 
 using Eigen::Index;
 using cdouble = std::complex<double>;
+// what F = K - A is made of, in the tuned functions' parameter names
+const char* const kForce = "stiffness_blade - aero_coefficients";
 
 // Per-blade check of a tuned rotor's blade matrices and stacked aerodynamic coefficients; returns N.
 int check_tuned(const Eigen::Ref<const Eigen::MatrixXd>& mass_blade, const Eigen::Ref<const Eigen::MatrixXd>& stiffness_blade,
@@ -54,7 +56,8 @@ FrozenResult frozen_eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& mass,
     const int g = detail::dofs_from_rows(n, n_blades, "mass");
 
     const Eigen::MatrixXcd F = stiffness.cast<cdouble>() - aero_stiffness;
-    detail::QuadraticRoots r = detail::quadratic_roots(mass, damping, F, options.compute_vectors, "mass");
+    detail::QuadraticRoots r = detail::quadratic_roots(mass, damping, F, options.compute_vectors, "mass",
+                                                         "stiffness - aero_stiffness", "damping");
     FrozenResult out;
     out.s = std::move(r.s);
     out.n_blades = n_blades;
@@ -87,7 +90,7 @@ WaveRoots travelling_wave_eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& m
     Index pos = 0;
     for (int wave = 0; wave < n_blades; ++wave) {
         const Eigen::MatrixXcd F = stiffness_blade.cast<cdouble>() - aero_coefficients.middleRows(Index(wave) * g, g);
-        append(out, pos, detail::quadratic_roots(mass_blade, damping_blade, F, false, "mass_blade"), wave);
+        append(out, pos, detail::quadratic_roots(mass_blade, damping_blade, F, false, "mass_blade", kForce, "damping_blade"), wave);
     }
     return out;
 }
@@ -107,7 +110,7 @@ WaveRoots standing_wave_eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& mas
     for (int r = 0; 2 * r <= n_blades; ++r) {
         if (r == 0 || 2 * r == n_blades) {  // c_0 and c_{N/2}: one wave each
             const Eigen::MatrixXcd F = stiffness_blade.cast<cdouble>() - block(r);
-            append(out, pos, detail::quadratic_roots(mass_blade, damping_blade, F, false, "mass_blade"), r);
+            append(out, pos, detail::quadratic_roots(mass_blade, damping_blade, F, false, "mass_blade", kForce, "damping_blade"), r);
             continue;
         }
         const Eigen::MatrixXcd S = 0.5 * (block(r) + block(n_blades - r));
@@ -125,7 +128,7 @@ WaveRoots standing_wave_eigenvalues(const Eigen::Ref<const Eigen::MatrixXd>& mas
             C2.bottomRightCorner(g, g) = damping_blade;
         }
         const Eigen::MatrixXcd F = K2.cast<cdouble>() - A2;
-        append(out, pos, detail::quadratic_roots(M2, C2, F, false, "mass_blade"), r);
+        append(out, pos, detail::quadratic_roots(M2, C2, F, false, "mass_blade", kForce, "damping_blade"), r);
     }
     return out;
 }

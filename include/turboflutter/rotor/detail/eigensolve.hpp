@@ -21,9 +21,14 @@ struct QuadraticRoots {
 /// damping.  Undamped: the eigenvalues mu of M^{-1} F give s = i sqrt(mu) (principal root; a
 /// zero-frequency pair returns the root with Re s >= 0).  Damped: the n roots of largest Im s of
 /// the 2n x 2n companion form (zero-frequency ties: the larger Re s first).
+/// The scaled matrices M^-1 F and M^-1 C must be finite with max |entry| 0 or in [1e-290, 1e300]
+/// (checked before the eigensolver: InvalidArgument naming `mass_name`, `force_name` (what F is
+/// made of, in the caller's terms) and `damping_name`); non-finite roots give converged = false.
 QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const Eigen::Ref<const Eigen::MatrixXd>& C,
                                const Eigen::Ref<const Eigen::MatrixXcd>& F, bool compute_vectors,
-                               const std::string& mass_name = "mass");
+                               const std::string& mass_name = "mass",
+                               const std::string& force_name = "stiffness - aero_stiffness",
+                               const std::string& damping_name = "damping");
 
 /// Throws InvalidArgument naming `name` unless M is symmetric (to 1e-10 relative) and positive definite.
 void require_spd(const Eigen::Ref<const Eigen::MatrixXd>& M, const std::string& name);
