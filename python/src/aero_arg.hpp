@@ -6,6 +6,7 @@
 #include <pybind11/pybind11.h>
 
 #include <turboflutter/core/error.hpp>
+#include <turboflutter/core/interrupt.hpp>
 #include <turboflutter/flutter/aero.hpp>
 
 #include <complex>
@@ -24,6 +25,33 @@ inline std::shared_ptr<py::function> share(py::function f) {
         py::gil_scoped_acquire gil;
         delete p;
     });
+}
+
+// A KeyboardInterrupt raised in a Python callback (Ctrl-C while it ran) interrupts the whole
+// computation (core/interrupt.hpp) instead of failing one root: the error stays set for the
+// translator of turboflutter::Interrupted (module.cpp).
+inline void rethrow_interrupt(py::error_already_set& e) {
+    if (!e.matches(PyExc_KeyboardInterrupt)) return;
+    turboflutter::request_interrupt();
+    throw turboflutter::Interrupted();
+}
+
+// "Type: message" of a Python exception on one line, without the traceback that e.what() adds
+// (it goes into sweep-point and root messages, which are one line each).
+inline std::string error_line(py::error_already_set& e) {
+    py::gil_scoped_acquire gil;
+    std::string type = "Exception";
+    std::string text;
+    try {
+        type = py::str(e.type().attr("__name__")).cast<std::string>();
+        text = py::str(e.value()).cast<std::string>();
+    } catch (...) {
+        text = e.what();
+    }
+    std::string out = text.empty() ? type : type + ": " + text;
+    for (char& c : out)
+        if (c == '\n' || c == '\r') c = ' ';
+    return out;
 }
 
 // the cascade-solver options of the LINSUB providers (aero None or 'linsub')
@@ -62,7 +90,8 @@ inline turboflutter::flutter::AeroProvider make_aero(const py::object& aero, int
             m << a.at(0, 0), a.at(0, 1), a.at(1, 0), a.at(1, 1);
             return m;
         } catch (py::error_already_set& e) {
-            throw std::runtime_error(std::string("aero callable raised: ") + e.what());
+            rethrow_interrupt(e);
+            throw std::runtime_error(std::string("aero callable raised: ") + error_line(e));
         }
     };
 }

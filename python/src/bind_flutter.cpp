@@ -34,8 +34,9 @@ tf::ModelBuilder make_builder(const py::function& f) {
         try {
             return (*fn)(p).cast<tf::BladeModel>();
         } catch (py::error_already_set& e) {
+            turboflutter_py::rethrow_interrupt(e);
             // a ValueError (e.g. the library's own check of the model it built) stays a ValueError
-            if (e.matches(PyExc_ValueError)) throw turboflutter::InvalidArgument(std::string("model builder raised: ") + e.what());
+            if (e.matches(PyExc_ValueError)) throw turboflutter::InvalidArgument(std::string("model builder raised: ") + turboflutter_py::error_line(e));
             throw std::runtime_error(std::string("model builder raised: ") + e.what());
         } catch (py::cast_error&) {
             throw turboflutter::InvalidArgument("model builder must return a turboflutter._core.flutter.BladeModel");
@@ -329,6 +330,11 @@ void bind_flutter(py::module_& m) {
             d["converged"] = r.converged;
             d["message"] = r.message;
             d["critical_parameter"] = r.critical_parameter();
+            d["critical_converged"] = r.critical_converged();
+            py::array_t<bool> failed(static_cast<py::ssize_t>(r.point_failed.size()));
+            for (size_t j = 0; j < r.point_failed.size(); ++j) failed.mutable_data()[j] = r.point_failed[j];
+            d["point_failed"] = failed;
+            d["point_message"] = r.point_message;
             return d;
         },
         py::arg("model"), py::arg("parameter"), py::arg("values"), py::arg("ibpa"), py::arg("tol") = 1e-8,

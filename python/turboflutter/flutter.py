@@ -420,7 +420,10 @@ class PkResult:
     ibpa_deg : ndarray, shape (n_ibpa,)
         IBPAs in the order requested.
     eigenvalues : ndarray of complex, shape (n_ibpa, P)
-        ``s`` [1/s], ``Im s > 0`` (NaN where a root failed; see ``converged``/``messages``).
+        ``s`` [1/s], ``Im s > 0``.  A root that did not converge (``converged`` False, reason
+        in ``messages``) holds its last iterate, the root of its last eigen-solve (``residual``
+        tells how far it is from the fixed point), in this and every per-root array, or NaN when
+        no eigen-solve gave it a root; check ``converged`` before using a root.
     damping_ratio, frequency_hz : ndarray, shape (n_ibpa, P)
         ``-Re s / |s|`` and ``Im s / (2 pi)``.
     reduced_frequency : ndarray, shape (n_ibpa, P, M)
@@ -596,7 +599,19 @@ class BoundaryResult:
     critical_parameter : float
         Lowest value at which a root becomes unstable (NaN if none).
     converged : bool
+        No failed point, every root of the sweep and every crossing converged.
     message : str
+        At most ten lines per kind of problem (failed points, points with unconverged roots,
+        unrefined crossings), then the count of the others.
+    point_failed : ndarray of bool, shape (n_values,)
+        True where the point could not be computed (the model is invalid there, e.g. a station at
+        ``M >= 1`` or an rpm outside the structural table, or its p-k raised); its roots are NaN
+        and not converged.  The other points are computed.
+    point_message : list of str
+        Per value, why it failed (one line; empty when fine).
+    critical_converged : bool
+        True when the crossing giving ``critical_parameter`` is refined to ``xtol``; False when it
+        is an estimate inside its bracket (that crossing's ``message`` says why) or there is none.
     """
 
     parameter: np.ndarray
@@ -605,6 +620,9 @@ class BoundaryResult:
     critical_parameter: float
     converged: bool
     message: str
+    point_failed: Optional[np.ndarray] = None
+    point_message: Optional[List[str]] = None
+    critical_converged: bool = False
 
     def real_part(self) -> np.ndarray:
         """``Re s`` as an array of shape (n_values, n_ibpa, P)."""
@@ -649,12 +667,21 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     -------
     BoundaryResult
 
+    Notes
+    -----
+    The sweep keeps going: every model is built before the p-k work; a value where the model is
+    invalid (the message names the value, the strip and the field; also when a callable
+    ``model`` raises ValueError), or whose p-k fails, is flagged in ``point_failed`` with its
+    ``point_message`` and the other values are computed.  A crossing is bracketed between the
+    nearest converged roots of a mode on either side of failed or unconverged points.  Ctrl-C
+    stops the work promptly (KeyboardInterrupt).
+
     Raises
     ------
     ValueError
-        Invalid values, IBPAs, options or parameter name; a model that is invalid at some value
-        (the message names the value, the strip and the field), also when a callable ``model``
-        builds it or raises ValueError itself, or returns something that is not a BladeModel.
+        Invalid values (more than 100000 of them), IBPAs, options or parameter name; a model that is
+        invalid at every value; models with different numbers of modes; a callable ``model`` that
+        returns something that is not a BladeModel.
     RuntimeError
         Any other exception raised by a callable ``model``.
     """
@@ -688,7 +715,10 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
                           converged=c["converged"], message=c["message"]) for c in d["crossings"]]
     return BoundaryResult(parameter=np.asarray(d["parameter"]), sweep=[PkResult._from_dict(s) for s in d["sweep"]],
                           crossings=crossings, critical_parameter=float(d["critical_parameter"]),
-                          converged=bool(d["converged"]), message=d["message"])
+                          converged=bool(d["converged"]), message=d["message"],
+                          point_failed=np.asarray(d["point_failed"], dtype=bool),
+                          point_message=list(d["point_message"]),
+                          critical_converged=bool(d["critical_converged"]))
 
 
 @dataclass

@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/pk.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/interrupt.hpp"
 #include "turboflutter/flutter/detail/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 #include "turboflutter/core/detail/constants.hpp"
@@ -57,7 +58,12 @@ void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero
     // [[0, I], [-M^-1 K, -M^-1 C]] (K and C here include the aerodynamic parts), to near machine
     // precision also for kHz modes with disparate modal masses
     const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(structure.mass).matrixL();
-    Eigen::EigenSolver<Eigen::MatrixXd> es(detail::balanced_state_matrix(lower, k_ae, c_ae), true);
+    const Eigen::MatrixXd state = detail::balanced_state_matrix(lower, k_ae, c_ae);
+    // overflowed products (e.g. a stiffness of 1e300 over a mass of 1e-10) never reach the solver
+    if (!state.allFinite() || !(state.cwiseAbs().maxCoeff() <= 1e300))
+        throw std::runtime_error("the state matrix M^-1 (K - Re A), M^-1 (C - Im A / w) overflows (entries beyond "
+                                 "1e300 or non-finite at w = " + to_string_prec(omega) + " rad/s): rescale the model");
+    Eigen::EigenSolver<Eigen::MatrixXd> es(state, true);
     if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalue solver of the state matrix failed");
     eigenvalues = es.eigenvalues();
     eigenvectors.resize(p, 2 * p);
@@ -71,7 +77,12 @@ void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenv
     const int p = structure.n_modes();
     Eigen::VectorXcd ev;
     Eigen::MatrixXcd vec;
-    frozen_roots(structure, Eigen::MatrixXcd(), 1.0, ev, vec);
+    try {
+        frozen_roots(structure, Eigen::MatrixXcd(), 1.0, ev, vec);
+    } catch (const std::runtime_error&) {
+        throw InvalidArgument("structure: mass^-1 stiffness (and mass^-1 damping) must stay within 1e300 (the "
+                              "squared structural frequencies overflow): rescale mass, stiffness and damping");
+    }
     std::vector<int> idx;
     for (int j = 0; j < ev.size(); ++j)
         if (ev(j).imag() > 1e-12 * std::abs(ev(j))) idx.push_back(j);
@@ -143,6 +154,7 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     // when it fails (an error, or no root for this branch) that solve is redone with `aero`
     bool use_start = start_aero != nullptr && *start_aero;
     for (int it = 1; it <= max_iter; ++it) {
+        check_interrupt();
         const bool coarse = it == 1 && use_start;
         try {
             const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, coarse ? *start_aero : aero);

@@ -4,6 +4,7 @@
 #include "turboflutter/rotor/detail/eigensolve.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
 #include "turboflutter/core/detail/constants.hpp"
+#include "turboflutter/core/detail/parallel.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -191,7 +192,7 @@ MonteCarloResult monte_carlo(const MonteCarloParams& p) {
         const Eigen::MatrixXd M = mass ? block_diagonal(mistune(p.mass_blade, eps)) : M_tuned;
         const Eigen::MatrixXd K = mass ? K_tuned : block_diagonal(mistune(p.stiffness_blade, eps));
         const Eigen::MatrixXcd F = K.cast<cdouble>() - p.aero_stiffness;
-        const detail::QuadraticRoots r = detail::quadratic_roots(M, C, F, false, "mass_blade");
+        const detail::QuadraticRoots r = detail::quadratic_roots(M, C, F, false, "mass_blade", "stiffness_blade - aero_stiffness", "damping_blade");
         converged = r.converged;
         Index best = 0;
         for (Index k = 1; k < n; ++k)
@@ -202,34 +203,21 @@ MonteCarloResult monte_carlo(const MonteCarloParams& p) {
     bool tuned_ok = true;
     out.tuned_least_stable = least_stable(Eigen::VectorXd::Zero(p.n_blades), tuned_ok);
 
-    std::atomic<int> next{0};
+    // one sample per task (its own seed and result slot: independent of the thread count); the
+    // loop checks for an interruption before every sample (core/interrupt.hpp)
     std::atomic<bool> all_converged{tuned_ok};
-    std::exception_ptr error;
-    std::mutex error_mutex;
-    auto worker = [&]() {
-        try {
-            for (int j = next.fetch_add(1); j < p.n_samples; j = next.fetch_add(1)) {
-                const Eigen::VectorXd eps = random_mistuning(p.n_blades, p.std_dev, sample_seed(p.seed, std::uint64_t(j)),
-                                                             p.distribution);
-                bool ok = true;
-                const cdouble s = least_stable(eps, ok);
-                if (!ok) all_converged = false;
-                out.mistuning.row(j) = eps.transpose();
-                out.least_stable(j) = s;
-                out.max_real(j) = s.real();
-            }
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(error_mutex);
-            if (!error) error = std::current_exception();
-            next = p.n_samples;
-        }
-    };
     const int threads = std::min(p.threads, p.n_samples);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
+    turboflutter::detail::parallel_for(static_cast<std::size_t>(p.n_samples), threads, [&](std::size_t sample) {
+        const int j = static_cast<int>(sample);
+        const Eigen::VectorXd eps =
+            random_mistuning(p.n_blades, p.std_dev, sample_seed(p.seed, std::uint64_t(j)), p.distribution);
+        bool ok = true;
+        const cdouble s = least_stable(eps, ok);
+        if (!ok) all_converged = false;
+        out.mistuning.row(j) = eps.transpose();
+        out.least_stable(j) = s;
+        out.max_real(j) = s.real();
+    });
 
     out.threads_used = threads;
     out.converged = all_converged;

@@ -473,8 +473,14 @@ def test_boundary_callback_errors_are_value_errors():
                      mode_shape=np.eye(2), pitch_axis=0.4)
         return fl.BladeModel(mass=np.diag([0.77, 0.0019]), stiffness=np.diag([1232.0, 19.0]), strips=[s])
 
-    with pytest.raises(ValueError, match="strip.mach"):
-        fl.flutter_boundary(builder, [100.0, 400.0], [180.0])
+    # a sweep keeps going: the invalid value is a failed point, flagged with the model's message
+    b = fl.flutter_boundary(builder, [100.0, 400.0], [180.0])
+    assert b.point_failed.tolist() == [False, True]
+    assert "strip.mach" in b.point_message[1] and b.point_message[0] == ""
+    assert not b.converged and "sweep point 1 failed" in b.message
+    # invalid at every value: an error before any work
+    with pytest.raises(ValueError, match="(?s)every sweep point.*strip.mach"):
+        fl.flutter_boundary(builder, [400.0, 500.0], [180.0])
     with pytest.raises(ValueError, match="must return a turboflutter.flutter.BladeModel"):
         fl.flutter_boundary(lambda v: None, [1.0, 2.0], [180.0])
 

@@ -15,6 +15,20 @@
 /// sweep by MAC (tracking.hpp); every sign change of Re s between two neighbouring sweep points
 /// (both converged) is bracketed and refined by the Illinois variant of regula falsi (bisection
 /// whenever it stalls), the mode at each trial point being identified by MAC against the bracket.
+///
+/// Sweeps keep going: every model is built before any p-k solve; a value where the builder
+/// refuses (InvalidArgument: a station at M >= 1, an rpm outside the structural table, ...) and a
+/// value whose p-k throws (a solver error) are failed points (BoundaryResult::point_failed, with
+/// the message in point_message; their roots NaN and not converged) while the other values are
+/// computed; a sign change is bracketed between the nearest converged roots of a mode on either
+/// side of failed or unconverged points.  Only a model invalid at every value, models with
+/// different numbers of modes, or invalid arguments throw.  A crossing whose refinement stops
+/// (p-k not converged at a trial point, or max_refine used up) is reported with converged = false,
+/// its last bracket, as parameter the linear interpolation of Re s in that bracket (never a
+/// bracket end, where Re s is known not to vanish) and a NaN eigenvalue.
+/// The result's message has at most ten lines per kind (failed points, points with unconverged
+/// roots, unrefined crossings), then the count of the others.  The work checks for an
+/// interruption (core/interrupt.hpp) before every model, p-k task and eigen-solve.
 
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/strip.hpp"
@@ -66,31 +80,41 @@ struct BoundaryOptions {
 
 /// One zero crossing of Re s.
 struct Crossing {
-    double parameter = NAN;          ///< critical parameter value
+    double parameter = NAN;          ///< critical parameter value (converged false: an estimate inside the bracket)
     double ibpa = NAN;               ///< sigma [rad]
     int ibpa_index = -1;
     int mode = -1;                   ///< tracked mode label (column of the sweep results)
-    std::complex<double> eigenvalue{NAN, NAN};  ///< root at the critical value (Re s ~ 0)
-    double frequency_hz = NAN;
+    std::complex<double> eigenvalue{NAN, NAN};  ///< root at the critical value (Re s ~ 0); NaN unless converged
+    double frequency_hz = NAN;                  ///< Im s / (2 pi); NaN unless converged
     int direction = 0;               ///< +1: becomes unstable with increasing p, -1: becomes stable
     double bracket_low = NAN, bracket_high = NAN;  ///< final bracket
     int iterations = 0;              ///< p-k solves in the refinement
-    bool converged = false;
-    std::string message;
+    bool converged = false;          ///< refined to xtol (else see message)
+    std::string message;             ///< why the refinement stopped (empty when converged)
 };
 
 /// Sweep result.
 struct BoundaryResult {
     std::vector<double> parameter;   ///< swept values as given
-    std::vector<PkResult> sweep;     ///< tracked p-k result at every value
+    std::vector<PkResult> sweep;     ///< tracked p-k result at every value (failed points: NaN roots)
     std::vector<Crossing> crossings; ///< sorted by parameter
-    bool converged = false;          ///< every sweep root and every crossing converged
-    std::string message;
+    /// Per value: true when the point could not be computed (the builder refused it, or its p-k
+    /// threw); a point that was computed but has unconverged roots is not failed (see sweep[j]).
+    std::vector<bool> point_failed;
+    std::vector<std::string> point_message;  ///< per value: why it failed (one line; empty when fine)
+    bool converged = false;          ///< no failed point, every sweep root and every crossing converged
+    std::string message;             ///< at most ten lines per kind of problem, then counts
     /// Lowest parameter value at which some root becomes unstable (NaN if none).
     double critical_parameter() const;
+    /// True when the crossing that gives critical_parameter() is refined to xtol (false: an
+    /// estimate inside its bracket, see that crossing's message; also false when there is none).
+    bool critical_converged() const;
 };
 
-/// Sweep `values` (strictly monotone, >= 2 values) and locate every zero crossing.
+/// Largest number of sweep values accepted by flutter_boundary (each is a p-k solve).
+inline constexpr size_t kMaxSweepPoints = 100000;
+
+/// Sweep `values` (strictly monotone, 2 .. kMaxSweepPoints values) and locate every zero crossing.
 BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<double>& values,
                                 const std::vector<double>& ibpa, const BoundaryOptions& options = {},
                                 const AeroProvider& aero = AeroProvider());

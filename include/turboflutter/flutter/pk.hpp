@@ -91,7 +91,10 @@ struct PkOptions {
     void validate() const;
 };
 
-/// One converged (or not) p-k root.
+/// One converged (or not) p-k root.  A root that did not converge keeps its last iterate: the
+/// eigenvalue, damping ratio, frequency, reduced frequencies and eigenvector of the last
+/// eigen-solve of its branch (residual: how far that solve was from the fixed point), or NaN (and
+/// empty vectors) when no eigen-solve gave the branch a root; check `converged` before use.
 struct PkRoot {
     std::complex<double> eigenvalue{NAN, NAN};  ///< s [1/s], Im s > 0
     double damping_ratio = NAN;    ///< -Re s / |s|
