@@ -148,6 +148,8 @@ target_compile_features(turboflutter PUBLIC cxx_std_17)
 target_include_directories(turboflutter PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# Private headers (src/<module>/*.hpp, never installed) are included as "<module>/<name>.hpp".
+target_include_directories(turboflutter PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_compile_definitions(turboflutter PRIVATE TURBOFLUTTER_VERSION_STRING="${PROJECT_VERSION}")
 target_link_libraries(turboflutter PUBLIC Eigen3::Eigen PRIVATE Threads::Threads)
 if(TURBOFLUTTER_HAVE_LAPACK)

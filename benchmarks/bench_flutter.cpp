@@ -6,7 +6,7 @@
 //  2. a 50-point rpm flutter boundary (12000..22000 rpm) on two threads (target: <= 3 s).
 //
 // Usage: bench_flutter [repetitions=3] [boundary_points=50]   (boundary_points 0 skips part 2)
-#include "../examples/cpp/06_rotor_model.hpp"
+#include "../tests/cpp/fixtures/compressor_rotor.hpp"
 
 #include <algorithm>
 #include <atomic>

@@ -32,6 +32,12 @@ if(NOT _cfg)
     message(FATAL_ERROR "no turboflutterConfig.cmake installed under ${_prefix}")
 endif()
 
+# The implementation headers are private (src/<module>/): none may be installed.
+file(GLOB_RECURSE _private "${_prefix}/include/turboflutter/*/detail/*")
+if(_private)
+    message(FATAL_ERROR "private headers installed: ${_private}")
+endif()
+
 message(STATUS "configuring tests/cmake_consumer")
 set(_cxx "")
 if(TF_CXX_COMPILER)

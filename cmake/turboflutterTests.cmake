@@ -43,6 +43,8 @@ foreach(_dir IN LISTS _tf_test_dirs)
     list(SORT _tf_test_sources)
     add_executable(test_${_module} ${_tf_test_sources} $<TARGET_OBJECTS:turboflutter_catch_main>)
     target_link_libraries(test_${_module} PRIVATE turboflutter::turboflutter Catch2::Catch2 Threads::Threads)
+    # the kernel unit tests (cascade) exercise private headers of src/<module>/
+    target_include_directories(test_${_module} PRIVATE "${PROJECT_SOURCE_DIR}/src")
     target_compile_definitions(test_${_module} PRIVATE
         TURBOFLUTTER_REFERENCE_DIR="${TURBOFLUTTER_REFERENCE_DIR}"
         TURBOFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,5 +1,5 @@
 // The 24-blade compressor rotor of Table 6.1 (theory chapter 6) as a turboflutter::flutter model,
-// shared by examples/cpp/06_compressor_rotor_flutter.cpp and benchmarks/bench_flutter.cpp.
+// shared by examples/cpp/06_compressor_rotor_flutter.cpp and 07_state_space.cpp.
 //
 // Mode shapes are an assumption of this example (the theory gives none): first bending and first
 // torsion of a uniform clamped-free blade (hub clamped) whose mass distribution is the blade's own,

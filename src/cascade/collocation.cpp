@@ -1,5 +1,5 @@
-#include "turboflutter/cascade/detail/collocation.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "cascade/collocation.hpp"
+#include "core/constants.hpp"
 
 #include <cmath>
 #include <map>

@@ -9,14 +9,15 @@
 #include <memory>
 #include <thread>
 
-#include "turboflutter/cascade/detail/collocation.hpp"
-#include "turboflutter/cascade/detail/dispatch.hpp"
-#include "turboflutter/cascade/detail/smith_kernel.hpp"
-#include "turboflutter/cascade/detail/special.hpp"
-#include "turboflutter/cascade/detail/whitehead_kernel.hpp"
-#include "turboflutter/core/detail/parallel.hpp"
+#include "cascade/axis.hpp"
+#include "cascade/collocation.hpp"
+#include "cascade/dispatch.hpp"
+#include "cascade/smith_kernel.hpp"
+#include "cascade/special.hpp"
+#include "cascade/whitehead_kernel.hpp"
+#include "core/parallel.hpp"
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 namespace turboflutter::cascade {
 
@@ -146,7 +147,7 @@ void CascadeParams::validate() const {
     require_finite(ibpa, "ibpa");
     turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     if (n_points != 0) require(n_points >= 2 && n_points <= 1024, "n_points", "in [2, 1024] (or 0 for the default)", n_points);
-    require(series_tol >= detail::kDefaultSeriesTol && series_tol <= detail::kMaxSeriesTol, "series_tol",
+    require(series_tol >= kDefaultSeriesTol && series_tol <= kMaxSeriesTol, "series_tol",
             "in [1e-13, 1e-6]", series_tol);
     const double sw = wrap_ibpa(ibpa);
     if (reduced_frequency == 0.0 && sw == 0.0)
@@ -328,7 +329,7 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
     if (k == Kernel::Smith) {
         // a sweep table's solves sum at the default target (the table's node set is the default's)
         detail::SmithKernel sk(p.gap_chord, p.stagger, p.mach, p.reduced_frequency, sigma, table,
-                               table != nullptr ? detail::kDefaultSeriesTol : p.series_tol);
+                               table != nullptr ? kDefaultSeriesTol : p.series_tol);
         detail::KernelStats st;
         if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill_direct(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;

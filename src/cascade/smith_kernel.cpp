@@ -1,14 +1,14 @@
-#include "turboflutter/cascade/detail/smith_kernel.hpp"
+#include "cascade/smith_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 
-#include "turboflutter/cascade/detail/dispatch.hpp"
-#include "turboflutter/cascade/detail/special.hpp"
+#include "cascade/dispatch.hpp"
+#include "cascade/special.hpp"
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 namespace turboflutter::cascade::detail {
 

@@ -1,12 +1,12 @@
-#include "turboflutter/cascade/detail/special.hpp"
+#include "cascade/special.hpp"
 
 #include <algorithm>
 #include <complex>
 #include <cstdint>
 #include <cstring>
 
-#include "turboflutter/cascade/detail/dispatch.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "cascade/dispatch.hpp"
+#include "core/constants.hpp"
 
 #include <cmath>
 

@@ -34,10 +34,10 @@
 ///   integrated exactly (antiderivative of the interpolant, evaluated at every point);
 ///   PV int dt/(2 pi t) = log(|z|/|t0|)/(2 pi).
 
-#include "turboflutter/cascade/detail/whitehead_kernel.hpp"
+#include "cascade/whitehead_kernel.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 #include <algorithm>
 #include <array>

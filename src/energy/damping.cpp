@@ -3,7 +3,7 @@
 
 #include "turboflutter/energy/damping.hpp"
 
-#include "turboflutter/core/detail/parallel.hpp"
+#include "core/parallel.hpp"
 #include "turboflutter/core/error.hpp"
 
 #include <algorithm>
@@ -22,7 +22,7 @@ void check_threads(int threads) {
     require(threads >= 1 && threads <= 256, "threads", "in [1, 256]", static_cast<double>(threads));
 }
 
-/// Run body(i) for i in [0, n) on up to `threads` threads (core/detail/parallel.hpp).
+/// Run body(i) for i in [0, n) on up to `threads` threads (src/core/parallel.hpp).
 template <class Body>
 void parallel_for(Eigen::Index n, int threads, Body body) {
     turboflutter::detail::parallel_for(static_cast<std::size_t>(n), threads,

@@ -18,7 +18,8 @@
 #include "turboflutter/energy/work.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "cascade/axis.hpp"
+#include "core/constants.hpp"
 
 #include <cmath>
 #include <string>

@@ -1,5 +1,4 @@
 #include "turboflutter/cascade/linsub.hpp"
-#include "turboflutter/cascade/detail/smith_kernel.hpp"
 
 #include <algorithm>
 
@@ -14,7 +13,7 @@ void LinsubAeroOptions::validate() const {
     (void)cascade::parse_kernel(kernel);
     // the cascade solver's own range (CascadeParams::validate)
     turboflutter::detail::require(
-        series_tol >= cascade::detail::kDefaultSeriesTol && series_tol <= cascade::detail::kMaxSeriesTol,
+        series_tol >= cascade::kDefaultSeriesTol && series_tol <= cascade::kMaxSeriesTol,
         "series_tol", "in [1e-13, 1e-6]", series_tol);
 }
 
@@ -51,7 +50,7 @@ AeroProvider linsub_start_aero(const LinsubAeroOptions& options) {
     options.validate();
     const cascade::Kernel kernel = cascade::parse_kernel(options.kernel);
     const int n_points = options.n_points;
-    const double series_tol = std::max(options.series_tol, cascade::detail::kMaxSeriesTol);  // 1e-6
+    const double series_tol = std::max(options.series_tol, cascade::kMaxSeriesTol);  // 1e-6
     return [kernel, n_points, series_tol](const Strip& strip, int, double lambda, double sigma) -> Eigen::Matrix2cd {
         cascade::CascadeParams p = strip_params(strip, lambda, sigma, kernel, series_tol);
         const int n = n_points > 0 ? n_points : cascade::default_n_points_for(p);

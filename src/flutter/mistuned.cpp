@@ -1,9 +1,9 @@
 #include "turboflutter/flutter/mistuned.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/flutter/detail/common.hpp"
+#include "flutter/common.hpp"
 #include "turboflutter/rotor/influence.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

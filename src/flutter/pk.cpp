@@ -1,9 +1,9 @@
 #include "turboflutter/flutter/pk.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/flutter/detail/common.hpp"
+#include "flutter/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

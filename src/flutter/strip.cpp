@@ -1,7 +1,8 @@
 #include "turboflutter/flutter/strip.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "cascade/axis.hpp"
+#include "core/constants.hpp"
 
 #include <algorithm>
 #include <cmath>

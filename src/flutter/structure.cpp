@@ -1,7 +1,7 @@
 #include "turboflutter/flutter/structure.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>

@@ -1,7 +1,7 @@
 #include "turboflutter/flutter/tracking.hpp"
 
 #include "turboflutter/core/error.hpp"
-#include "turboflutter/flutter/detail/common.hpp"
+#include "flutter/common.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "turboflutter/rotor/coordinates.hpp"
 
-#include "turboflutter/rotor/detail/checks.hpp"
-#include "turboflutter/rotor/detail/fft.hpp"
+#include "rotor/checks.hpp"
+#include "rotor/fft.hpp"
 #include "turboflutter/rotor/fourier.hpp"
 
 #include <cmath>

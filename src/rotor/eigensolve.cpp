@@ -1,7 +1,7 @@
 // Dense quadratic eigenproblem det(s^2 M + s C + K - A) = 0 of the rotor formulations.
-#include "turboflutter/rotor/detail/eigensolve.hpp"
+#include "rotor/eigensolve.hpp"
 
-#include "turboflutter/rotor/detail/checks.hpp"
+#include "rotor/checks.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
 
 #include <Eigen/Cholesky>

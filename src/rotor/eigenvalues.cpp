@@ -1,8 +1,8 @@
 #include "turboflutter/rotor/eigenvalues.hpp"
 
 #include "turboflutter/rotor/coordinates.hpp"
-#include "turboflutter/rotor/detail/checks.hpp"
-#include "turboflutter/rotor/detail/eigensolve.hpp"
+#include "rotor/checks.hpp"
+#include "rotor/eigensolve.hpp"
 
 namespace turboflutter::rotor {
 

@@ -1,5 +1,5 @@
 // Mixed-radix FFT over the blade index (Eigen's unsupported FFT module, kissfft backend).
-#include "turboflutter/rotor/detail/fft.hpp"
+#include "rotor/fft.hpp"
 
 #include <unsupported/Eigen/FFT>
 

@@ -1,7 +1,7 @@
 #include "turboflutter/rotor/fourier.hpp"
 
-#include "turboflutter/rotor/detail/checks.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "rotor/checks.hpp"
+#include "core/constants.hpp"
 
 #include <cmath>
 

@@ -1,7 +1,7 @@
 #include "turboflutter/rotor/influence.hpp"
 
-#include "turboflutter/rotor/detail/checks.hpp"
-#include "turboflutter/rotor/detail/fft.hpp"
+#include "rotor/checks.hpp"
+#include "rotor/fft.hpp"
 
 namespace turboflutter::rotor {
 

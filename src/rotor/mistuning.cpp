@@ -1,9 +1,9 @@
 #include "turboflutter/rotor/mistuning.hpp"
 
-#include "turboflutter/rotor/detail/checks.hpp"
-#include "turboflutter/rotor/detail/eigensolve.hpp"
+#include "rotor/checks.hpp"
+#include "rotor/eigensolve.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Eigenvalues>
 

@@ -3,7 +3,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/tracking.hpp"
-#include "turboflutter/core/detail/constants.hpp"
+#include "core/constants.hpp"
 
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>

@@ -32,6 +32,16 @@ namespace turboflutter::cascade {
 using cdouble = std::complex<double>;
 using Coeff5 = Eigen::Matrix<cdouble, 5, 5>;
 
+/// Default relative summation target of Smith's kernel series (CascadeParams::series_tol; the
+/// collocation entries to about 1e-12).
+inline constexpr double kDefaultSeriesTol = 1e-13;
+/// Loosest accepted CascadeParams::series_tol.
+inline constexpr double kMaxSeriesTol = 1e-6;
+
+/// Largest |position| [chords from the leading edge] accepted for a pitch, moment or coefficient
+/// axis (beyond it the rigid-body transfer of the coefficients overflows; cf. gap_chord <= 1e4).
+inline constexpr double kMaxAxisChords = 1e4;
+
 /// Which kernel function evaluates the induced upwash.
 enum class Kernel {
     Auto,       ///< Smith's series, except at M = 0 and sigma = 0 where Whitehead's closed form is used
@@ -77,7 +87,7 @@ struct CascadeParams {
     /// iteration (flutter::LinsubAeroOptions).  Not used by the Whitehead kernel, nor by the
     /// IBPA sweeps that share tail tables (linsub_ibpa_sweep, linsub_grid per reduced frequency,
     /// from kSweepTableMin IBPAs on): they sum at the default.
-    double series_tol = 1e-13;
+    double series_tol = kDefaultSeriesTol;
 
     /// Throws InvalidArgument naming the parameter and the allowed range.
     /// Also rejects lambda = sigma = 0 (actuator-disc limit) and an exact acoustic resonance.

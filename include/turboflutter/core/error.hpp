@@ -66,15 +66,5 @@ inline void require_finite(double value, const std::string& name) {
     require(std::isfinite(value), name, "finite", value);
 }
 
-/// Largest |position| [chords from the leading edge] accepted for a pitch or coefficient axis
-/// (beyond it the rigid-body transfer of the coefficients overflows; cf. gap_chord <= 1e4).
-inline constexpr double kMaxAxisChords = 1e4;
-
-/// A pitch / moment / coefficient axis: finite with |x| <= kMaxAxisChords.
-inline void require_axis(double value, const std::string& name) {
-    require(std::isfinite(value) && std::abs(value) <= kMaxAxisChords, name,
-            "finite and in [-1e4, 1e4] (chord fractions from the leading edge)", value);
-}
-
 }  // namespace detail
 }  // namespace turboflutter

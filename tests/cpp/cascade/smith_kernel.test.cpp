@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "turboflutter/cascade/detail/smith_kernel.hpp"
+#include "cascade/smith_kernel.hpp"
 #include "turboflutter/core/error.hpp"
 
 using turboflutter::cascade::detail::SmithKernel;

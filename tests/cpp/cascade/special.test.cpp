@@ -7,7 +7,7 @@
 #include <random>
 #include <vector>
 
-#include "turboflutter/cascade/detail/special.hpp"
+#include "cascade/special.hpp"
 
 using namespace turboflutter::cascade::detail;
 

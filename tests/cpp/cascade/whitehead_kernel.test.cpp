@@ -8,7 +8,7 @@
 //   real axis, principal value by symmetric exclusion; the isolated-airfoil kernel in closed
 //   form (Ci, Si); the ODE K' + i lambda K = V' that (3.15) implies.
 
-#include "turboflutter/cascade/detail/whitehead_kernel.hpp"
+#include "cascade/whitehead_kernel.hpp"
 #include "turboflutter/core/error.hpp"
 
 #include <catch2/catch.hpp>

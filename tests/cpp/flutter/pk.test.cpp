@@ -6,7 +6,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
-#include "../../../examples/cpp/06_rotor_model.hpp"
+#include "../fixtures/compressor_rotor.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>

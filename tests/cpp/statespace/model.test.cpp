@@ -2,7 +2,7 @@
 
 #include "../closed_forms.hpp"
 #include "../typical_section.hpp"
-#include "../../../examples/cpp/06_rotor_model.hpp"
+#include "../fixtures/compressor_rotor.hpp"
 
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter.hpp"

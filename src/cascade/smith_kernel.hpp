@@ -26,14 +26,11 @@
 #include <complex>
 #include <vector>
 
+#include "turboflutter/cascade/linsub.hpp"  // kDefaultSeriesTol, kMaxSeriesTol
+
 namespace turboflutter::cascade::detail {
 
 using cdouble = std::complex<double>;
-
-/// Default relative summation target of the kernel series (the entries to about 1e-12).
-constexpr double kDefaultSeriesTol = 1e-13;
-/// Loosest accepted series_tol.
-constexpr double kMaxSeriesTol = 1e-6;
 
 /// Counters of one kernel evaluation.
 struct KernelStats {

@@ -14,11 +14,11 @@
 #include <thread>
 #include <vector>
 
-#include "turboflutter/core/detail/parallel.hpp"
+#include "core/parallel.hpp"
 
 namespace turboflutter::flutter::detail {
 
-/// The library's worker-thread loop (core/detail/parallel.hpp).
+/// The library's worker-thread loop (src/core/parallel.hpp).
 using turboflutter::detail::parallel_for;
 
 /// Unit 2-norm eigenvector whose largest component is real and positive.
