@@ -15,12 +15,8 @@ if(NOT TARGET Catch2::Catch2)
         INTERFACE_INCLUDE_DIRECTORIES "${TURBOFLUTTER_CATCH2_INCLUDE_DIR}")
 endif()
 
-set(TURBOFLUTTER_REFERENCE_DIR "${PROJECT_SOURCE_DIR}/../shared/reference")
-get_filename_component(TURBOFLUTTER_REFERENCE_DIR "${TURBOFLUTTER_REFERENCE_DIR}" ABSOLUTE)
-if(NOT EXISTS "${TURBOFLUTTER_REFERENCE_DIR}")
-    message(WARNING "Reference data not found at ${TURBOFLUTTER_REFERENCE_DIR} "
-                    "(the repository is expected to sit next to shared/); tests that read it will fail")
-endif()
+# Reference data of the tests (tests/data/, its sources in tests/data/README.md).
+set(TURBOFLUTTER_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data")
 
 add_library(turboflutter_catch_main OBJECT "${PROJECT_SOURCE_DIR}/tests/cpp/main.cpp")
 target_link_libraries(turboflutter_catch_main PRIVATE Catch2::Catch2)
@@ -46,7 +42,7 @@ foreach(_dir IN LISTS _tf_test_dirs)
     # the kernel unit tests (cascade) exercise private headers of src/<module>/
     target_include_directories(test_${_module} PRIVATE "${PROJECT_SOURCE_DIR}/src")
     target_compile_definitions(test_${_module} PRIVATE
-        TURBOFLUTTER_REFERENCE_DIR="${TURBOFLUTTER_REFERENCE_DIR}"
+        TURBOFLUTTER_TEST_DATA_DIR="${TURBOFLUTTER_TEST_DATA_DIR}"
         TURBOFLUTTER_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     turboflutter_target_warnings(test_${_module})
     add_test(NAME cpp_${_module} COMMAND test_${_module})

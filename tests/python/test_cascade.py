@@ -3,20 +3,17 @@ it matters): reference LINSUB output, isolated flat-plate closed forms, Smith vs
 convergence, invariances and the resonance condition."""
 import json
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import turboflutter as tf
 
-REF = Path(os.environ.get("TURBOFLUTTER_REFERENCE_DIR", Path(__file__).resolve().parents[2].parent / "shared" / "reference"))
 SC1 = dict(gap_chord=0.75, stagger_deg=55.0, mach=0.18, reduced_frequency=0.244)
 
 
-def _reference():
-    with open(REF / "linsub_reference.json") as f:
+def _reference(test_data):
+    with open(test_data / "linsub_reference.json") as f:
         return json.load(f)
 
 
@@ -50,8 +47,8 @@ def _theodorsen(k):
     return h1 / (h1 + 1j * h0)
 
 
-def test_sc1_sigma0_reference():
-    ref = _reference()["sc1_sigma0"]
+def test_sc1_sigma0_reference(test_data):
+    ref = _reference(test_data)["sc1_sigma0"]
     r = tf.linsub(**SC1, ibpa_deg=0.0)
     c_ref = _cplx(ref["coefficients"])
     assert r.waves_propagate
@@ -60,8 +57,8 @@ def test_sc1_sigma0_reference():
     assert np.allclose(r.resonance_ibpa_deg, ref["resonance_ibpa_deg"], rtol=5e-5)
 
 
-def test_sc1_influence_row_n4():
-    ref = _reference()["sc1_influence_n4_first_row"]
+def test_sc1_influence_row_n4(test_data):
+    ref = _reference(test_data)["sc1_influence_n4_first_row"]
     n = ref["n_blades"]
     l = np.array([2 * tf.linsub(**SC1, ibpa_deg=360.0 * k / n, pitch_axis=0.5).coefficients[1, 1] for k in range(n)])
     row = np.array([e["re"] + 1j * e["im"] for e in ref["row"]])

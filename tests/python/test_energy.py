@@ -6,7 +6,7 @@ Expected values come from independent sources:
   C = F + iG = H1 / (H1 + i H0), Hankel functions of the second kind), obtained by integrating
   Theodorsen's lift and moment over a cycle by hand; the Bessel functions by their power series
   below (independent of the library);
-- the LINSUB-normalised isolated-plate matrix about the leading edge (shared/reference/README.md)
+- the LINSUB-normalised isolated-plate matrix about the leading edge (tests/data/README.md)
   as a given coefficient matrix;
 - eq. 4.5 / 4.10-4.13 of the theory text coded literally (numerical quadrature) as a third route;
 - the conventional aerodynamic matrix of the cascade module (tf.aero_matrix, eq. 4.14):
@@ -15,8 +15,6 @@ Expected values come from independent sources:
 
 import json
 import math
-import os
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -24,11 +22,8 @@ import pytest
 import turboflutter as tf
 from turboflutter import energy
 
-HAVE_CASCADE = bool(getattr(tf._core.energy, "have_cascade", False))
-needs_cascade = pytest.mark.skipif(not HAVE_CASCADE, reason="the cascade solver is not in this build yet")
 
 EULER = 0.57721566490153286061
-REF = Path(os.environ.get("TURBOFLUTTER_REFERENCE_DIR", Path(__file__).resolve().parents[2].parent / "shared" / "reference"))
 
 
 # --------------------------------------------------------------------------- independent references
@@ -210,10 +205,9 @@ def test_top_level_api():
     assert tf.work_per_cycle is energy.work_per_cycle
 
 
-@needs_cascade
-def test_sc1_sigma0_damping_from_printed_linsub_matrix():
+def test_sc1_sigma0_damping_from_printed_linsub_matrix(test_data):
     """The original program's printed SC1 matrix (about the leading edge, 5 digits) as given coefficients."""
-    with open(REF / "linsub_reference.json") as f:
+    with open(test_data / "linsub_reference.json") as f:
         ref = json.load(f)["sc1_sigma0"]
     c = np.array([[complex(z["re"], z["im"]) for z in row] for row in ref["coefficients"]])
     lam = ref["reduced_frequency"]
@@ -224,21 +218,18 @@ def test_sc1_sigma0_damping_from_printed_linsub_matrix():
         assert got == pytest.approx(expected, abs=3e-4)
 
 
-@needs_cascade
 @pytest.mark.parametrize("lam", [0.1, 0.5, 1.0, 2.0])
 def test_isolated_limit_plunge_vs_theodorsen(lam):
     xi = tf.aerodynamic_damping(1000.0, 0.0, 0.0, lam, 180.0, mode="plunge")
     assert xi == pytest.approx(xi_plunge_theodorsen(lam), rel=2e-5)
 
 
-@needs_cascade
 @pytest.mark.parametrize("x", [0.0, 0.5])
 def test_isolated_limit_pitch_vs_theodorsen(x):
     xi = tf.aerodynamic_damping(1000.0, 0.0, 0.0, 0.5, 180.0, mode="pitch", pitch_axis=x)
     assert xi == pytest.approx(xi_pitch_theodorsen(0.5, x), rel=2e-5, abs=1e-6)
 
 
-@needs_cascade
 def test_cascade_damping_two_routes():
     for sig in (-150.0, -40.0, 0.0, 72.0, 170.0):
         r = tf.linsub(ibpa_deg=sig, pitch_axis=0.5, **SC1)
@@ -256,7 +247,6 @@ def test_cascade_damping_two_routes():
         assert xi0 == pytest.approx(xi, rel=1e-7, abs=1e-9)
 
 
-@needs_cascade
 def test_work_matches_conventional_aero_matrix():
     y, th = 0.02 * np.exp(0.3j), 0.015 * np.exp(-1.1j)
     for sig in (-90.0, 30.0, 120.0):
@@ -267,7 +257,6 @@ def test_work_matches_conventional_aero_matrix():
         assert cw == pytest.approx(expected, rel=1e-9, abs=1e-12)
 
 
-@needs_cascade
 def test_broadcasting_periodicity_and_amplitude_independence():
     sig = np.array([-135.0, -45.0, 15.0, 100.0])
     lam = np.array([[0.2], [0.6]])
@@ -285,7 +274,6 @@ def test_broadcasting_periodicity_and_amplitude_independence():
     assert tf.work_per_cycle(ibpa_deg=30.0, **SC1) == 0.0  # no motion, no work
 
 
-@needs_cascade
 def test_combined_mode_phase_sweep_from_pure_modes():
     y, thbar = 0.01, 0.02
     phi = np.linspace(-np.pi, np.pi, 25)
@@ -299,7 +287,6 @@ def test_combined_mode_phase_sweep_from_pure_modes():
     np.testing.assert_allclose(sweep, pure + b * np.cos(phi) + s * np.sin(phi), rtol=1e-10, atol=1e-14)
 
 
-@needs_cascade
 def test_near_resonance_finite_and_one_sided_continuous():
     lo, hi = tf.resonance_ibpa_deg(**SC1)
     for r in (lo, hi):
@@ -315,7 +302,6 @@ def test_near_resonance_finite_and_one_sided_continuous():
         tf.aerodynamic_damping(ibpa_deg=lo, **SC1)
 
 
-@needs_cascade
 def test_invalid_input_cascade():
     with pytest.raises(ValueError, match="mode"):
         tf.aerodynamic_damping(ibpa_deg=0.0, mode="bend-twist", **SC1)
@@ -363,7 +349,6 @@ def test_plots_return_figure_and_write_png(tmp_path):
         plot.damping_vs_ibpa(s, np.zeros(5))
 
 
-@needs_cascade
 def test_damping_curve_plot_marks_solver_resonances(tmp_path):
     pytest.importorskip("matplotlib")
     from turboflutter import plot

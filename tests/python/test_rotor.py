@@ -5,7 +5,6 @@ closed forms, numpy's own LAPACK eigensolver and the printed reference data of t
 """
 
 import json
-import pathlib
 
 import numpy as np
 import pytest
@@ -13,7 +12,6 @@ import pytest
 import turboflutter as tf
 from turboflutter import rotor  # noqa: F401  (makes tf.rotor available)
 
-REFERENCE = pathlib.Path(__file__).resolve().parents[2].parent / "shared" / "reference" / "linsub_reference.json"
 
 
 def rng(seed=0):
@@ -166,9 +164,8 @@ def test_influence_block_circulant(n, g):
     assert tf.rotor.circulant_deviation(noisy, n) > 1e-3
 
 
-@pytest.mark.skipif(not REFERENCE.exists(), reason="shared/reference not next to the repository")
-def test_influence_row_n4_reference():
-    ref = json.loads(REFERENCE.read_text())["sc1_influence_n4_first_row"]
+def test_influence_row_n4_reference(test_data):
+    ref = json.loads((test_data / "linsub_reference.json").read_text())["sc1_influence_n4_first_row"]
     n = ref["n_blades"]
     l = np.array(
         [

@@ -1,5 +1,5 @@
 #pragma once
-// Minimal reader for ../shared/reference/linsub_reference.json (test support only).
+// Minimal reader for tests/data/linsub_reference.json (test support only).
 #include <complex>
 #include <fstream>
 #include <sstream>
@@ -10,7 +10,7 @@
 namespace tf_test {
 
 inline std::string read_reference_json() {
-    std::ifstream in(std::string(TURBOFLUTTER_REFERENCE_DIR) + "/linsub_reference.json");
+    std::ifstream in(std::string(TURBOFLUTTER_TEST_DATA_DIR) + "/linsub_reference.json");
     if (!in) throw std::runtime_error("cannot open linsub_reference.json");
     std::stringstream ss;
     ss << in.rdbuf();

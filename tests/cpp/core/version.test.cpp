@@ -19,7 +19,7 @@ TEST_CASE("version() matches the VERSION file", "[core][version]") {
 }
 
 TEST_CASE("reference directory is reachable", "[core][reference]") {
-    std::ifstream in(std::string(TURBOFLUTTER_REFERENCE_DIR) + "/linsub_reference.json");
+    std::ifstream in(std::string(TURBOFLUTTER_TEST_DATA_DIR) + "/linsub_reference.json");
     CHECK(in.good());
 }
 

@@ -4,7 +4,7 @@
 // - Theodorsen's isolated flat plate (see work.test.cpp for the formulas), C(k) from
 //   std::cyl_bessel_j / std::cyl_neumann, against the cascade at s/c = 1000, sigma = 180 deg, M = 0
 //   (interference ~ (c/s)^2);
-// - the original LINSUB program's printed SC1 matrix at sigma = 0 (shared/reference, about the
+// - the original LINSUB program's printed SC1 matrix at sigma = 0 (tests/data/linsub_reference.json, about the
 //   leading edge, 5 digits);
 // - the conventional aerodynamic matrix H_am (cascade::aero_matrix, eq. 4.14): C_w = pi Im(q^H H q);
 // - statements of the theory text: flat-plate bending is stable at every IBPA (section 4.1.1),
@@ -84,7 +84,7 @@ TEST_CASE("isolated-plate limit: pitch damping vs Theodorsen", "[energy][cascade
 }
 
 TEST_CASE("SC1 at sigma = 0: damping from the printed LINSUB matrix", "[energy][cascade]") {
-    Eigen::Matrix2cd le;  // shared/reference/linsub_reference.json, sc1_sigma0, about the leading edge
+    Eigen::Matrix2cd le;  // tests/data/linsub_reference.json, sc1_sigma0, about the leading edge
     le << cd(-1.1855, -0.15821), cd(-1.1676, -0.38969), cd(-0.23677, -0.085012), cd(-0.22547, -0.18912);
     for (double x : {0.0, 0.5}) {
         const double expected = te::aerodynamic_damping(le, 0.244, te::Mode::Pitch, x, 0.0);

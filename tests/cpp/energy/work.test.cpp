@@ -10,7 +10,7 @@
 //     Xi_plunge = 2 pi lambda F,
 //     Xi_pitch(a) = -(pi/2) [ -k (1/2 - a) + 2 (a + 1/2) (G + F k (1/2 - a)) ];
 //   C(k) from std::cyl_bessel_j / std::cyl_neumann (Hankel functions of the second kind).
-// - The LINSUB-normalised isolated-plate matrix about the leading edge (shared/reference/README.md)
+// - The LINSUB-normalised isolated-plate matrix about the leading edge (tests/data/README.md)
 //   is used as a synthetic "given" coefficient matrix.
 // - Eq. 4.5 and 4.10-4.13 of the theory text coded literally below (matrix about the leading
 //   edge, real signals sampled on a fine grid, trapezoidal rule) as a third route to C_w.

@@ -1,5 +1,5 @@
 // The N = 4 influence-coefficient matrix of Fig. 2.9 (theory text; its first row is also stored in
-// shared/reference/linsub_reference.json, "sc1_influence_n4_first_row") from the cascade solver.
+// tests/data/linsub_reference.json, "sc1_influence_n4_first_row") from the cascade solver.
 #include <catch2/catch.hpp>
 
 #include <turboflutter/cascade/linsub.hpp>
