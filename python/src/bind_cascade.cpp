@@ -47,7 +47,7 @@ void bind_cascade(py::module_& m) {
           "Kernel from 'auto' | 'smith' | 'whitehead'; ValueError otherwise.");
     m.def("kernel_name", &tc::kernel_name, py::arg("kernel"), "Lower-case name of a kernel.");
     m.def("default_n_points", &tc::default_n_points, py::arg("reduced_frequency"), py::arg("mach") = 0.0,
-          "Collocation points of an open cascade: ceil(9 + 1.25 lambda / (1 - M^2)), in [8, 256].");
+          "Collocation points of an open cascade: ceil(9 + 1.25 lambda / (1 - M^2)), in [8, 1024].");
     m.def("default_n_points_for", &tc::default_n_points_for, py::arg("params"),
           "Collocation points used when n_points = 0: default_n_points(lambda, M), raised for tight cascades.");
     m.def("wrap_ibpa", &tc::wrap_ibpa, py::arg("sigma"), "Wrap an angle [rad] to (-pi, pi].");

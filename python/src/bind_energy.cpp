@@ -143,11 +143,6 @@ void bind_energy(py::module_& m) {
         py::arg("blocks"), py::arg("reduced_frequency"), py::arg("pitch_axis"), py::arg("coefficient_axis"),
         "Work matrices of n coefficient blocks, rows [A00, A01, A10, A11].");
 
-#ifdef TURBOFLUTTER_NO_CASCADE_SOLVER
-    // Temporary: the library does not contain the cascade solver yet (see cmake/turboflutterPython.cmake).
-    m.attr("have_cascade") = false;
-#else
-    m.attr("have_cascade") = true;
     namespace tc = turboflutter::cascade;
 
     auto make_sweep = [](const Eigen::Ref<const Eigen::ArrayXd>& gap, const Eigen::Ref<const Eigen::ArrayXd>& stagger,
@@ -204,5 +199,4 @@ void bind_energy(py::module_& m) {
         },
         py::arg("base"), py::arg("ibpa"), py::arg("reduced_frequency"), py::arg("mode"), py::arg("threads") = 1,
         "Damping over the IBPA x reduced-frequency grid (n_ibpa, n_lambda). Releases the GIL.");
-#endif
 }

@@ -79,8 +79,6 @@ cascade: _CascadeModule
 class _EnergyModule(ModuleType):
     """turboflutter._core.energy (radians; see turboflutter.energy for the public API)."""
 
-    have_cascade: bool
-
     class Mode(Enum):
         plunge = 0
         pitch = 1

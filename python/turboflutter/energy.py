@@ -145,11 +145,6 @@ def _out(a: np.ndarray, shape) -> FloatOrArray:
     return float(a) if a.ndim == 0 else a
 
 
-def _require_cascade() -> None:
-    if not getattr(_e, "have_cascade", False):  # temporary, until the solver is in the library
-        raise RuntimeError("this build of turboflutter does not contain the cascade solver")
-
-
 def _resonance_note(err: ValueError, s, th, m, lam) -> ValueError:
     msg = str(err)
     if "resonan" in msg.lower() and "resonance IBPAs" not in msg:
@@ -244,7 +239,6 @@ def aerodynamic_damping(
     """
     md = _mode(mode)
     n_pts, kern, nthr = _n_points(n_points), _kernel(kernel), _threads(threads)
-    _require_cascade()
     shape, f, raw = _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis)
     try:
         out = _e.damping_sweep(*f, _e.parse_mode(md), n_pts, kern, nthr)
@@ -309,7 +303,6 @@ def work_per_cycle(
     n_pts, kern, nthr = _n_points(n_points), _kernel(kernel), _threads(threads)
     y = _complex("plunge", plunge)
     t = _complex("pitch", pitch)
-    _require_cascade()
     shape, f, raw = _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis, y, t)
     try:
         out = _e.work_sweep(*f[:6], f[6].astype(np.complex128), f[7].astype(np.complex128), n_pts, kern, nthr)
