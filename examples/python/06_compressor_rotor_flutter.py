@@ -34,7 +34,7 @@ import numpy as np
 
 import turboflutter as tf
 import turboflutter.flutter as fl
-from turboflutter import plot_flutter
+from turboflutter import plot
 
 # Table 6.1
 N_BLADES = 24
@@ -139,13 +139,12 @@ def main(argv):
     reference = {"ibpa_deg": ibpa, "eigenvalues": ref}
     p1 = out / "rotor_damping_vs_ibpa.png"
     p2 = out / "rotor_root_locus.png"
-    fig = plot_flutter.damping_ratio_vs_ibpa(res, mode_labels=["bending", "torsion"], reference=reference,
-                                             reference_label="Table 6.2")
-    fig.axes[0].set_title("Table 6.1 rotor, 16926 rpm: p-k damping ratio vs IBPA")
+    fig = plot.damping_ratio_vs_ibpa(res, mode_labels=["bending", "torsion"], reference=reference,
+                                     reference_label="Table 6.2", strips=model,
+                                     title="Table 6.1 rotor, 16926 rpm: p-k damping ratio vs IBPA")
     fig.savefig(p1, dpi=120)
-    fig = plot_flutter.root_locus(res, mode_labels=["bending", "torsion"], reference=reference,
-                                  reference_label="Table 6.2", annotate_every=3,
-                                  separate_modes=True)
+    fig = plot.root_locus(res, mode_labels=["bending", "torsion"], reference=reference,
+                          reference_label="Table 6.2", annotate_every=3, separate_modes=True)
     fig.suptitle("Table 6.1 rotor, 16926 rpm: eigenvalues (labels: IBPA in deg)")
     fig.savefig(p2, dpi=120)
     print(f"wrote {p1}\nwrote {p2}")
@@ -161,7 +160,7 @@ def main(argv):
             print(f"  rpm {c.parameter:.1f}  IBPA {c.ibpa_deg:g} deg  mode {c.mode}  {c.frequency_hz:.1f} Hz  "
                   f"{'destabilising' if c.direction > 0 else 'stabilising'}")
         p3 = out / "rotor_stability_map.png"
-        plot_flutter.stability_map(b.parameter, b.sweep, path=p3, crossings=b.crossings, parameter_label="rpm")
+        plot.stability_map(b.parameter, b.sweep, path=p3, crossings=b.crossings, parameter_label="rpm")
         print(f"wrote {p3}")
     return 0 if res.all_converged and np.isfinite(res.eigenvalues).all() else 1
 

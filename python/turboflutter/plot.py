@@ -1,26 +1,34 @@
-"""Plots (matplotlib, pure Python): the assumed-mode energy method, and the p-k flutter plots.
+"""Plots (matplotlib, pure Python): the energy method's damping curves and the p-k flutter plots.
 
-The p-k plots :func:`damping_ratio_vs_ibpa` (Fig. 6.3 style), :func:`root_locus` (Fig. 6.4) and
-:func:`stability_map` (rpm x IBPA) are defined in :mod:`turboflutter.plot_flutter` and available
-here as well.
+- aerodynamic damping of a cascade: :func:`damping_vs_ibpa`, :func:`damping_vs_frequency`,
+  :func:`damping_curve`, :func:`frequency_curve` (``Xi > 0`` stable, see
+  :mod:`turboflutter.energy`);
+- p-k flutter results (:class:`turboflutter.flutter.PkResult`): :func:`damping_ratio_vs_ibpa`
+  (Fig. 6.3 style), :func:`root_locus` (Fig. 6.4) and :func:`stability_map` (parameter x IBPA);
+  a root is stable when ``Re s < 0``, i.e. when its damping ratio ``-Re s / |s|`` is positive.
+
+Every IBPA given is drawn: the IBPA plots wrap the angles to the plotted range (``ibpa_range``
+``"symmetric"``: (-180, 180], or ``"positive"``: [0, 360)) or draw them against the nodal
+diameter (``xaxis="nodal_diameter"`` with ``n_blades``); roots that failed (NaN) are marked on
+the axis and counted in the legend, unconverged roots drawn as open markers.  The acoustic
+resonance IBPAs are marked (given, or computed per strip of a blade model).
 
 Every function returns the :class:`matplotlib.figure.Figure` and, given ``path``, also writes it
 as a PNG.  Figures are created without pyplot (no GUI backend, safe on a headless machine); pass
 ``ax`` to draw into an existing axes instead.
-
-Sign convention (see :mod:`turboflutter.energy`): aerodynamic damping ``Xi > 0`` is stable, so
-the upper half of the plot is shaded as stable and the lower half as unstable.
 """
 
 from __future__ import annotations
 
 import os
-from typing import Optional, Sequence, Tuple, Union
+from typing import List, Optional, Sequence, Tuple, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
 
 __all__ = [
+    "IBPA_RANGES",
+    "wrap_ibpa_deg",
     "damping_vs_ibpa",
     "damping_vs_frequency",
     "damping_curve",
@@ -33,6 +41,101 @@ __all__ = [
 _STABLE = "#2ca02c"
 _UNSTABLE = "#d62728"
 _RESONANCE = "#7f7f7f"
+_FAILED = "#444444"
+_COLORS = ["#1f77b4", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#17becf"]
+
+#: Values of ``ibpa_range``: "symmetric" wraps to (-180, 180], "positive" to [0, 360).
+IBPA_RANGES = ("symmetric", "positive")
+
+
+def wrap_ibpa_deg(ibpa_deg: ArrayLike, ibpa_range: str = "symmetric") -> np.ndarray:
+    """Wrap IBPAs [deg] to (-180, 180] (``"symmetric"``) or [0, 360) (``"positive"``)."""
+    x = np.asarray(ibpa_deg, dtype=np.float64)
+    if ibpa_range == "symmetric":
+        return 180.0 - np.mod(180.0 - x, 360.0)
+    if ibpa_range == "positive":
+        return np.mod(x, 360.0)
+    raise ValueError(f"ibpa_range must be one of {', '.join(map(repr, IBPA_RANGES))}, got {ibpa_range!r}")
+
+
+class _IbpaAxis:
+    """Maps IBPAs [deg] to the plotted coordinate: wrapped degrees, or the (signed) nodal diameter."""
+
+    def __init__(self, ibpa_range: Optional[str], xaxis: str = "ibpa", n_blades: Optional[int] = None):
+        if ibpa_range is not None and ibpa_range not in IBPA_RANGES:
+            raise ValueError(f"ibpa_range must be one of {', '.join(map(repr, IBPA_RANGES))}, got {ibpa_range!r}")
+        if xaxis not in ("ibpa", "nodal_diameter"):
+            raise ValueError(f"xaxis must be 'ibpa' or 'nodal_diameter', got {xaxis!r}")
+        if xaxis == "nodal_diameter":
+            if isinstance(n_blades, (bool, np.bool_)) or not isinstance(n_blades, (int, np.integer)) or n_blades < 1:
+                raise ValueError(f"n_blades must be an integer >= 1 for xaxis='nodal_diameter', got {n_blades!r}")
+            if ibpa_range is None:
+                ibpa_range = "symmetric"
+        self.range, self.xaxis, self.n_blades = ibpa_range, xaxis, n_blades
+
+    def __call__(self, ibpa_deg) -> np.ndarray:
+        x = np.asarray(ibpa_deg, dtype=np.float64)
+        if self.range is not None:
+            x = wrap_ibpa_deg(x, self.range)
+        if self.xaxis == "nodal_diameter":
+            x = x * self.n_blades / 360.0
+        return x
+
+    def limits(self, x: np.ndarray) -> Tuple[float, float]:
+        if self.range is None:
+            return float(np.min(x)), float(np.max(x))
+        lo, hi = (-180.0, 180.0) if self.range == "symmetric" else (0.0, 360.0)
+        if self.xaxis == "nodal_diameter":
+            return lo * self.n_blades / 360.0, hi * self.n_blades / 360.0
+        return lo, hi
+
+    def ticks(self, ax, x: np.ndarray) -> None:
+        lo, hi = self.limits(x)
+        ax.set_xlim(lo, hi)
+        if self.xaxis == "nodal_diameter":
+            n = self.n_blades
+            step = max(1, int(np.ceil((hi - lo) / 16.0)))
+            ax.set_xticks(np.arange(np.ceil(lo), np.floor(hi) + 1e-9, step))
+            return
+        span = hi - lo
+        if span >= 180.0:
+            step = 45.0 if span <= 400.0 else 90.0
+            ax.set_xticks(np.arange(np.ceil(lo / step) * step, hi + 1e-9, step))
+
+    @property
+    def label(self) -> str:
+        if self.xaxis == "nodal_diameter":
+            return f"nodal diameter (IBPA x N / 360, N = {self.n_blades}; > 0 forward)"
+        return "inter-blade phase angle $\\sigma$ [deg]"
+
+
+def _mark_resonances(ax, axis: "_IbpaAxis", values, x: np.ndarray, color=_RESONANCE, label="acoustic resonance",
+                     lw=1.0, alpha=1.0) -> int:
+    """Vertical dashed lines at resonance IBPAs [deg] (wrapped; at +-360 too when inside an
+    unwrapped range).  Returns the number of lines drawn."""
+    lo, hi = axis.limits(x)
+    drawn = 0
+    for r in values:
+        r = float(r)
+        if not np.isfinite(r):
+            continue
+        cands = [axis(r)] if axis.range is not None else [r - 360.0, r, r + 360.0]
+        for rr in cands:
+            if lo - 1e-9 <= rr <= hi + 1e-9:
+                ax.axvline(rr, color=color, ls="--", lw=lw, alpha=alpha, zorder=2,
+                           label=label if drawn == 0 else None)
+                drawn += 1
+    return drawn
+
+
+def _mark_failed(ax, x: np.ndarray, color, label) -> None:
+    """Mark x positions of failed (NaN) points on the bottom of the axes."""
+    if x.size:
+        from matplotlib.transforms import blended_transform_factory
+
+        tr = blended_transform_factory(ax.transData, ax.transAxes)
+        ax.plot(x, np.full(x.size, 0.03), "x", color=color, ms=7, mew=1.6, transform=tr, clip_on=False,
+                zorder=5, label=label)
 
 
 def _figure(ax, figsize):
@@ -105,6 +208,9 @@ def damping_vs_ibpa(
     label: Union[None, str, Sequence[str]] = None,
     title: Optional[str] = None,
     ylabel: str = r"aerodynamic damping $\Xi$",
+    ibpa_range: Optional[str] = None,
+    xaxis: str = "ibpa",
+    n_blades: Optional[int] = None,
     ax=None,
     path: Union[None, str, os.PathLike] = None,
     figsize: Tuple[float, float] = (7.0, 4.2),
@@ -132,6 +238,14 @@ def damping_vs_ibpa(
         Legend label(s), one per curve.
     title, ylabel : str, optional
         Axes title and y label.
+    ibpa_range : {None, "symmetric", "positive"}, optional
+        None: the IBPAs as given (the axis spans them); ``"symmetric"``: wrapped to (-180, 180];
+        ``"positive"``: wrapped to [0, 360).
+    xaxis : {"ibpa", "nodal_diameter"}, optional
+        Draw against the IBPA, or against the nodal diameter ``IBPA N / 360`` (needs ``n_blades``;
+        signed, positive = forward travelling).
+    n_blades : int, optional
+        Blade count N for ``xaxis="nodal_diameter"``.
     ax : matplotlib.axes.Axes, optional
         Draw into these axes (their figure is returned); by default a new Figure is made.
     path : str or path-like, optional
@@ -144,11 +258,12 @@ def damping_vs_ibpa(
     Returns
     -------
     matplotlib.figure.Figure
+        Points whose damping is not finite are marked with crosses on the IBPA axis.
 
     Raises
     ------
     ValueError
-        For mismatched shapes or a directory as ``path``.
+        For mismatched shapes, an unknown ``ibpa_range``/``xaxis`` or a directory as ``path``.
 
     Examples
     --------
@@ -158,6 +273,8 @@ def damping_vs_ibpa(
     >>> fig = plot.damping_vs_ibpa(s, 0.2 + np.sin(np.deg2rad(s)), resonance_ibpa_deg=(-60.0, 120.0))
     """
     x, y, labels = _curves(ibpa_deg, damping, label)
+    axis = _IbpaAxis(ibpa_range, xaxis, n_blades)
+    x = axis(x)
     if resonance_ibpa_deg is None and None not in (gap_chord, stagger_deg, mach, reduced_frequency):
         from .cascade import resonance_ibpa_deg as _res
 
@@ -166,24 +283,17 @@ def damping_vs_ibpa(
     _shade(ax, y)
     order = np.argsort(x, kind="stable")
     for k in range(y.shape[1]):
-        ax.plot(x[order], y[order, k], lw=1.6, label=labels[k], zorder=3)
+        line, = ax.plot(x[order], y[order, k], lw=1.6, label=labels[k], zorder=3,
+                        marker="o" if x.size <= 72 else None, ms=3)
         _fill_unstable(ax, x[order], y[order, k])
+        bad = ~np.isfinite(y[:, k])
+        if bad.any():
+            _mark_failed(ax, x[bad], line.get_color(), f"{labels[k] + ': ' if labels[k] else ''}"
+                                                       f"not finite ({int(bad.sum())})")
     if resonance_ibpa_deg is not None:
-        res = [float(r) for r in resonance_ibpa_deg]
-        first = True
-        for r in res:
-            # mark the resonance at its wrapped value, and at +-360 if that is inside the plotted range
-            for rr in (r - 360.0, r, r + 360.0):
-                if x.min() - 1e-9 <= rr <= x.max() + 1e-9:
-                    ax.axvline(rr, color=_RESONANCE, ls="--", lw=1.0, zorder=2,
-                               label="acoustic resonance" if first else None)
-                    first = False
-    ax.set_xlim(float(x.min()), float(x.max()))
-    span = float(x.max() - x.min())
-    if span >= 180.0:
-        step = 45.0 if span <= 400.0 else 90.0
-        ax.set_xticks(np.arange(np.ceil(x.min() / step) * step, x.max() + 1e-9, step))
-    return _finish(fig, ax, path, title, "inter-blade phase angle $\\sigma$ [deg]", ylabel, dpi)
+        _mark_resonances(ax, axis, resonance_ibpa_deg, x)
+    axis.ticks(ax, x)
+    return _finish(fig, ax, path, title, axis.label, ylabel, dpi)
 
 
 def damping_vs_frequency(
@@ -337,5 +447,332 @@ def frequency_curve(
     return damping_vs_frequency(lam, xi, label=label, title=title, ax=ax, path=path, **kwargs)
 
 
-# the p-k flutter plots (turboflutter.plot_flutter), also under turboflutter.plot
-from .plot_flutter import damping_ratio_vs_ibpa, root_locus, stability_map  # noqa: E402
+# --------------------------------------------------------------------------- p-k flutter plots
+def _labels(mode_labels, p):
+    if mode_labels is None:
+        return [f"mode {k}" for k in range(p)]
+    mode_labels = list(mode_labels)
+    if len(mode_labels) != p:
+        raise ValueError(f"mode_labels must give one label per mode ({p}), got {len(mode_labels)}")
+    return mode_labels
+
+
+def _save(fig, path, dpi=120):
+    if path is not None:
+        path = os.fspath(path)
+        if os.path.isdir(path):
+            raise ValueError(f"path must be a file name for the PNG, got the directory {path!r}")
+        fig.savefig(path, dpi=dpi, format="png")
+    return fig
+
+
+def _reference_arrays(reference, p):
+    ib = np.asarray(reference["ibpa_deg"], dtype=float).ravel()
+    ev = np.asarray(reference["eigenvalues"], dtype=complex)
+    if ev.ndim == 1:
+        ev = ev[:, None]
+    if ev.shape[0] != ib.size or ev.shape[1] > p:
+        raise ValueError(f"reference eigenvalues must have shape ({ib.size}, <= {p}), got {ev.shape}")
+    return ib, ev
+
+
+def _pk_arrays(result):
+    """IBPAs (n,), damping ratios (n, P), eigenvalues (n, P) or None, converged (n, P) of a
+    PkResult (or any object with these attributes, e.g. an xarray selection with dims
+    (ibpa_deg, mode))."""
+    ib = np.asarray(result.ibpa_deg, dtype=float).reshape(-1)
+    zeta = np.asarray(result.damping_ratio, dtype=float)
+    if zeta.ndim == 1:
+        zeta = zeta[:, None]
+    if zeta.ndim != 2 or zeta.shape[0] != ib.size:
+        raise ValueError(f"result.damping_ratio must have shape ({ib.size}, n_modes), got {zeta.shape}")
+    ev = getattr(result, "eigenvalues", None)
+    ev = None if ev is None else np.asarray(ev, dtype=complex).reshape(zeta.shape)
+    conv = getattr(result, "converged", None)
+    conv = np.ones(zeta.shape, dtype=bool) if conv is None else np.asarray(conv, dtype=bool).reshape(zeta.shape)
+    return ib, zeta, ev, conv
+
+
+def _strip_resonances(strips, result, p) -> List[List[float]]:
+    """Per mode, the acoustic-resonance IBPAs [deg] of every strip at the mode's reduced frequency
+    (median over the IBPAs of the root's per-strip reduced frequency)."""
+    from .cascade import resonance_ibpa_deg as _res
+
+    strips = list(getattr(strips, "strips", strips))
+    lam = np.asarray(getattr(result, "reduced_frequency"), dtype=float)
+    if lam.ndim != 3 or lam.shape[1] != p or lam.shape[2] != len(strips):
+        raise ValueError(f"result.reduced_frequency must have shape (n_ibpa, {p}, {len(strips)}) for these "
+                         f"{len(strips)} strips, got {lam.shape}")
+    out = []
+    for k in range(p):
+        vals = []
+        for m, st in enumerate(strips):
+            col = lam[:, k, m]
+            col = col[np.isfinite(col)]
+            if col.size:
+                vals.extend(_res(st.gap_chord, st.stagger_deg, st.mach, float(np.median(col))))
+        out.append(vals)
+    return out
+
+
+def damping_ratio_vs_ibpa(result, ax=None, path: Optional[str] = None, mode_labels: Optional[Sequence[str]] = None,
+                          reference: Optional[dict] = None, reference_label: str = "reference",
+                          spline: bool = True, figsize=(7.0, 4.2), *, ibpa_range: str = "symmetric",
+                          xaxis: str = "ibpa", n_blades: Optional[int] = None, strips=None,
+                          resonance_ibpa_deg: Optional[Sequence[float]] = None, title: Optional[str] = None):
+    """Damping ratio against IBPA (or nodal diameter), one marker series per mode (Fig. 6.3 style).
+
+    Every IBPA of ``result`` is drawn, wrapped to ``ibpa_range``: converged roots as filled
+    markers, unconverged ones open, failed ones (NaN) as crosses on the axis (counted in the
+    legend).
+
+    Parameters
+    ----------
+    result : turboflutter.flutter.PkResult
+        Or any object with ``ibpa_deg`` (n,), ``damping_ratio`` (n, P) and optionally
+        ``converged``, ``eigenvalues``, ``reduced_frequency`` (n, P, M).
+    ax : matplotlib axes, optional
+    path : str, optional
+        Write a PNG there.
+    mode_labels : sequence of str, optional
+    reference : dict, optional
+        ``{"ibpa_deg": (n,), "eigenvalues": (n, P') complex}`` drawn as open squares.
+    reference_label : str
+    spline : bool
+        Add a periodic cubic spline through the converged points (as Fig. 6.3), if scipy is
+        present, the IBPAs distinct and at least 4.
+    figsize : tuple of float
+    ibpa_range : {"symmetric", "positive"}, optional
+        Axis (-180, 180] or [0, 360); the IBPAs are wrapped to it.
+    xaxis : {"ibpa", "nodal_diameter"}, optional
+        Against the IBPA, or the signed nodal diameter ``IBPA N / 360`` (needs ``n_blades``).
+    n_blades : int, optional
+    strips : BladeModel or sequence of Strip, optional
+        Mark each strip's two acoustic-resonance IBPAs at each mode's reduced frequency (thin
+        dashed lines in the mode's colour).
+    resonance_ibpa_deg : sequence of float, optional
+        Further resonance IBPAs to mark (grey dashed lines).
+    title : str, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For wrong label counts, shapes, ``ibpa_range``/``xaxis`` values or a missing ``n_blades``.
+    """
+    axis = _IbpaAxis(ibpa_range, xaxis, n_blades)
+    ib, zeta, _, conv = _pk_arrays(result)
+    p = zeta.shape[1]
+    labels = _labels(mode_labels, p)
+    res_by_mode = _strip_resonances(strips, result, p) if strips is not None else None
+    fig, ax = _figure(ax, figsize)
+    x = axis(ib)
+    order = np.argsort(x, kind="stable")
+    x, zeta, conv = x[order], zeta[order], conv[order]
+    for k in range(p):
+        col = _COLORS[k % len(_COLORS)]
+        z = 100.0 * zeta[:, k]
+        ok = np.isfinite(z)
+        good, loose = ok & conv[:, k], ok & ~conv[:, k]
+        ax.plot(x[good], z[good], "o", color=col, ms=4, label=f"{labels[k]} (p-k)")
+        if loose.any():
+            ax.plot(x[loose], z[loose], "o", mfc="none", color=col, ms=6,
+                    label=f"{labels[k]}: not converged ({int(loose.sum())})")
+        if (~ok).any():
+            _mark_failed(ax, x[~ok], col, f"{labels[k]}: failed ({int((~ok).sum())})")
+        if spline and good.sum() >= 4:
+            xs, ys = x[good], zeta[good, k]
+            if np.all(np.diff(xs) > 0):
+                period = 360.0 if axis.xaxis == "ibpa" else float(axis.n_blades)
+                try:
+                    from scipy.interpolate import CubicSpline
+
+                    xx = np.append(xs, xs[0] + period)
+                    cs = CubicSpline(xx, np.append(ys, ys[0]), bc_type="periodic")
+                    lo, hi = axis.limits(x)
+                    grid = np.linspace(lo, hi, 400)
+                    ax.plot(grid, 100.0 * cs(xs[0] + np.mod(grid - xs[0], period)), "-", color=col, lw=1)
+                except ImportError:  # pragma: no cover
+                    ax.plot(xs, 100.0 * ys, "-", color=col, lw=1)
+        if res_by_mode is not None:
+            _mark_resonances(ax, axis, res_by_mode[k], x, color=col, lw=0.8, alpha=0.6,
+                             label=f"{labels[k]}: acoustic resonances of the strips")
+    if resonance_ibpa_deg is not None:
+        _mark_resonances(ax, axis, resonance_ibpa_deg, x)
+    if reference is not None:
+        rib, rev = _reference_arrays(reference, p)
+        rx = axis(rib)
+        for k in range(rev.shape[1]):
+            z = -rev[:, k].real / np.abs(rev[:, k])
+            ax.plot(rx, 100.0 * z, "s", mfc="none", color=_COLORS[k % len(_COLORS)], ms=5,
+                    label=f"{labels[k]} ({reference_label})")
+    ax.axhline(0.0, color="k", lw=0.8)
+    lo, hi = ax.get_ylim()
+    ax.axhspan(min(lo, 0.0), 0.0, color=_UNSTABLE, alpha=0.07, lw=0)
+    ax.set_ylim(lo, hi)
+    axis.ticks(ax, x)
+    ax.set_xlabel(axis.label.replace("inter-blade phase angle $\\sigma$", "IBPA"))
+    ax.set_ylabel("damping ratio  -Re s/|s|  [%]")
+    if title:
+        ax.set_title(title)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
+def root_locus(result, ax=None, path: Optional[str] = None, mode_labels: Optional[Sequence[str]] = None,
+               reference: Optional[dict] = None, reference_label: str = "reference", annotate_every: int = 0,
+               separate_modes: bool = False, figsize=None, *, ibpa_range: str = "symmetric"):
+    """Eigenvalues in the complex plane, one marker series per mode (Fig. 6.4 style).
+
+    The points are joined in the order of the IBPAs wrapped to ``ibpa_range``; unconverged roots
+    are open markers; failed roots (NaN) cannot be drawn and are counted in the legend.
+
+    Parameters
+    ----------
+    result : turboflutter.flutter.PkResult
+    reference : dict, optional
+        ``{"ibpa_deg": (n,), "eigenvalues": (n, P') complex}`` drawn as open markers.
+    annotate_every : int
+        Label every n-th computed point with its (wrapped) IBPA (0 = none).
+    separate_modes : bool
+        One panel per mode (as Figs. 6.5-6.6); ignored when ``ax`` is given.
+    ibpa_range : {"symmetric", "positive"}, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    axis = _IbpaAxis(ibpa_range)
+    ib, zeta, ev, conv = _pk_arrays(result)
+    if ev is None:
+        raise ValueError("result must have eigenvalues (n_ibpa, n_modes) for a root locus")
+    p = ev.shape[1]
+    if separate_modes and ax is None:
+        from matplotlib.figure import Figure
+
+        fig = Figure(figsize=figsize or (5.0 * p, 4.5), layout="constrained")
+        axes = [fig.add_subplot(1, p, k + 1) for k in range(p)]
+    else:
+        fig, ax = _figure(ax, figsize or (7.0, 5.0))
+        axes = [ax] * p
+    x = axis(ib)
+    order = np.argsort(x, kind="stable")
+    labels = _labels(mode_labels, p)
+    for k in range(p):
+        ax = axes[k]
+        col = _COLORS[k % len(_COLORS)]
+        e, c = ev[order, k], conv[order, k]
+        ok = np.isfinite(e)
+        nbad = int((~ok).sum())
+        ax.plot(e[ok].real, e[ok].imag, "o-", color=col, ms=4, lw=0.6,
+                label=f"{labels[k]} (p-k)" + (f"; {nbad} failed, not drawn" if nbad else ""))
+        loose = ok & ~c
+        if loose.any():
+            ax.plot(e[loose].real, e[loose].imag, "o", mfc="white", color=col, ms=6,
+                    label=f"{labels[k]}: not converged ({int(loose.sum())})")
+        if annotate_every:
+            for j in range(0, e.size, annotate_every):
+                if ok[j]:
+                    ax.annotate(f"{x[order][j]:g}", (e[j].real, e[j].imag), fontsize=6, xytext=(3, 3),
+                                textcoords="offset points")
+    if reference is not None:
+        rib, rev = _reference_arrays(reference, p)
+        o = np.argsort(axis(rib), kind="stable")
+        for k in range(rev.shape[1]):
+            axes[k].plot(rev[o, k].real, rev[o, k].imag, "s--", mfc="none", color=_COLORS[k % len(_COLORS)], ms=5,
+                         lw=0.5, label=f"{labels[k]} ({reference_label})")
+    for ax in dict.fromkeys(axes):
+        lo, hi = ax.get_xlim()
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.set_xlim(lo, max(hi, 0.05 * abs(lo)))
+        ax.axvspan(0.0, max(hi, 0.05 * abs(lo)), color=_UNSTABLE, alpha=0.07, lw=0)
+        ax.set_xlabel("Re s [1/s]")
+        ax.set_ylabel("Im s [rad/s]")
+        ax.grid(True, alpha=0.3)
+        ax.legend(fontsize=8)
+    return _save(fig, path)
+
+
+def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode: Optional[int] = None,
+                  parameter_label: str = "rpm", crossings=None, figsize=(7.0, 4.5), *,
+                  ibpa_range: str = "symmetric"):
+    """Smallest damping ratio over the modes (or of one mode) on a parameter x IBPA grid.
+
+    Every IBPA is drawn, wrapped to ``ibpa_range``; cells without a finite damping ratio (a failed
+    root or sweep point) are marked with grey crosses (counted in the legend).
+
+    Parameters
+    ----------
+    parameter : array_like, shape (n,)
+        Swept values (e.g. ``BoundaryResult.parameter``).
+    results : sequence of PkResult, length n
+        p-k results at each value (e.g. ``BoundaryResult.sweep``), all at the same IBPAs.
+    mode : int, optional
+        Plot this mode only (default: the least damped mode at each point).
+    crossings : sequence of Crossing, optional
+        Marked as crosses (e.g. ``BoundaryResult.crossings``).
+    ibpa_range : {"symmetric", "positive"}, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For a length mismatch, results at different IBPAs, or ``mode`` out of range.
+    """
+    from matplotlib.colors import TwoSlopeNorm
+
+    axis = _IbpaAxis(ibpa_range)
+    fig, ax = _figure(ax, figsize)
+    x = np.asarray(parameter, dtype=float).ravel()
+    if len(results) != x.size:
+        raise ValueError(f"results must have one PkResult per parameter value ({x.size}), got {len(results)}")
+    ib = np.asarray(results[0].ibpa_deg, dtype=float)
+    for i, r in enumerate(results):
+        if not np.array_equal(np.asarray(r.ibpa_deg, dtype=float), ib):
+            raise ValueError(f"results[{i}] has other IBPAs than results[0] (a stability map needs one IBPA grid)")
+    y = axis(ib)
+    order = np.argsort(y, kind="stable")
+    z = np.array([np.asarray(r.damping_ratio, dtype=float) for r in results])  # (n, n_ibpa, P)
+    if mode is not None and not (0 <= int(mode) < z.shape[2]):
+        raise ValueError(f"mode must be in [0, {z.shape[2] - 1}], got {mode!r}")
+    z = z[:, order, :]
+    if mode is None:
+        allnan = np.all(~np.isfinite(z), axis=2)
+        zz = np.where(allnan, np.nan, np.nanmin(np.where(np.isfinite(z), z, np.inf), axis=2))
+        # a point where some mode failed is not known to be stable: NaN there too
+        zz = np.where(np.any(~np.isfinite(z), axis=2), np.nan, zz)
+    else:
+        zz = z[:, :, int(mode)]
+    zz = 100.0 * zz
+    yy = y[order]
+    finite = zz[np.isfinite(zz)]
+    vmax = max(float(finite.max()) if finite.size else 1.0, 1e-3)
+    vmin = min(float(finite.min()) if finite.size else -1.0, -0.25 * vmax)
+    mesh = ax.pcolormesh(x, yy, zz.T, shading="nearest", cmap="RdYlGn",
+                         norm=TwoSlopeNorm(vmin=vmin, vcenter=0.0, vmax=vmax))
+    if x.size >= 2 and yy.size >= 2 and finite.size:
+        ax.contour(x, yy, zz.T, levels=[0.0], colors="k", linewidths=1.2)
+    bad = np.argwhere(~np.isfinite(zz))
+    if bad.size:
+        ax.plot(x[bad[:, 0]], yy[bad[:, 1]], "x", color=_FAILED, ms=6, label=f"failed ({len(bad)})")
+    if crossings:
+        first = True
+        for c in crossings:
+            if c.direction > 0:
+                ax.plot(c.parameter, axis(c.ibpa_deg), "kx", ms=6, mew=2, label="flutter onset" if first else None)
+                first = False
+    if bad.size or crossings:
+        ax.legend(fontsize=8, loc="best")
+    fig.colorbar(mesh, ax=ax, label="damping ratio [%]" + ("" if mode is None else f" (mode {mode})"))
+    ax.set_xlabel(parameter_label)
+    ax.set_ylabel("IBPA [deg]")
+    if axis.range == "symmetric":
+        ax.set_ylim(min(-180.0, yy.min()), 180.0)
+    return _save(fig, path)

@@ -314,26 +314,19 @@ def test_plots(tmp_path):
     import matplotlib
 
     matplotlib.use("Agg")
-    from turboflutter import plot_flutter
-
-    r = fl.pk(two_mode_model(), ibpa_deg=np.arange(-180, 180, 45.0), aero=synthetic)
-    fig = plot_flutter.damping_ratio_vs_ibpa(r, path=tmp_path / "d.png", mode_labels=["b", "t"],
-                                             reference={"ibpa_deg": [0.0], "eigenvalues": [[-1 + 2500j, -2 + 7000j]]})
-    assert (tmp_path / "d.png").stat().st_size > 0 and fig.axes
-    plot_flutter.root_locus(r, path=tmp_path / "r.png", separate_modes=True)
-    b = fl.flutter_boundary(two_mode_model(), [0.8, 1.0, 1.2], ibpa_deg=np.arange(-180, 180, 90.0),
-                            parameter="density_scale", aero=synthetic)
-    plot_flutter.stability_map(b.parameter, b.sweep, path=tmp_path / "m.png", parameter_label="density scale")
-    # the same functions under turboflutter.plot (the module name)
     from turboflutter import plot
 
-    assert plot.root_locus is plot_flutter.root_locus
-    assert plot.stability_map is plot_flutter.stability_map
-    fig = plot.damping_ratio_vs_ibpa(r, path=tmp_path / "d2.png")
-    assert (tmp_path / "d2.png").stat().st_size > 0 and fig.axes
+    r = fl.pk(two_mode_model(), ibpa_deg=np.arange(-180, 180, 45.0), aero=synthetic)
+    fig = plot.damping_ratio_vs_ibpa(r, path=tmp_path / "d.png", mode_labels=["b", "t"],
+                                     reference={"ibpa_deg": [0.0], "eigenvalues": [[-1 + 2500j, -2 + 7000j]]})
+    assert (tmp_path / "d.png").stat().st_size > 0 and fig.axes
+    plot.root_locus(r, path=tmp_path / "r.png", separate_modes=True)
+    b = fl.flutter_boundary(two_mode_model(), [0.8, 1.0, 1.2], ibpa_deg=np.arange(-180, 180, 90.0),
+                            parameter="density_scale", aero=synthetic)
+    plot.stability_map(b.parameter, b.sweep, path=tmp_path / "m.png", parameter_label="density scale")
     assert (tmp_path / "r.png").exists() and (tmp_path / "m.png").exists()
     with pytest.raises(ValueError, match="mode_labels"):
-        plot_flutter.damping_ratio_vs_ibpa(r, mode_labels=["only one"])
+        plot.damping_ratio_vs_ibpa(r, mode_labels=["only one"])
 
 
 def test_mistuned_tuned_equals_per_ibpa():
