@@ -23,11 +23,13 @@ from .cascade import (
     resonance_ibpa_deg,
 )
 from .energy import aerodynamic_damping, work_per_cycle
+from . import fe  # noqa: F401,E402  (tf.fe: FE mode shapes -> strip plunge and pitch)
 
 __all__ = [
     "__version__",
     "cascade",
     "energy",
+    "fe",
     "flutter",
     "identification",
     "rotor",

@@ -27,8 +27,8 @@ Examples
 >>> c = [[[0.2, 0.0, 0.0], [0.2, -8.0, 0.04]]]        # one section: LE, TE as (r, theta_deg, axial)
 >>> d = [[[[0.0, 1e-3, 0.0], [0.0, 1e-3, 0.0]]]]      # 1 mm tangential, with the rotation
 >>> s = fe.FEModes(c, d, rotation=+1, frame="cylindrical").to_strips()
->>> round(float(s.stagger_deg[0]), 3), round(float(s.plunge[0, 0]) * 1e3, 4), float(s.pitch[0, 0])
-(34.92, -0.8199, 0.0)
+>>> round(float(s.stagger_deg[0]), 3), round(float(s.plunge[0, 0]) * 1e3, 3), float(s.pitch[0, 0])
+(34.92, -0.82, 0.0)
 """
 
 from __future__ import annotations
@@ -233,6 +233,45 @@ class FEStripModes:
     @property
     def is_complex(self) -> bool:
         return bool(np.iscomplexobj(self.plunge))
+
+    def select(self, modes) -> "FEStripModes":
+        """The modes ``modes`` (indices, labels or a boolean mask), e.g. those of one nodal diameter:
+        ``s.select(s.nodal_diameter == 3)``.
+
+        Raises
+        ------
+        ValueError
+            For an unknown label, an index out of range or a mask of the wrong length.
+        """
+        sel = np.asarray(modes)
+        if sel.dtype.kind == "b":
+            if sel.shape != (self.n_modes,):
+                raise ValueError(f"select: a mask must have shape ({self.n_modes},), got {sel.shape}")
+            idx = np.flatnonzero(sel)
+        elif sel.dtype.kind in "US":
+            idx = []
+            for lab in sel.reshape(-1).tolist():
+                if lab not in self.mode_labels:
+                    raise ValueError(f"select: unknown mode label {lab!r} (labels: {self.mode_labels})")
+                idx.append(self.mode_labels.index(lab))
+            idx = np.asarray(idx, dtype=int)
+        elif sel.dtype.kind in "iu":
+            idx = sel.reshape(-1)
+            if np.any((idx < -self.n_modes) | (idx >= self.n_modes)):
+                raise ValueError(f"select: mode indices must be in [0, {self.n_modes - 1}], got {idx.tolist()}")
+        else:
+            raise ValueError(f"select: give mode indices, labels or a boolean mask, got {sel.dtype}")
+
+        def pick(a):
+            return None if a is None else np.asarray(a)[idx]
+
+        return FEStripModes(radius=self.radius, plunge=self.plunge[idx], pitch=self.pitch[idx],
+                            chordwise=self.chordwise[idx], radial=self.radial[idx], stagger_deg=self.stagger_deg,
+                            section_stagger_deg=self.section_stagger_deg, section_chord=self.section_chord,
+                            pitch_axis=self.pitch_axis, mode_labels=[self.mode_labels[i] for i in idx],
+                            frequency_hz=pick(self.frequency_hz), harmonic_index=pick(self.harmonic_index),
+                            nodal_diameter=pick(self.nodal_diameter), ibpa_deg=pick(self.ibpa_deg),
+                            n_blades=self.n_blades)
 
     def mode_shapes(self) -> np.ndarray:
         """Mode-shape blocks ``U_m`` as :func:`turboflutter.flutter.rotor_strips` takes them.

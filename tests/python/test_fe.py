@@ -443,3 +443,21 @@ def test_npz_loads_and_malformed(tmp_path):
         p = _npz(tmp_path, f"m.npz", **kw)
         with pytest.raises(ValueError, match=pattern):
             fe.load_fe_modes(p)
+
+
+def test_select_modes_of_one_nodal_diameter():
+    c = np.array([[[0.2, 0.0, 0.0], [0.2, -3.0, 0.03]]])
+    u = np.arange(4)[:, None, None, None] * np.ones((4, 1, 2, 3)) * 1e-3
+    m = fe.FEModes(c, u, rotation=1, frame="cylindrical", harmonic_index=[1, 2, -1, 2], n_blades=8,
+                   mode_labels=["a", "b", "c", "d"], frequency_hz=[1.0, 2.0, 3.0, 4.0])
+    s = m.to_strips()
+    one = s.select(s.nodal_diameter == 1)
+    assert one.mode_labels == ["a", "c"] and one.n_modes == 2
+    np.testing.assert_array_equal(one.plunge, s.plunge[[0, 2]])
+    np.testing.assert_array_equal(one.frequency_hz, [1.0, 3.0])
+    np.testing.assert_allclose(one.ibpa_deg, [-45.0, 45.0])
+    assert s.select(["d"]).plunge[0, 0] == s.plunge[3, 0]
+    with pytest.raises(ValueError, match="unknown mode label 'x'"):
+        s.select(["x"])
+    with pytest.raises(ValueError, match=r"mode indices must be in \[0, 3\]"):
+        s.select([4])
