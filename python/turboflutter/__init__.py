@@ -15,6 +15,7 @@ Examples
 
 from ._core import __version__, have_suitesparse
 from . import cascade, energy, flutter, identification, rotor, statespace  # noqa: F401  (tf.energy.*, ...)
+from . import case  # noqa: F401,E402  (case files: tf.case.load, ...; imports xarray only to run)
 from .cascade import (
     CascadeResult,
     aero_matrix,
@@ -27,6 +28,7 @@ from .energy import aerodynamic_damping, work_per_cycle
 __all__ = [
     "__version__",
     "cascade",
+    "case",
     "energy",
     "flutter",
     "identification",
