@@ -200,6 +200,7 @@ def schema_markdown() -> str:
     def typ(node):
         t = node.get("type") or ("one of " + ", ".join(json.dumps(x) for x in node["enum"]) if "enum" in node else "")
         t = " or ".join(t) if isinstance(t, list) else t
+        t = t.replace("object", "table")
         if node.get("type") == "array" and "items" in node and resolve(node["items"]).get("type") == "object":
             t = "array of tables"
         rng = []

@@ -1,0 +1,148 @@
+"""The turboflutter command: exit codes, messages without tracebacks, output files equal to the
+library's results, the progress bar on a terminal only."""
+
+import json
+import os
+import pathlib
+import pty
+import select
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import turboflutter as tf
+from turboflutter.cli import main
+
+from test_case import BOUNDARY, MALFORMED, SMALL, edit
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+
+
+def _env():
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join([str(pathlib.Path(tf.__file__).parents[1])] + sys.path)
+    env["MPLBACKEND"] = "Agg"
+    return env
+
+
+def cli(*args, **kw):
+    return subprocess.run([sys.executable, "-m", "turboflutter", *map(str, args)], capture_output=True, text=True,
+                          env=_env(), **kw)
+
+
+def test_version_and_schema(capsys):
+    assert main(["--version"]) == 0
+    assert capsys.readouterr().out.strip() == f"turboflutter {tf.__version__}"
+    assert main(["schema"]) == 0
+    assert json.loads(capsys.readouterr().out) == tf.case.schema()
+
+
+@pytest.mark.parametrize("change,path,what", MALFORMED, ids=[m[1] or "toml" for m in MALFORMED])
+def test_malformed_case_exits_2_with_key_path(tmp_path, capsys, change, path, what):
+    f = tmp_path / "bad.toml"
+    f.write_text(edit(SMALL, *change))
+    assert main(["check", str(f)]) == 2
+    err = capsys.readouterr().err
+    assert "Traceback" not in err
+    assert err.startswith("bad.toml:") and what in err, err
+    assert main(["run", str(f), "-o", str(tmp_path / "out")]) == 2
+    assert not (tmp_path / "out").exists()
+
+
+def test_subprocess_exit_codes_and_no_traceback(tmp_path):
+    bad = tmp_path / "case.toml"
+    bad.write_text(edit(SMALL, "frequency_hz = [300.0, 900.0]", "frequency_hz = [300.0, 900.0, 1.0]"))
+    r = cli("check", bad)
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "case.toml:" in r.stderr and "modes.plunge: expected 3 lists (one per mode), got 2" in r.stderr
+    r = cli("check", tmp_path / "missing.toml")
+    assert r.returncode == 1 and "no such case file" in r.stderr and "Traceback" not in r.stderr
+    r = cli("run")
+    assert r.returncode == 1 and "Traceback" not in r.stderr
+    good = tmp_path / "good.toml"
+    good.write_text(SMALL)
+    r = cli("check", good)
+    assert r.returncode == 0, r.stderr
+    assert "ok (pk, 20 blades, 3 strips, 2 modes, 4 IBPAs)" in r.stdout
+
+
+def test_run_writes_results_equal_to_the_library(tmp_path):
+    import xarray as xr
+
+    f = tmp_path / "case.toml"
+    f.write_text(SMALL)
+    out = tmp_path / "out"
+    assert main(["run", str(f), "-o", str(out), "--quiet", "--threads", "2"]) == 0
+    for name in ("results.nc", "summary.csv", "flutter_summary.txt", "damping_vs_ibpa.png", "root_locus.png"):
+        assert (out / name).stat().st_size > 0, name
+    ds = xr.load_dataset(out / "results.nc", engine="h5netcdf")
+    from test_case import small_model
+
+    r = tf.flutter.pk(small_model(), [0.0, 18.0, -90.0, 180.0])
+    np.testing.assert_array_equal(ds.growth_rate.values, r.eigenvalues.real)
+    np.testing.assert_array_equal(ds.frequency_hz.values, r.frequency_hz)
+    np.testing.assert_array_equal(ds.reduced_frequency.values, r.reduced_frequency)
+    assert ds.attrs["case_sha256"] == tf.case.load(f).sha256
+    rows = (out / "summary.csv").read_text().splitlines()
+    assert len(rows) == 1 + 4 * 2  # one per root
+    head = rows[0].split(",")
+    assert {"ibpa_deg", "nodal_diameter", "log_decrement", "damping_g"} <= set(head)
+    # the least stable root is marked once, and it is the smallest damping ratio
+    text = (out / "flutter_summary.txt").read_text()
+    assert "FLUTTER  SUMMARY" in text
+    marked = [ln for ln in text.splitlines() if ln.startswith(" *") and "DEG" not in ln]
+    assert len(marked) == 1
+    i, k = np.unravel_index(np.argmin(r.damping_ratio), r.damping_ratio.shape)
+    assert f"{r.ibpa_deg[i]:9.3f}" in marked[0] and f"{2 * r.damping_ratio[i, k]:13.5E}" in marked[0]
+
+
+def test_boundary_run_with_a_failed_point_exits_0_and_warns(tmp_path):
+    f = tmp_path / "sweep.toml"
+    f.write_text(edit(BOUNDARY, "values = [4000.0, 6000.0, 8000.0, 10000.0]",
+                      "values = [4000.0, 6000.0, 8000.0, 60000.0]"))
+    r = cli("run", f, "-o", tmp_path / "out")
+    assert r.returncode == 0, r.stderr
+    warn = [ln for ln in r.stderr.splitlines() if "warning" in ln]
+    assert len(warn) == 1 and "rpm = 60000" in warn[0], r.stderr
+    assert "Traceback" not in r.stderr
+    assert (tmp_path / "out" / "stability_map.png").exists()
+
+
+def _read_all(fd, timeout=120.0):
+    out = b""
+    while True:
+        r, _, _ = select.select([fd], [], [], timeout)
+        if not r:
+            break
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        out += chunk
+    return out.decode(errors="replace")
+
+
+def test_progress_bar_on_a_terminal_and_not_in_a_pipe(tmp_path):
+    f = tmp_path / "sweep.toml"
+    f.write_text(BOUNDARY)
+    args = [sys.executable, "-m", "turboflutter", "run", str(f), "-o", str(tmp_path / "tty"), "--no-plots"]
+    pid, fd = pty.fork()
+    if pid == 0:  # child: stdout and stderr are the pseudo-terminal
+        os.execve(sys.executable, args, _env())
+    text = _read_all(fd)
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0, text
+    assert "4/4" in text and "pt" in text, text  # tqdm's bar: n/total points
+    r = cli("run", f, "-o", tmp_path / "pipe", "--no-plots")
+    assert r.returncode == 0
+    assert "4/4" not in r.stderr and "\r" not in r.stderr, r.stderr
+    pid, fd = pty.fork()
+    if pid == 0:
+        os.execve(sys.executable, args + ["--quiet"], _env())
+    text = _read_all(fd)
+    os.waitpid(pid, 0)
+    assert "4/4" not in text, text
