@@ -79,12 +79,13 @@ class Case:
         For every problem found (schema, then semantic checks).
     """
 
-    def __init__(self, data: dict, source: str = "case.toml", text: Optional[str] = None, base_dir=None):
+    def __init__(self, data: dict, source: str = "case.toml", text: Optional[str] = None, base_dir=None,
+                 sha256: Optional[str] = None):
         self.data = copy.deepcopy(data)
         self.source = source
         self.text = text if text is not None else _dumps(self.data)
         self.base_dir = None if base_dir is None else str(base_dir)
-        self.sha256 = hashlib.sha256(self.text.encode("utf-8")).hexdigest()
+        self.sha256 = sha256 or hashlib.sha256(self.text.encode("utf-8")).hexdigest()
         problems = check_schema(self.data)
         if not problems:
             from ._spec import build_spec
@@ -101,10 +102,10 @@ class Case:
         return f"Case({self.source!r}, analysis={a!r}, N={self.spec.n_blades}, M={self.spec.n_strips})"
 
     def __getstate__(self):
-        return dict(data=self.data, source=self.source, text=self.text, base_dir=self.base_dir)
+        return dict(data=self.data, source=self.source, text=self.text, base_dir=self.base_dir, sha256=self.sha256)
 
     def __setstate__(self, state):
-        self.__init__(state["data"], state["source"], state["text"], state["base_dir"])
+        self.__init__(state["data"], state["source"], state["text"], state["base_dir"], state["sha256"])
 
     def run(self, threads: int = 1, progress: Optional[bool] = None, client=None):
         """Compute the case.
@@ -193,23 +194,24 @@ class Case:
         return cls(data, source=source)
 
 
-def loads(text: str, source: str = "case.toml", base_dir=None) -> Case:
+def loads(text: str, source: str = "case.toml", base_dir=None, sha256: Optional[str] = None) -> Case:
     """A Case from TOML text (CaseError for any problem, with line numbers)."""
     try:
         data = _tomllib().loads(text)
     except _tomllib().TOMLDecodeError as e:
         raise toml_error(e, source) from None
-    return Case(data, source=source, text=text, base_dir=base_dir)
+    return Case(data, source=source, text=text, base_dir=base_dir, sha256=sha256)
 
 
 def load(path) -> Case:
     """A Case from a TOML file (CaseError naming the file, the key path and the line)."""
     path = Path(path)
+    raw = path.read_bytes()
     try:
-        text = path.read_text(encoding="utf-8")
+        text = raw.decode("utf-8")
     except UnicodeDecodeError as e:
         raise CaseError([Problem("", f"not UTF-8 text ({e.reason} at byte {e.start})")], path.name) from None
-    return loads(text, source=path.name, base_dir=path.parent)
+    return loads(text, source=path.name, base_dir=path.parent, sha256=hashlib.sha256(raw).hexdigest())
 
 
 def dumps(case: Case) -> str:

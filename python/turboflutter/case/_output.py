@@ -60,18 +60,25 @@ def write_csv(ds, path: Path) -> Path:
                                          "damping_ratio", "damping_g", "log_decrement", "eigenvalue_real",
                                          "eigenvalue_imag", "converged", "status", "message"]
         w.writerow(head)
-        for label, sel in _points(ds):
-            pt = ds.isel(**sel) if sel else ds
-            for i in range(ds.sizes["ibpa_deg"]):
+        a = _arrays(ds)
+        ib, nd = ds.ibpa_deg.values, ds.nodal_diameter.values
+        for j, (label, _) in enumerate(_points(ds)):
+            for i in range(ib.size):
                 for k in range(ds.sizes["mode"]):
-                    r = pt.isel(ibpa_deg=i, mode=k)
-                    s = complex(float(r.growth_rate), 2.0 * math.pi * float(r.frequency_hz))
-                    msg = str(r.message.values) or str(r.root_message.values)
+                    at = (j, i, k) if par else (i, k)
+                    st = (j, i) if par else (i,)
+                    g, f = a["growth_rate"][at], a["frequency_hz"][at]
+                    msg = str(a["message"][st]) or str(a["root_message"][at])
                     w.writerow(([label[1]] if label else []) + [
-                        float(ds.ibpa_deg[i]), int(ds.nodal_diameter[i]), k, _num(r.frequency_hz), _num(r.growth_rate),
-                        _num(r.damping_ratio), _num(r.damping_g), _num(r.log_decrement), _num(s.real), _num(s.imag),
-                        bool(r.converged), str(r.status.values), msg])
+                        float(ib[i]), int(nd[i]), k, _num(f), _num(g), _num(a["damping_ratio"][at]),
+                        _num(a["damping_g"][at]), _num(a["log_decrement"][at]), _num(g), _num(2.0 * math.pi * f),
+                        bool(a["converged"][at]), str(a["status"][st]), msg])
     return path
+
+
+def _arrays(ds) -> dict:
+    return {k: ds[k].values for k in ("growth_rate", "frequency_hz", "damping_ratio", "damping_g", "log_decrement",
+                                      "converged", "root_message", "status", "message")}
 
 
 def _num(x) -> str:
@@ -94,32 +101,33 @@ def write_summary(ds, path: Path) -> Path:
     if a.get("analysis") == "mistuned":
         lines += _mistuned_summary(ds)
     else:
-        for label, sel in _points(ds):
-            pt = ds.isel(**sel) if sel else ds
-            z = pt.damping_ratio.values
+        a = _arrays(ds)
+        ib, nd = ds.ibpa_deg.values, ds.nodal_diameter.values
+        par = _sweep_dim(ds)
+        for j, (label, _) in enumerate(_points(ds)):
+            pt = {k: (v[j] if par else v) for k, v in a.items()}
+            z = pt["damping_ratio"]
             least = np.unravel_index(np.nanargmin(z), z.shape) if np.isfinite(z).any() else None
             where = f"   {label[0].upper()} = {label[1]:g}" if label else ""
             for k in range(ds.sizes["mode"]):
-                lines += [f" POINT = {sel.get(label[0], 0) + 1 if label else 1:5d}{where}   MODE = {k + 1:4d}", "",
+                lines += [f" POINT = {j + 1:5d}{where}   MODE = {k + 1:4d}", "",
                           "      IBPA    NODAL     FREQUENCY       DAMPING          LOG             COMPLEX EIGENVALUE"
                           "          CONVERGED",
                           "     [DEG]    DIAM.        [HZ]      G = 2 ZETA     DECREMENT          REAL          IMAG"]
-                for i in range(ds.sizes["ibpa_deg"]):
-                    r = pt.isel(ibpa_deg=i, mode=k)
+                for i in range(ib.size):
                     mark = "*" if least is not None and least == (i, k) else " "
-                    st = str(r.status.values)
-                    conv = "FAILED" if st == "failed" else ("YES" if bool(r.converged) else "NO")
-                    lines.append(f" {mark}{float(ds.ibpa_deg[i]):9.3f} {int(ds.nodal_diameter[i]):7d} "
-                                 f"{_e(r.frequency_hz)} {_e(r.damping_g)} {_e(r.log_decrement)} "
-                                 f"{_e(r.growth_rate)} {_e(2 * math.pi * float(r.frequency_hz))}   {conv}")
+                    conv = "FAILED" if pt["status"][i] == "failed" else ("YES" if pt["converged"][i, k] else "NO")
+                    lines.append(f" {mark}{float(ib[i]):9.3f} {int(nd[i]):7d} "
+                                 f"{_e(pt['frequency_hz'][i, k])} {_e(pt['damping_g'][i, k])} "
+                                 f"{_e(pt['log_decrement'][i, k])} {_e(pt['growth_rate'][i, k])} "
+                                 f"{_e(2 * math.pi * pt['frequency_hz'][i, k])}   {conv}")
                 lines.append("")
             if least is not None:
                 i, k = least
-                r = pt.isel(ibpa_deg=i, mode=k)
-                lines += [f" * LEAST STABLE ROOT{where}: MODE {k + 1}, IBPA {float(ds.ibpa_deg[i]):g} DEG "
-                          f"(NODAL DIAMETER {int(ds.nodal_diameter[i])}), {float(r.frequency_hz):.6g} HZ, "
-                          f"ZETA = {float(r.damping_ratio):.6g} ({'UNSTABLE' if float(r.growth_rate) > 0 else 'STABLE'})",
-                          ""]
+                g = pt["growth_rate"][i, k]
+                lines += [f" * LEAST STABLE ROOT{where}: MODE {k + 1}, IBPA {float(ib[i]):g} DEG "
+                          f"(NODAL DIAMETER {int(nd[i])}), {float(pt['frequency_hz'][i, k]):.6g} HZ, "
+                          f"ZETA = {float(z[i, k]):.6g} ({'UNSTABLE' if g > 0 else 'STABLE'})", ""]
         if "crossing" in ds.dims:
             par = _sweep_dim(ds)
             lines += [f" ZERO CROSSINGS OF THE GROWTH RATE OVER {par.upper()}", ""]
