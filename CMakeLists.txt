@@ -25,7 +25,7 @@ option(TURBOFLUTTER_BUILD_TESTS "Build the C++ tests (Catch2 v2) and register th
 option(TURBOFLUTTER_BUILD_PYTHON "Build the Python extension turboflutter._core (pybind11)" OFF)
 option(TURBOFLUTTER_BUILD_EXAMPLES "Build examples/cpp/*.cpp (and run them as ctest smoke tests)" OFF)
 option(TURBOFLUTTER_BUILD_BENCHMARKS "Build benchmarks/*.cpp" OFF)
-option(TURBOFLUTTER_WITH_SUITESPARSE "Use SuiteSparse (CHOLMOD/SPQR) when it is found" ON)
+option(TURBOFLUTTER_WITH_SUITESPARSE "Use SuiteSparse (UMFPACK: the forced module's sparse solves) when it is found" ON)
 option(TURBOFLUTTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in turboflutter's own targets" OFF)
 # Developer aid: build only some modules (src/<module>/, tests/cpp/<module>/, python/src/bind_<module>.cpp),
 # e.g. -DTURBOFLUTTER_MODULES="core;cascade".  Empty (the default): every module.  core is always built.
@@ -155,8 +155,10 @@ if(TURBOFLUTTER_HAVE_LAPACK)
     target_link_libraries(turboflutter PRIVATE LAPACK::LAPACK)
 endif()
 if(TURBOFLUTTER_HAVE_SUITESPARSE)
-    target_compile_definitions(turboflutter PUBLIC TURBOFLUTTER_HAVE_SUITESPARSE=1)
-    target_link_libraries(turboflutter PRIVATE SuiteSparse::SPQR SuiteSparse::CHOLMOD)
+    # PRIVATE: only src/forced (sparse_solve.cpp) and have_suitesparse() look at it; the headers
+    # installed never include SuiteSparse.
+    target_compile_definitions(turboflutter PRIVATE TURBOFLUTTER_HAVE_SUITESPARSE=1)
+    target_link_libraries(turboflutter PRIVATE SuiteSparse::UMFPACK)
 endif()
 set_target_properties(turboflutter PROPERTIES
     VERSION ${PROJECT_VERSION}

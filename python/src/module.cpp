@@ -23,7 +23,7 @@ PYBIND11_MODULE(_core, m) {
     m.doc() = "turboflutter compiled core (use the pure-Python API in turboflutter.*)";
     m.attr("__version__") = turboflutter::version();
     m.def("have_suitesparse", &turboflutter::have_suitesparse,
-          "True when the library was built with SuiteSparse (CHOLMOD/SPQR).");
+          "True when the library was built with SuiteSparse (UMFPACK: sparse forced-response solves).");
 
     // turboflutter::InvalidArgument (a std::invalid_argument) -> ValueError, message kept.
     py::register_exception_translator([](std::exception_ptr p) {

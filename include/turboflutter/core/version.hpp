@@ -9,7 +9,7 @@ namespace turboflutter {
 /// Version of the compiled library, "MAJOR.MINOR.PATCH".
 std::string version();
 
-/// True when the library was built with SuiteSparse (CHOLMOD/SPQR) support.
+/// True when the library was built with SuiteSparse (UMFPACK: the forced module's sparse solves).
 bool have_suitesparse();
 
 }  // namespace turboflutter
