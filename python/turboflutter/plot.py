@@ -61,14 +61,15 @@ def wrap_ibpa_deg(ibpa_deg: ArrayLike, ibpa_range: str = "symmetric") -> np.ndar
 class _IbpaAxis:
     """Maps IBPAs [deg] to the plotted coordinate: wrapped degrees, or the (signed) nodal diameter."""
 
-    def __init__(self, ibpa_range: Optional[str], xaxis: str = "ibpa", n_blades: Optional[int] = None):
+    def __init__(self, ibpa_range: Optional[str], xaxis: str = "ibpa", n_blades: Optional[int] = None,
+                 name: str = "xaxis"):
         if ibpa_range is not None and ibpa_range not in IBPA_RANGES:
             raise ValueError(f"ibpa_range must be one of {', '.join(map(repr, IBPA_RANGES))}, got {ibpa_range!r}")
         if xaxis not in ("ibpa", "nodal_diameter"):
-            raise ValueError(f"xaxis must be 'ibpa' or 'nodal_diameter', got {xaxis!r}")
+            raise ValueError(f"{name} must be 'ibpa' or 'nodal_diameter', got {xaxis!r}")
         if xaxis == "nodal_diameter":
             if isinstance(n_blades, (bool, np.bool_)) or not isinstance(n_blades, (int, np.integer)) or n_blades < 1:
-                raise ValueError(f"n_blades must be an integer >= 1 for xaxis='nodal_diameter', got {n_blades!r}")
+                raise ValueError(f"n_blades must be an integer >= 1 for {name}='nodal_diameter', got {n_blades!r}")
             if ibpa_range is None:
                 ibpa_range = "symmetric"
         self.range, self.xaxis, self.n_blades = ibpa_range, xaxis, n_blades
@@ -699,7 +700,7 @@ def root_locus(result, ax=None, path: Optional[str] = None, mode_labels: Optiona
 
 def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode: Optional[int] = None,
                   parameter_label: str = "rpm", crossings=None, figsize=(7.0, 4.5), *,
-                  ibpa_range: str = "symmetric"):
+                  ibpa_range: str = "symmetric", yaxis: str = "ibpa", n_blades: Optional[int] = None):
     """Smallest damping ratio over the modes (or of one mode) on a parameter x IBPA grid.
 
     Every IBPA is drawn, wrapped to ``ibpa_range``; cells without a finite damping ratio (a failed
@@ -716,6 +717,9 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
     crossings : sequence of Crossing, optional
         Marked as crosses (e.g. ``BoundaryResult.crossings``).
     ibpa_range : {"symmetric", "positive"}, optional
+    yaxis : {"ibpa", "nodal_diameter"}, optional
+        Against the IBPA, or the signed nodal diameter ``IBPA N / 360`` (needs ``n_blades``).
+    n_blades : int, optional
 
     Returns
     -------
@@ -728,7 +732,7 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
     """
     from matplotlib.colors import TwoSlopeNorm
 
-    axis = _IbpaAxis(ibpa_range)
+    axis = _IbpaAxis(ibpa_range, yaxis, n_blades, name="yaxis")
     fig, ax = _figure(ax, figsize)
     x = np.asarray(parameter, dtype=float).ravel()
     if len(results) != x.size:
@@ -772,7 +776,7 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
         ax.legend(fontsize=8, loc="best")
     fig.colorbar(mesh, ax=ax, label="damping ratio [%]" + ("" if mode is None else f" (mode {mode})"))
     ax.set_xlabel(parameter_label)
-    ax.set_ylabel("IBPA [deg]")
-    if axis.range == "symmetric":
-        ax.set_ylim(min(-180.0, yy.min()), 180.0)
+    ax.set_ylabel("IBPA [deg]" if axis.xaxis == "ibpa" else axis.label)
+    lo, hi = axis.limits(yy)
+    ax.set_ylim(min(lo, float(yy.min())), max(hi, float(yy.max())))
     return _save(fig, path)

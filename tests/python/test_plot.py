@@ -140,6 +140,9 @@ def test_root_locus_and_stability_map_account_for_every_point(tmp_path):
     assert len(failed) == 1
     assert failed[0].get_xdata()[0] == 2.0 and failed[0].get_ydata()[0] == _wrap(ibpa[3])
     assert (tmp_path / "m.png").stat().st_size > 0
+    fig = plot.stability_map([1.0, 2.0, 3.0], rs, yaxis="nodal_diameter", n_blades=8)
+    failed = [ln for ln in fig.axes[0].get_lines() if ln.get_label() == "failed (1)"]
+    assert failed[0].get_ydata()[0] == _wrap(ibpa[3]) * 8 / 360.0
     with pytest.raises(ValueError, match=r"results\[1\] has other IBPAs"):
         plot.stability_map([1.0, 2.0], [_result(ibpa), _result(ibpa + 1.0)])
     with pytest.raises(ValueError, match=r"mode must be in \[0, 1\]"):
