@@ -2,7 +2,9 @@
 # Install what is needed, then run every test:
 #   1. C++: configure + build (tests, examples, benchmarks), ctest (Catch2 tests, examples, the
 #      install/find_package consumer test);
-#   2. Python: pip install . into a virtual environment, pytest tests/python.
+#   2. Python: pip install . into a virtual environment, pytest tests/python (with the docstring
+#      examples as doctests);
+#   3. the documentation site (scripts/docs.sh: Sphinx with warnings as errors).
 # Usage: bash scripts/test.sh            (build trees under build-test/, or $TURBOFLUTTER_BUILD_DIR)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -35,6 +37,9 @@ if tf_pip_install "${BUILD}/pip"; then
         echo "error: pytest collected no tests" >&2
     fi
     [ "${rc}" -eq 0 ] || status=1
+    tf_log "documentation (Sphinx, warnings as errors)"
+    SKIP_INSTALL=1 PY="${PY}" TURBOFLUTTER_BUILD_DIR="${BUILD}/docs" bash scripts/docs.sh || {
+        status=1; tf_log "DOCUMENTATION BUILD FAILED"; }
 else
     status=1
     tf_log "pip install FAILED: Python tests not run"
