@@ -19,5 +19,6 @@ fi
 PY="${PY:-python3}"
 tf_log "sphinx-build -W docs ${BUILD}/html"
 # Run outside the source tree so that the installed package is documented, not python/.
+mkdir -p "${BUILD}"
 (cd "${BUILD}" && "${PY}" -m sphinx -W --keep-going -q -b html "${ROOT}/docs" "${BUILD}/html")
 tf_log "documentation written to ${BUILD}/html/index.html"
