@@ -334,7 +334,7 @@ void bind_flutter(py::module_& m) {
             py::array_t<bool> failed(static_cast<py::ssize_t>(r.point_failed.size()));
             for (size_t j = 0; j < r.point_failed.size(); ++j) failed.mutable_data()[j] = r.point_failed[j];
             d["point_failed"] = failed;
-            d["point_message"] = r.point_message;
+            d["point_messages"] = r.point_messages;
             return d;
         },
         py::arg("model"), py::arg("parameter"), py::arg("values"), py::arg("ibpa"), py::arg("tol") = 1e-8,

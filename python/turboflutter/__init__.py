@@ -15,6 +15,7 @@ Examples
 
 from ._core import __version__, have_suitesparse
 from . import cascade, energy, flutter, identification, rotor, statespace  # noqa: F401  (tf.energy.*, ...)
+from . import case  # noqa: F401,E402  (case files: tf.case.load, ...; imports xarray only to run)
 from .cascade import (
     CascadeResult,
     aero_matrix,
@@ -23,11 +24,14 @@ from .cascade import (
     resonance_ibpa_deg,
 )
 from .energy import aerodynamic_damping, work_per_cycle
+from . import fe  # noqa: F401,E402  (tf.fe: FE mode shapes -> strip plunge and pitch)
 
 __all__ = [
     "__version__",
     "cascade",
+    "case",
     "energy",
+    "fe",
     "flutter",
     "identification",
     "rotor",

@@ -570,7 +570,13 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
 
 @dataclass
 class Crossing:
-    """A zero crossing of ``Re s`` (flutter onset when ``direction == +1``)."""
+    """A zero crossing of ``Re s`` (flutter onset when ``direction == +1``).
+
+    A converged crossing is refined to ``xtol`` (``eigenvalue`` has ``Re s ~ 0``).  When the
+    refinement stops (``converged`` False, reason in ``message``), ``parameter`` is the linear
+    interpolation of ``Re s`` inside the final ``bracket`` (never a bracket end) and
+    ``eigenvalue``, ``frequency_hz`` are NaN.
+    """
 
     parameter: float
     ibpa_deg: float
@@ -607,7 +613,7 @@ class BoundaryResult:
         True where the point could not be computed (the model is invalid there, e.g. a station at
         ``M >= 1`` or an rpm outside the structural table, or its p-k raised); its roots are NaN
         and not converged.  The other points are computed.
-    point_message : list of str
+    point_messages : list of str
         Per value, why it failed (one line; empty when fine).
     critical_converged : bool
         True when the crossing giving ``critical_parameter`` is refined to ``xtol``; False when it
@@ -621,7 +627,7 @@ class BoundaryResult:
     converged: bool
     message: str
     point_failed: Optional[np.ndarray] = None
-    point_message: Optional[List[str]] = None
+    point_messages: Optional[List[str]] = None
     critical_converged: bool = False
 
     def real_part(self) -> np.ndarray:
@@ -672,7 +678,7 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     The sweep keeps going: every model is built before the p-k work; a value where the model is
     invalid (the message names the value, the strip and the field; also when a callable
     ``model`` raises ValueError), or whose p-k fails, is flagged in ``point_failed`` with its
-    ``point_message`` and the other values are computed.  A crossing is bracketed between the
+    ``point_messages`` and the other values are computed.  A crossing is bracketed between the
     nearest converged roots of a mode on either side of failed or unconverged points.  Ctrl-C
     stops the work promptly (KeyboardInterrupt).
 
@@ -717,7 +723,7 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
                           crossings=crossings, critical_parameter=float(d["critical_parameter"]),
                           converged=bool(d["converged"]), message=d["message"],
                           point_failed=np.asarray(d["point_failed"], dtype=bool),
-                          point_message=list(d["point_message"]),
+                          point_messages=list(d["point_messages"]),
                           critical_converged=bool(d["critical_converged"]))
 
 

@@ -2,7 +2,7 @@
 
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/core/interrupt.hpp"
-#include "turboflutter/flutter/detail/common.hpp"
+#include "flutter/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 
 #include <algorithm>
@@ -248,7 +248,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
     res.parameter = values;
     res.sweep.resize(n_pts);
     res.point_failed.assign(n_pts, false);
-    res.point_message.assign(n_pts, std::string());
+    res.point_messages.assign(n_pts, std::string());
 
     // Every model first (before any p-k): a value where the builder refuses (a station at M >= 1,
     // an rpm outside the structural table, ...) is a failed point, recorded with its message;
@@ -261,7 +261,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
             models[j] = build_at(builder, values[j]);
         } catch (const InvalidArgument& e) {
             res.point_failed[j] = true;
-            res.point_message[j] = point_error(values[j], e);
+            res.point_messages[j] = point_error(values[j], e);
             continue;
         }
         if (p < 0) {
@@ -277,7 +277,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
     if (p < 0) {
         std::ostringstream all;
         BoundedLines lines("invalid sweep points");
-        for (size_t j = 0; j < n_pts; ++j) lines.add(res.point_message[j]);
+        for (size_t j = 0; j < n_pts; ++j) lines.add(res.point_messages[j]);
         lines.write(all);
         throw InvalidArgument("the model is invalid at every sweep point:\n" + all.str());
     }
@@ -294,7 +294,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
         const size_t j0 = chain * chain_len, j1 = std::min(n_pts, j0 + chain_len);
         for (size_t j = j0; j < j1; ++j) {
             if (res.point_failed[j]) {
-                res.sweep[j] = failed_point(ibpa, p, n_strips, res.point_message[j]);
+                res.sweep[j] = failed_point(ibpa, p, n_strips, res.point_messages[j]);
                 continue;
             }
             const BladeModel& m = models[j];
@@ -318,8 +318,8 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
                 res.sweep[j] = std::move(r);
             } catch (const std::exception& e) {
                 res.point_failed[j] = true;
-                res.point_message[j] = point_error(values[j], e);
-                res.sweep[j] = failed_point(ibpa, p, n_strips, res.point_message[j]);
+                res.point_messages[j] = point_error(values[j], e);
+                res.sweep[j] = failed_point(ibpa, p, n_strips, res.point_messages[j]);
             }
         }
     });
@@ -456,7 +456,7 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
         open_crossings("unrefined crossings");
     for (size_t j = 0; j < n_pts; ++j) {
         if (res.point_failed[j]) {
-            failed.add("sweep point " + std::to_string(j) + " failed: " + res.point_message[j]);
+            failed.add("sweep point " + std::to_string(j) + " failed: " + res.point_messages[j]);
         } else if (!res.sweep[j].converged) {
             const std::string first = res.sweep[j].message.substr(0, res.sweep[j].message.find('\n'));
             unconverged.add("sweep point " + std::to_string(j) + " (parameter " + to_string_prec(values[j]) +

@@ -1,10 +1,10 @@
 #include "turboflutter/rotor/mistuning.hpp"
 
-#include "turboflutter/rotor/detail/checks.hpp"
-#include "turboflutter/rotor/detail/eigensolve.hpp"
+#include "rotor/checks.hpp"
+#include "rotor/eigensolve.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
-#include "turboflutter/core/detail/constants.hpp"
-#include "turboflutter/core/detail/parallel.hpp"
+#include "core/constants.hpp"
+#include "core/parallel.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -155,6 +155,10 @@ CentroidPrediction predict_centroid(const Eigen::Ref<const Eigen::MatrixXd>& mas
     return out;
 }
 
+namespace {
+constexpr double kMaxPatternEntries = 1e8;  // largest n_samples * n_blades of monte_carlo
+}
+
 void MonteCarloParams::validate() const {
     detail::check_structure(mass_blade, stiffness_blade, damping_blade, "_blade");
     const Index g = mass_blade.rows();
@@ -169,6 +173,11 @@ void MonteCarloParams::validate() const {
         throw InvalidArgument("n_samples must be in [1, 100000000], got " + std::to_string(n_samples));
     if (threads < 1 || threads > 1024)
         throw InvalidArgument("threads must be in [1, 1024], got " + std::to_string(threads));
+    // the result stores every sample's pattern (n_samples x N doubles)
+    if (double(n_samples) * double(n_blades) > kMaxPatternEntries)
+        throw InvalidArgument("n_samples * n_blades must be <= 1e8 (the result holds every sample's mistuning "
+                              "pattern, 8 bytes each), got n_samples = " + std::to_string(n_samples) +
+                              " with n_blades = " + std::to_string(n_blades) + ": run fewer samples per call");
 }
 
 std::uint64_t sample_seed(std::uint64_t seed, std::uint64_t sample) { return splitmix64(seed ^ splitmix64(sample)); }

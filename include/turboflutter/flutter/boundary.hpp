@@ -19,7 +19,7 @@
 /// Sweeps keep going: every model is built before any p-k solve; a value where the builder
 /// refuses (InvalidArgument: a station at M >= 1, an rpm outside the structural table, ...) and a
 /// value whose p-k throws (a solver error) are failed points (BoundaryResult::point_failed, with
-/// the message in point_message; their roots NaN and not converged) while the other values are
+/// the message in point_messages; their roots NaN and not converged) while the other values are
 /// computed; a sign change is bracketed between the nearest converged roots of a mode on either
 /// side of failed or unconverged points.  Only a model invalid at every value, models with
 /// different numbers of modes, or invalid arguments throw.  A crossing whose refinement stops
@@ -101,7 +101,7 @@ struct BoundaryResult {
     /// Per value: true when the point could not be computed (the builder refused it, or its p-k
     /// threw); a point that was computed but has unconverged roots is not failed (see sweep[j]).
     std::vector<bool> point_failed;
-    std::vector<std::string> point_message;  ///< per value: why it failed (one line; empty when fine)
+    std::vector<std::string> point_messages;  ///< per value: why it failed (one line; empty when fine)
     bool converged = false;          ///< no failed point, every sweep root and every crossing converged
     std::string message;             ///< at most ten lines per kind of problem, then counts
     /// Lowest parameter value at which some root becomes unstable (NaN if none).

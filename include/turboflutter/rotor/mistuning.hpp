@@ -89,7 +89,7 @@ struct MonteCarloParams {
     double std_dev = 0.0;            ///< standard deviation of eps, 0 <= std_dev < 1
     Distribution distribution = Distribution::Normal;
     MistuningKind kind = MistuningKind::Stiffness;
-    int n_samples = 100;             ///< >= 1
+    int n_samples = 100;             ///< in [1, 1e8], and n_samples * n_blades <= 1e8 (the stored patterns)
     std::uint64_t seed = 0;          ///< sample j uses random_mistuning(..., sample_seed(seed, j))
     int threads = 1;                 ///< worker threads >= 1 (the result does not depend on it)
 

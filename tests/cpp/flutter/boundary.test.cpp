@@ -47,9 +47,9 @@ BladeModel robust_blade(double rho = 1.2, int n = 1) {
 void check_honest(const BoundaryResult& b) {
     REQUIRE(b.sweep.size() == b.parameter.size());
     REQUIRE(b.point_failed.size() == b.parameter.size());
-    REQUIRE(b.point_message.size() == b.parameter.size());
+    REQUIRE(b.point_messages.size() == b.parameter.size());
     for (size_t j = 0; j < b.sweep.size(); ++j) {
-        CHECK(b.point_failed[j] == !b.point_message[j].empty());
+        CHECK(b.point_failed[j] == !b.point_messages[j].empty());
         for (const PkRoot& r : b.sweep[j].roots) {
             if (r.converged) {
                 CHECK(std::isfinite(r.eigenvalue.real()));
@@ -135,8 +135,8 @@ TEST_CASE("flutter boundary keeps going: a point outside the structural table is
     BoundaryOptions o;
     const BoundaryResult b = flutter_boundary(builder, sorted, sig, o, aero);
     REQUIRE(b.point_failed == std::vector<bool>{false, false, false, true});
-    CHECK(b.point_message[3].find("rpm") != std::string::npos);
-    CHECK(b.point_message[3].find("3500") != std::string::npos);
+    CHECK(b.point_messages[3].find("rpm") != std::string::npos);
+    CHECK(b.point_messages[3].find("3500") != std::string::npos);
     CHECK_FALSE(b.converged);
     CHECK(b.message.find("sweep point 3 failed") != std::string::npos);
     for (const PkRoot& r : b.sweep[3].roots) {

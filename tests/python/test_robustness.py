@@ -1,0 +1,271 @@
+"""Hostile input and hard corners (issue 19 items 1, 2, 4; the interrupt contract; caller-sized
+limits) and sweeps that keep going (issue 15).  The reproducers that used to kill the interpreter
+(a segmentation fault; LAPACK's xerbla exiting with status 0) or hang run in a subprocess, so that
+a regression fails this test instead of ending the test run."""
+
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import numpy as np
+import pytest
+
+import turboflutter.flutter as fl
+import turboflutter.rotor as rot
+import turboflutter.statespace as ss
+
+HEADER = textwrap.dedent("""
+    import numpy as np, turboflutter as tf, turboflutter.flutter as fl, turboflutter.rotor as rot
+    def blade(rho=1.2, n=1):
+        s = fl.Strip(chord=0.1, span=0.05, stagger_deg=40.0, mach=0.5, velocity=170.0, density=rho,
+                     mode_shape=np.eye(2), gap_chord=0.9, pitch_axis=0.5)
+        m = np.diag([0.5, 2e-4]); k = np.diag(m.diagonal() * (2*np.pi*np.array([80.0, 250.0]))**2)
+        return fl.BladeModel(mass=m, stiffness=k, strips=[s]*n)
+""")
+
+
+def blade(rho=1.2, n=1):
+    s = fl.Strip(chord=0.1, span=0.05, stagger_deg=40.0, mach=0.5, velocity=170.0, density=rho,
+                 mode_shape=np.eye(2), gap_chord=0.9, pitch_axis=0.5)
+    m = np.diag([0.5, 2e-4])
+    k = np.diag(m.diagonal() * (2 * np.pi * np.array([80.0, 250.0])) ** 2)
+    return fl.BladeModel(mass=m, stiffness=k, strips=[s] * n)
+
+
+def run_script(body, timeout=120):
+    """Run HEADER + body in a fresh interpreter; returns the CompletedProcess."""
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    return subprocess.run([sys.executable, "-c", HEADER + textwrap.dedent(body)], capture_output=True, text=True,
+                          timeout=timeout, env=env)
+
+
+def expect_value_error(call, *names):
+    """The subprocess must print 'VALUE_ERROR: <message>' (a ValueError, not an exit from LAPACK)."""
+    r = run_script(f"""
+        try:
+            {call}
+        except ValueError as e:
+            print("VALUE_ERROR:", str(e).replace(chr(10), " "))
+        else:
+            print("NO_ERROR")
+        """, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "On entry to" not in r.stdout + r.stderr
+    assert "VALUE_ERROR:" in r.stdout, r.stdout + r.stderr
+    msg = r.stdout.split("VALUE_ERROR:", 1)[1]
+    for name in names:
+        assert name in msg, msg
+    return msg
+
+
+# ---- item 1: flutter_boundary where a root stops converging (was exit 139) ----------------------
+
+@pytest.mark.parametrize("call", [
+    'fl.flutter_boundary(blade(), [1.0, 100.0], [0.0], parameter="density_scale")',
+    'fl.flutter_boundary(lambda v: blade(1.2*v), [1.0, 100.0], [0.0])',
+])
+def test_boundary_where_a_root_goes_non_oscillatory_does_not_crash(call):
+    r = run_script(f"""
+        b = {call}
+        conv = np.array([s.converged for s in b.sweep])
+        # every root either converged with a finite eigenvalue, or flagged
+        for s in b.sweep:
+            assert np.all(np.isfinite(s.eigenvalues[s.converged]))
+            assert all(m for m, c in zip(np.ravel(s.messages), np.ravel(s.converged)) if not c)
+        for c in b.crossings:
+            assert c.bracket[0] <= c.parameter <= c.bracket[1]
+            assert c.converged or (c.message and not b.converged)
+        print("OK", b.converged, len(b.crossings))
+        """)
+    assert r.returncode == 0, f"exit {r.returncode}: {r.stderr[-2000:]}"
+    assert r.stdout.startswith("OK"), r.stdout + r.stderr
+
+
+# ---- item 2: derived quantities checked before LAPACK / Eigen ----------------------------------
+
+def test_standing_wave_tiny_mass_is_a_value_error():
+    expect_value_error("rot.standing_wave_eigenvalues(1e-306, 1e4, np.arange(8)*(1+1j))", "mass_blade")
+
+
+def test_monte_carlo_overflowing_stiffness_is_a_value_error():
+    expect_value_error("rot.monte_carlo(1.0, 1.7e308, np.zeros((8, 8)), 0.5, 3)", "stiffness_blade")
+
+
+def test_frozen_eigenvalues_denormal_mass_is_a_value_error():
+    expect_value_error("rot.frozen_eigenvalues(np.full(8, 5e-324), np.full(8, 1e4), "
+                       "rot.influence_coefficients(np.linspace(1, 8, 8)*(1+0.5j)))", "mass")
+
+
+def test_frozen_eigenvalues_huge_aero_does_not_hang():
+    # used to hang in the balancing loop
+    msg = expect_value_error("rot.frozen_eigenvalues(np.ones(8), np.full(8, 1e4), np.full((8, 8), 1.7e308+0j))",
+                             "aero_stiffness")
+    assert "rescale" in msg
+
+
+def test_travelling_wave_tiny_mass_no_nan_flagged_converged():
+    r = run_script("""
+        try:
+            w = rot.travelling_wave_eigenvalues(1e-306, 1e4, np.arange(8)*(1+1j))
+        except ValueError as e:
+            print("VALUE_ERROR:", e)
+        else:
+            bad = ~np.isfinite(w.s)
+            print("FLAGS", bool(np.any(bad)), bool(w.converged))
+            assert not (np.any(bad) and w.converged)
+        """, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "VALUE_ERROR:" in r.stdout and "mass_blade" in r.stdout, r.stdout + r.stderr
+
+
+def test_eigensolver_range_keeps_ordinary_scalings():
+    # the range check must not refuse small or large but representable systems: a 1-DOF rotor
+    # with w^2 = k/m = 1e-200 and 1e200 still gives s = i sqrt(k/m) (aero zero)
+    for k in (1e-200, 1e200):
+        s = rot.frozen_eigenvalues(np.ones(4), np.full(4, k), np.zeros((4, 4), complex))
+        np.testing.assert_allclose(s.imag, np.sqrt(k), rtol=1e-12)
+        np.testing.assert_allclose(s.real, 0.0, atol=1e-12 * np.sqrt(k))
+
+
+# ---- item 4: misleading results ------------------------------------------------------------------
+
+def roger_samples():
+    lam = np.array([0.0, 0.1, 0.3, 0.6, 1.0])
+    H = [np.array([[1.0 + 0.5j * l - 0.2 * l * l + 0.3 / (0.4 + 1j * l)]]) for l in lam]
+    return lam, H
+
+
+def test_roger_fit_huge_zero_weight_is_refused():
+    lam, H = roger_samples()
+    with pytest.raises(ValueError, match=r"zero_weight.*\[1, 1e6\]"):
+        ss.roger_fit(lam, H, zero_weight=1e300)
+    fit = ss.roger_fit(lam, H, zero_weight=1e6)  # the largest accepted weight: finite, honest
+    assert np.isfinite(fit.residual)
+    assert fit.converged
+
+
+def test_boundary_unrefined_crossing_is_not_reported_at_a_bracket_end():
+    # two strips over density scale 10..30 used to report critical_parameter = 10, a bracket end
+    # where max Re s is -16; every unconverged crossing is now an estimate strictly inside its
+    # bracket, with no root, and the critical parameter says whether it is refined
+    b = fl.flutter_boundary(blade(n=2), [10.0, 30.0], [-90.0, 135.0], parameter="density_scale")
+    assert b.crossings
+    for c in b.crossings:
+        if c.converged:
+            assert abs(c.eigenvalue.real) <= 1e-6 * abs(c.eigenvalue)
+        else:
+            assert c.bracket[0] < c.parameter < c.bracket[1]
+            assert np.isnan(c.eigenvalue.real) and "bracket" in c.message
+    crit = [c for c in b.crossings if c.direction > 0 and c.parameter == b.critical_parameter]
+    assert crit and b.critical_converged == crit[0].converged
+    assert b.critical_parameter != 10.0
+
+
+def test_unconverged_pk_roots_are_flagged_with_a_message():
+    # PkResult documents the last iterate for an unconverged root, flagged by `converged` and a
+    # message; max_iter = 1 cannot converge
+    r = fl.pk(blade(), [0.0, 90.0], max_iter=1, aero="theodorsen")
+    assert not r.all_converged and not np.any(r.converged)
+    assert all(m for m in np.ravel(r.messages))
+
+
+# ---- issue 15: a boundary sweep keeps going -------------------------------------------------------
+
+def test_boundary_point_outside_the_structural_table_is_flagged_others_computed():
+    rpm = [10000.0, 20000.0]
+    K0, K1 = np.diag([1e3, 8e3]), np.diag([1e-5, 2e-5])
+    table = fl.StructuralTable(rpm=rpm, mass=np.diag([0.01, 0.001]), stiffness=[K0 + r * r * K1 for r in rpm])
+    kw = dict(radius=[0.1, 0.12], span=[0.02, 0.02], chord=0.03, stagger_deg=45.0, n_blades=20, inflow_mach=0.4,
+              temperature=290.0, density=1.2, rpm=15000.0, mode_shapes=np.tile(np.eye(2), (2, 1, 1)))
+    blade_r = fl.RotorBlade(structure=table, **kw)
+    values = [11000.0, 15000.0, 19000.0, 21000.0]  # 21000 rpm is outside the table
+    b = fl.flutter_boundary(blade_r, values, ibpa_deg=[0.0, 90.0], parameter="rpm", aero="theodorsen")
+    assert b.point_failed.tolist() == [False, False, False, True]
+    assert "21000" in b.point_messages[3] and "rpm" in b.point_messages[3]
+    assert not b.converged and "sweep point 3 failed" in b.message
+    assert np.all(np.isnan(b.sweep[3].eigenvalues)) and not np.any(b.sweep[3].converged)
+    for j in range(3):  # the others equal independent p-k solves at those rpm
+        ref = fl.pk(blade_r.model(rpm=values[j]), [0.0, 90.0], aero="theodorsen")
+        assert b.sweep[j].all_converged
+        np.testing.assert_allclose(np.sort_complex(b.sweep[j].eigenvalues.ravel()),
+                                   np.sort_complex(ref.eigenvalues.ravel()), rtol=1e-6)
+
+
+def test_boundary_message_is_bounded():
+    def builder(v):
+        if v > 2.5:
+            raise ValueError(f"no model at {v}")
+        return blade()
+
+    b = fl.flutter_boundary(builder, np.arange(1.0, 31.0), [0.0], aero="theodorsen")
+    assert int(np.sum(b.point_failed)) == 28
+    lines = b.message.splitlines()
+    assert len(lines) == 11 and "and 18 more failed sweep points (28 in all)" in lines[-1]
+    assert all("\n" not in m for m in b.point_messages)
+
+
+# ---- caller-sized limits ----------------------------------------------------------------------------
+
+def test_caller_sized_limits():
+    with pytest.raises(ValueError, match=r"n_samples \* n_blades"):
+        rot.monte_carlo(1.0, 1e4, np.zeros((8, 8), complex), 0.01, 20_000_000)
+    with pytest.raises(ValueError, match="values"):
+        fl.flutter_boundary(blade(), np.linspace(1.0, 2.0, 100_001), [0.0], parameter="density_scale",
+                            aero="theodorsen")
+
+
+# ---- Ctrl-C: KeyboardInterrupt promptly -------------------------------------------------------------
+
+INTERRUPT_BODY = {
+    "boundary": """
+        vals = np.linspace(1.0, 3.0, 4000)
+        call = lambda: fl.flutter_boundary(blade(), vals, np.arange(0.0, 360.0, 30.0), parameter="density_scale",
+                                           threads={threads})
+        """,
+    "monte_carlo": """
+        A = rot.influence_coefficients(np.linspace(1, 64, 64)*(1+0.5j))
+        call = lambda: rot.monte_carlo(1.0, 1e4, A, 0.05, 200_000, threads={threads})
+        """,
+}
+
+
+@pytest.mark.parametrize("work", sorted(INTERRUPT_BODY))
+@pytest.mark.parametrize("threads", [1, 2])
+def test_sigint_interrupts_long_work_promptly(work, threads):
+    body = INTERRUPT_BODY[work].format(threads=threads) + textwrap.dedent("""
+        import sys, time
+        print("START", flush=True)
+        t0 = time.monotonic()
+        try:
+            call()
+            print("FINISHED", flush=True)
+        except KeyboardInterrupt:
+            print("INTERRUPTED %.3f" % (time.monotonic() - t0), flush=True)
+        # the library works again after an interruption
+        r = fl.pk(blade(), [0.0], aero="theodorsen")
+        print("AFTER", r.all_converged, flush=True)
+        """)
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    p = subprocess.Popen([sys.executable, "-c", HEADER + textwrap.dedent(body)], stdout=subprocess.PIPE,
+                         stderr=subprocess.PIPE, text=True, env=env)
+    try:
+        assert p.stdout.readline().strip() == "START"
+        time.sleep(1.0)  # inside the C++ work
+        t_sig = time.monotonic()
+        p.send_signal(signal.SIGINT)
+        out, err = p.communicate(timeout=30)
+        elapsed = time.monotonic() - t_sig
+    finally:
+        if p.poll() is None:
+            p.kill()
+            p.communicate()
+    assert p.returncode == 0, err
+    assert "INTERRUPTED" in out, out + err
+    assert "AFTER True" in out, out + err
+    # promptly: well under the work's own duration (minutes); generous for a loaded 2-vCPU machine
+    assert elapsed < 10.0, elapsed
