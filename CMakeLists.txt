@@ -239,6 +239,18 @@ if(TURBOFLUTTER_BUILD_BENCHMARKS)
         target_link_libraries(${_name} PRIVATE turboflutter::turboflutter Threads::Threads)
         turboflutter_target_warnings(${_name})
     endforeach()
+    if(TURBOFLUTTER_BUILD_TESTS AND TARGET cascade_fingerprint)
+        # cascade results bit-identical to the recorded solver output (tests/data/README.md)
+        add_test(NAME cascade_fingerprint
+            COMMAND ${CMAKE_COMMAND}
+                -DTF_FINGERPRINT=$<TARGET_FILE:cascade_fingerprint>
+                -DTF_DIGEST=${PROJECT_SOURCE_DIR}/tests/data/cascade_fingerprint.txt
+                -DTF_WORK_DIR=${PROJECT_BINARY_DIR}/cascade_fingerprint_test
+                "-DTF_TOOLCHAIN=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}|${CMAKE_SYSTEM_PROCESSOR}|$<CONFIG>"
+                -P ${PROJECT_SOURCE_DIR}/cmake/turboflutterRunFingerprint.cmake)
+        set_tests_properties(cascade_fingerprint PROPERTIES LABELS "cpp;cascade" TIMEOUT 300
+            SKIP_REGULAR_EXPRESSION "fingerprint skipped")
+    endif()
 endif()
 if(TURBOFLUTTER_BUILD_PYTHON)
     include(turboflutterPython)

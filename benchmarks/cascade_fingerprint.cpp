@@ -9,8 +9,11 @@
 // series_tol = 1e-9 (loosened tails), then `n_sweeps` IBPA sweeps of kSweepTableMin + 4 IBPAs
 // (sweep-table path).  For each case it writes the raw bytes of the 5x5 coefficient matrix,
 // truncation_error, series_terms and n_points to OUT.bin (or, for a refused input, the bytes of the
-// error message), and prints a 64-bit FNV-1a hash of the file.  Two builds are bit-identical on
-// this sample when their OUT.bin files compare equal (cmp).  See docs/cascade.md.
+// error message), and prints a 64-bit FNV-1a hash of the file and a `solution` hash of the
+// coefficients, n_points and error messages alone (truncation_error and series_terms left out: they
+// are diagnostics).  Two builds are bit-identical on this sample when their OUT.bin files compare
+// equal (cmp).  The ctest `cascade_fingerprint` compares the solution hash with the one of the
+// pre-split solver recorded in tests/data/cascade_fingerprint.txt (how it was made: tests/data/README.md).
 #include <turboflutter/cascade/linsub.hpp>
 
 #include <cstdint>
@@ -29,21 +32,26 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Writer {
     std::ofstream out;
-    std::uint64_t h = 1469598103934665603ull;
-    void bytes(const void* p, std::size_t n) {
-        out.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
+    std::uint64_t h = 1469598103934665603ull;   // FNV-1a of the file
+    std::uint64_t hs = 1469598103934665603ull;  // FNV-1a of the solution bytes only
+    static void fnv(std::uint64_t& hash, const void* p, std::size_t n) {
         const auto* c = static_cast<const unsigned char*>(p);
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+        for (std::size_t i = 0; i < n; ++i) hash = (hash ^ c[i]) * 1099511628211ull;
+    }
+    void bytes(const void* p, std::size_t n, bool solution) {
+        out.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
+        fnv(h, p, n);
+        if (solution) fnv(hs, p, n);
     }
     void result(const tc::CascadeResult& r) {
-        bytes(r.coefficients.data(), sizeof(tc::cdouble) * 25);
-        bytes(&r.truncation_error, sizeof r.truncation_error);
-        bytes(&r.series_terms, sizeof r.series_terms);
-        bytes(&r.n_points, sizeof r.n_points);
+        bytes(r.coefficients.data(), sizeof(tc::cdouble) * 25, true);
+        bytes(&r.truncation_error, sizeof r.truncation_error, false);
+        bytes(&r.series_terms, sizeof r.series_terms, false);
+        bytes(&r.n_points, sizeof r.n_points, true);
     }
     void error(const std::exception& e) {
         const std::string m = std::string("error: ") + e.what();
-        bytes(m.data(), m.size());
+        bytes(m.data(), m.size(), true);
     }
 };
 
@@ -100,7 +108,7 @@ int main(int argc, char** argv) {
         }
     }
     w.out.close();
-    std::printf("cases %d, sweeps %d, refused %d, fnv1a64 %016llx\n", n_cases, n_sweeps, refused,
-                static_cast<unsigned long long>(w.h));
+    std::printf("cases %d, sweeps %d, refused %d, fnv1a64 %016llx, solution %016llx\n", n_cases, n_sweeps,
+                refused, static_cast<unsigned long long>(w.h), static_cast<unsigned long long>(w.hs));
     return 0;
 }

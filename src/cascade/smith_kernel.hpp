@@ -21,6 +21,18 @@
 /// blades' image singularities, checked by the coefficient tail).  The IBPA-independent parts
 /// (asymptotic coefficients, log-coefficient quadrature) and the interpolation matrices are kept
 /// in small per-thread caches; results do not depend on the cache state.
+///
+/// Sources (src/cascade/):
+/// - smith_kernel.cpp: construction (scalars, lattice offsets, window), the wave term of one
+///   harmonic, the shed wake, single-point values, brute-force partial sums;
+/// - smith_hurwitz.cpp: asymptotic series of the tails and their lambda = 1 cache, the Hurwitz
+///   power series of each lattice's tail, the merged near-field tails;
+/// - smith_direct.cpp: per-point sums (window harmonics, direct term-by-term tails);
+/// - smith_log.cpp: the log coefficient D(z) (branch-cut quadrature, cache, Chebyshev series);
+/// - smith_sweep_table.cpp: the IBPA-sweep tables of the tails;
+/// - smith_interp.cpp: Chebyshev-node plans, interpolation to the entries, fill_direct;
+/// - smith_window.cpp: the reference fill (separable window harmonics, term by term);
+/// - smith_common.hpp: constants and helpers shared by these files.
 
 #include <Eigen/Core>
 #include <complex>
