@@ -18,21 +18,9 @@ if(DEFINED EXPECTED_TURBOFLUTTER_VERSION AND NOT turboflutter_VERSION VERSION_EQ
 endif()
 
 add_executable(turboflutter_consumer main.cpp)
+if(DEFINED CONSUMER_ALL_HEADERS_TU)  # a translation unit including every installed header
+    target_sources(turboflutter_consumer PRIVATE "${CONSUMER_ALL_HEADERS_TU}")
+endif()
 target_link_libraries(turboflutter_consumer PRIVATE turboflutter::turboflutter)
 target_compile_definitions(turboflutter_consumer PRIVATE
     EXPECTED_VERSION="${turboflutter_VERSION}")
-
-# Call the cascade solver when the installed library provides it (it links).
-include(CheckCXXSourceCompiles)
-set(CMAKE_REQUIRED_LIBRARIES turboflutter::turboflutter)
-check_cxx_source_compiles([[
-#include <turboflutter/cascade/linsub.hpp>
-int main() {
-    turboflutter::cascade::CascadeParams p;
-    p.ibpa = 1.0;
-    return static_cast<int>(turboflutter::cascade::linsub(p).n_points < 0);
-}]] TURBOFLUTTER_CONSUMER_HAS_LINSUB)
-unset(CMAKE_REQUIRED_LIBRARIES)
-if(TURBOFLUTTER_CONSUMER_HAS_LINSUB)
-    target_compile_definitions(turboflutter_consumer PRIVATE CONSUMER_USE_LINSUB=1)
-endif()

@@ -13,7 +13,6 @@ int main() {
         std::printf("version mismatch: library %s, package config %s\n", v.c_str(), EXPECTED_VERSION);
         return 1;
     }
-#ifdef CONSUMER_USE_LINSUB
     namespace tc = turboflutter::cascade;
     tc::CascadeParams p;  // SC1 (Standard Configuration 1), sigma = 0
     p.gap_chord = 0.75;
@@ -25,8 +24,5 @@ int main() {
     std::printf("SC1 sigma=0: C[0][0] = %.6f %+.6fi (n_points %d)\n", r.coefficients(0, 0).real(),
                 r.coefficients(0, 0).imag(), r.n_points);
     if (!std::isfinite(std::abs(r.coefficients(0, 0)))) return 1;
-#else
-    std::printf("cascade solver not in this build of the library: linsub not called\n");
-#endif
     return 0;
 }
