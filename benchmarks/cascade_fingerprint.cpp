@@ -1,6 +1,6 @@
 // Bit-level fingerprint of the cascade solver (a refactoring check, not a timing).
 //
-//   cascade_fingerprint OUT.bin [n_cases=2000] [n_sweeps=16]
+//   cascade_fingerprint OUT.bin [n_cases=2000] [n_sweeps=16] [skip=I,J,...]
 //
 // Solves `n_cases` seeded random cascades with the distribution of the random-cascade helper of
 // tests/cpp/cascade/linsub.test.cpp (s/c in [0.4, 3], stagger in [-70, 70] deg, M in [0, 0.95],
@@ -11,11 +11,13 @@
 // truncation_error, series_terms and n_points to OUT.bin (or, for a refused input, the bytes of the
 // error message), and prints a 64-bit FNV-1a hash of the file and a `solution` hash of the
 // coefficients, n_points and error messages alone (truncation_error and series_terms left out: they
-// are diagnostics).  Two builds are bit-identical on this sample when their OUT.bin files compare
+// are diagnostics; records numbered from 0 in the order written, those listed in `skip` left out of
+// the solution hash: records a later, documented fix changed on purpose).  Two builds are bit-identical on this sample when their OUT.bin files compare
 // equal (cmp).  The ctest `cascade_fingerprint` compares the solution hash with the one of the
 // pre-split solver recorded in tests/data/cascade_fingerprint.txt (how it was made: tests/data/README.md).
 #include <turboflutter/cascade/linsub.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -34,6 +36,8 @@ struct Writer {
     std::ofstream out;
     std::uint64_t h = 1469598103934665603ull;   // FNV-1a of the file
     std::uint64_t hs = 1469598103934665603ull;  // FNV-1a of the solution bytes only
+    std::vector<long> skip;                     // records left out of hs
+    long record = 0;
     static void fnv(std::uint64_t& hash, const void* p, std::size_t n) {
         const auto* c = static_cast<const unsigned char*>(p);
         for (std::size_t i = 0; i < n; ++i) hash = (hash ^ c[i]) * 1099511628211ull;
@@ -41,17 +45,19 @@ struct Writer {
     void bytes(const void* p, std::size_t n, bool solution) {
         out.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
         fnv(h, p, n);
-        if (solution) fnv(hs, p, n);
+        if (solution && std::find(skip.begin(), skip.end(), record) == skip.end()) fnv(hs, p, n);
     }
     void result(const tc::CascadeResult& r) {
         bytes(r.coefficients.data(), sizeof(tc::cdouble) * 25, true);
         bytes(&r.truncation_error, sizeof r.truncation_error, false);
         bytes(&r.series_terms, sizeof r.series_terms, false);
         bytes(&r.n_points, sizeof r.n_points, true);
+        ++record;
     }
     void error(const std::exception& e) {
         const std::string m = std::string("error: ") + e.what();
         bytes(m.data(), m.size(), true);
+        ++record;
     }
 };
 
@@ -77,6 +83,13 @@ int main(int argc, char** argv) {
     const int n_cases = argc > 2 ? std::atoi(argv[2]) : 2000;
     const int n_sweeps = argc > 3 ? std::atoi(argv[3]) : 16;
     Writer w;
+    if (argc > 4)
+        for (const char* c = argv[4]; *c != '\0';) {
+            char* end = nullptr;
+            w.skip.push_back(std::strtol(c, &end, 10));
+            c = *end == ',' ? end + 1 : end;
+            if (end == c && *c != '\0') break;
+        }
     w.out.open(argv[1], std::ios::binary);
     if (!w.out) {
         std::fprintf(stderr, "cannot open %s\n", argv[1]);

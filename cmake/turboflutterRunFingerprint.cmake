@@ -14,7 +14,10 @@ if(NOT _recorded STREQUAL TF_TOOLCHAIN)
     return()
 endif()
 file(MAKE_DIRECTORY "${TF_WORK_DIR}")
-execute_process(COMMAND "${TF_FINGERPRINT}" "${TF_WORK_DIR}/cascade_fingerprint.bin" ${_d_cases} ${_d_sweeps}
+if(NOT DEFINED _d_skip)
+    set(_d_skip "")
+endif()
+execute_process(COMMAND "${TF_FINGERPRINT}" "${TF_WORK_DIR}/cascade_fingerprint.bin" ${_d_cases} ${_d_sweeps} "${_d_skip}"
     OUTPUT_VARIABLE _out RESULT_VARIABLE _rc)
 if(NOT _rc EQUAL 0)
     message(FATAL_ERROR "cascade_fingerprint failed (${_rc}): ${_out}")

@@ -59,7 +59,15 @@ SmithKernel::SmithKernel(double gap_chord, double stagger, double mach, double r
     const double a = sigma_ + lambda_ * s_ * sin_;
     if (lambda_ > 0.0) {
         const double e1 = std::exp(-b), e2 = e1 * e1;
-        wake_factor_ = 0.5 * lambda_ * (1.0 - e2) / (1.0 + e2 - 2.0 * e1 * std::cos(a));
+        const double den = 1.0 + e2 - 2.0 * e1 * std::cos(a);
+        if (den >= 1e-4) {
+            wake_factor_ = 0.5 * lambda_ * (1.0 - e2) / den;
+        } else {
+            // near b = a = 0 (small lambda at IBPA 0) without the cancellation of the form above
+            // (its relative error is about 1e-16 / den): den = (1 - e1)^2 + 4 e1 sin^2(a / 2)
+            const double em = std::expm1(-b), sh = std::sin(0.5 * a);
+            wake_factor_ = 0.5 * lambda_ * (-std::expm1(-2.0 * b)) / (em * em + 4.0 * e1 * sh * sh);
+        }
     } else {
         wake_factor_ = 0.0;
     }

@@ -180,3 +180,33 @@ def test_fuzz_finite_or_value_error():
             continue
         assert np.isfinite(c).all(), kw
     assert bad < 30
+
+
+@pytest.mark.parametrize("mach", [0.01, 0.18, 0.5, 0.9])
+def test_small_lambda_ibpa0_follows_its_expansion(mach):
+    # At IBPA 0 the coefficients are even in lambda in their real parts and odd in their imaginary
+    # parts (C = R0 + R2 l^2 + ... + R6 l^6 + i l (I1 + I3 l^2 + ... + I7 l^6) + ...).  The expansion
+    # is fitted through four solves at lambda = 0.01..0.04, where the shed-wake factor loses at most
+    # 2e-12 to cancellation in either of its forms, and every solve at lambda 1e-9..1e-2 must agree
+    # with it to 1e-8 (issue 19 item 3: the old wake factor drifted by 3e-4 at 1e-6 and failed
+    # below 1.5e-8).
+    kw = dict(gap_chord=0.75, stagger_deg=55.0, mach=mach, ibpa_deg=0.0)
+    anchors = np.array([0.01, 0.02, 0.03, 0.04])
+    ca = np.array([tf.linsub(reduced_frequency=x, **kw).coefficients for x in anchors])
+    v = np.vander(anchors**2, 4, increasing=True)  # [1, l^2, l^4, l^6]
+    re = np.linalg.solve(v, ca.real.reshape(4, -1))
+    im = np.linalg.solve(v, (ca.imag / anchors[:, None, None]).reshape(4, -1))
+    for lam in np.logspace(-9, -2, 15):
+        c = tf.linsub(reduced_frequency=lam, **kw).coefficients
+        basis = lam ** np.array([0.0, 2.0, 4.0, 6.0])
+        expected = (basis @ re + 1j * lam * (basis @ im)).reshape(c.shape)
+        assert np.abs(c - expected).max() <= 1e-8, (mach, lam, np.abs(c - expected).max())
+
+
+def test_small_lambda_ibpa0_grid():
+    # the same small-lambda solves through linsub_grid
+    lam = np.array([1e-9, 1e-7, 1e-5])
+    g = tf.linsub_grid(gap_chord=0.75, stagger_deg=55.0, mach=0.18, reduced_frequency=lam, ibpa_deg=[0.0])
+    for k, x in enumerate(lam):
+        one = tf.linsub(gap_chord=0.75, stagger_deg=55.0, mach=0.18, reduced_frequency=x, ibpa_deg=0.0)
+        assert np.array_equal(g[0, k], one.coefficients)
