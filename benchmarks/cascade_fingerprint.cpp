@@ -8,10 +8,9 @@
 // every third case with an explicit n_points in [2, 13] (direct fills) and every fifth with
 // series_tol = 1e-9 (loosened tails), then `n_sweeps` IBPA sweeps of kSweepTableMin + 4 IBPAs
 // (sweep-table path).  For each case it writes the raw bytes of the 5x5 coefficient matrix,
-// truncation_error, series_terms and n_points to OUT.bin (or, for a refused input, the bytes of the
+// series_terms and n_points to OUT.bin (or, for a refused input, the bytes of the
 // error message), and prints a 64-bit FNV-1a hash of the file and a `solution` hash of the
-// coefficients, n_points and error messages alone (truncation_error and series_terms left out: they
-// are diagnostics; records numbered from 0 in the order written, those listed in `skip` left out of
+// coefficients, n_points and error messages alone (series_terms left out: a work count; records numbered from 0 in the order written, those listed in `skip` left out of
 // the solution hash: records a later, documented fix changed on purpose).  Two builds are bit-identical on this sample when their OUT.bin files compare
 // equal (cmp).  The ctest `cascade_fingerprint` compares the solution hash with the one of the
 // pre-split solver recorded in tests/data/cascade_fingerprint.txt (how it was made: tests/data/README.md).
@@ -49,7 +48,6 @@ struct Writer {
     }
     void result(const tc::CascadeResult& r) {
         bytes(r.coefficients.data(), sizeof(tc::cdouble) * 25, true);
-        bytes(&r.truncation_error, sizeof r.truncation_error, false);
         bytes(&r.series_terms, sizeof r.series_terms, false);
         bytes(&r.n_points, sizeof r.n_points, true);
         ++record;

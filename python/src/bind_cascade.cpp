@@ -79,8 +79,7 @@ void bind_cascade(py::module_& m) {
         .def_readonly("resonance_ibpa_upper", &tc::CascadeResult::resonance_ibpa_upper)
         .def_readonly("n_points", &tc::CascadeResult::n_points)
         .def_readonly("kernel_used", &tc::CascadeResult::kernel_used)
-        .def_readonly("series_terms", &tc::CascadeResult::series_terms)
-        .def_readonly("truncation_error", &tc::CascadeResult::truncation_error);
+        .def_readonly("series_terms", &tc::CascadeResult::series_terms);
 
     m.def("resonance_ibpa", &tc::resonance_ibpa, py::arg("gap_chord"), py::arg("stagger"), py::arg("mach"),
           py::arg("reduced_frequency"), "The two r = 0 acoustic resonance IBPAs [rad], lower first.");

@@ -185,8 +185,6 @@ class CascadeResult:
         Kernel actually used: ``"smith"`` or ``"whitehead"``.
     series_terms : int
         Kernel series terms evaluated (all matrix entries together).
-    truncation_error : float
-        Estimated relative truncation error of the kernel entries.
     """
 
     coefficients: np.ndarray
@@ -195,7 +193,6 @@ class CascadeResult:
     n_points: int
     kernel: str
     series_terms: int
-    truncation_error: float
 
 
 # --------------------------------------------------------------------------- API
@@ -248,7 +245,7 @@ def linsub(
     -------
     CascadeResult
         ``coefficients`` (complex128, (5, 5)), ``waves_propagate``, ``resonance_ibpa_deg``,
-        ``n_points``, ``kernel``, ``series_terms``, ``truncation_error``.
+        ``n_points``, ``kernel``, ``series_terms``.
 
     Raises
     ------
@@ -278,7 +275,6 @@ def linsub(
         n_points=int(res.n_points),
         kernel=_c.kernel_name(res.kernel_used),
         series_terms=int(res.series_terms),
-        truncation_error=float(res.truncation_error),
     )
 
 

@@ -316,7 +316,6 @@ Eigen::MatrixXcd lu_solve(const Eigen::MatrixXcd& K, const Eigen::MatrixXcd& D, 
 struct KernelMatrices {
     Eigen::MatrixXcd K, D;
     long terms = 0;
-    double err = 0.0;
     Kernel used = Kernel::Smith;
 };
 
@@ -333,7 +332,6 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
         detail::KernelStats st;
         if (!sk.fill_interpolated(col.xp, col.x, km.K, km.D, st)) sk.fill_direct(col.xp, col.x, km.K, km.D, st);
         km.terms = st.terms;
-        km.err = st.truncation_error;
     } else {
         detail::WhiteheadInputs in{p.gap_chord, p.stagger, p.reduced_frequency, sigma};
         std::vector<double> z(static_cast<std::size_t>(n) * n);
@@ -350,7 +348,6 @@ KernelMatrices kernel_matrices(const CascadeParams& p, double sigma, const detai
                 km.D(m, l) = detail::whitehead_log_coefficient(z[i], in);
             }
         km.terms = 0;
-        km.err = 1e-13;  // the closed form's verified accuracy bound (whitehead_kernel.hpp), not a per-solve estimate
     }
     return km;
 }
@@ -415,7 +412,6 @@ CascadeResult solve_at(const CascadeParams& params, const detail::SweepTable* ta
     res.n_points = n;
     res.kernel_used = km.used;
     res.series_terms = km.terms;
-    res.truncation_error = km.err;
     const auto r = resonance_ibpa(s, th, M, lam);
     res.resonance_ibpa_lower = r.first;
     res.resonance_ibpa_upper = r.second;

@@ -38,7 +38,7 @@ def test_linsub_result_types():
     assert isinstance(r.n_points, int) and r.n_points >= 2
     assert r.kernel in ("smith", "whitehead")
     assert isinstance(r.series_terms, int) and r.series_terms >= 0
-    assert isinstance(r.truncation_error, float) and r.truncation_error >= 0.0
+    assert not hasattr(r, "truncation_error")  # removed: it did not estimate the coefficients' error
 
 
 def test_linsub_positional_equals_keywords():

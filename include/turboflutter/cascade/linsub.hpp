@@ -103,8 +103,6 @@ struct CascadeResult {
     int n_points = 0;                      ///< collocation points used
     Kernel kernel_used = Kernel::Smith;    ///< kernel actually used
     long series_terms = 0;                 ///< kernel series terms evaluated (all matrix entries)
-    double truncation_error = 0.0;         ///< estimated relative truncation error of the kernel entries
-                                           ///< (Smith: from the series tails; Whitehead: its accuracy bound)
 };
 
 /// Wrap an angle to (-pi, pi].
@@ -134,7 +132,7 @@ Eigen::Matrix2cd aero_matrix(const CascadeParams& params);
 /// IBPA-independent part of the kernel - each lattice's tail beyond the window of exact
 /// harmonics, which depends on the IBPA only through its offset, tabulated as a Chebyshev series
 /// in that offset - is computed once for the sweep; the results then agree with `linsub` to about
-/// 1e-13 relative (the table's error is in `truncation_error`) and do not depend on the thread count.
+/// 1e-12 relative (measured over random cascades) and do not depend on the thread count.
 std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const std::vector<double>& ibpa,
                                              int threads = 1);
 /// Smallest number of IBPAs for which linsub_ibpa_sweep (and linsub_grid, per reduced frequency)

@@ -469,7 +469,6 @@ TEST_CASE("IBPA sweeps with the tabulated kernel tails agree with single solves"
             p.ibpa = ibpa[i];
             const Coeff5 ref = linsub(p).coefficients;
             worst = std::max(worst, maxdiff(one[i].coefficients, ref) / ref.cwiseAbs().maxCoeff());
-            CHECK(one[i].truncation_error < 1e-11);
         }
         INFO("s/c " << c.s << " stagger " << c.stagger_deg << " M " << c.mach << " lambda " << c.lambda);
         CHECK(worst < 1e-12);
