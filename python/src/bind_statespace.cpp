@@ -39,7 +39,7 @@ void bind_statespace(py::module_& m) {
     m.doc() = "State-space aeroelastic models: Roger fits, eq. 7.3-7.8 assembly, eigenvalues, free response";
 
     py::class_<ts::RogerFit>(m, "RogerFit",
-                             "H(lambda) ~ D0 + D1 (i lambda) + D2 (i lambda)^2 + sum_j A_j / (p_j + i lambda)")
+                             "Roger approximation of a strip transfer matrix: H(lambda) ~ D0 + D1 (i lambda) + D2 (i lambda)^2 + sum_j A_j / (p_j + i lambda)")
         .def_readonly("D0", &ts::RogerFit::D0)
         .def_readonly("D1", &ts::RogerFit::D1)
         .def_readonly("D2", &ts::RogerFit::D2)

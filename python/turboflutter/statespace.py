@@ -20,7 +20,7 @@ Examples
 >>> lam = np.linspace(0.0, 2.0, 41)
 >>> H = [np.array([[1.0 + 0.5j * l]]) for l in lam]          # an exactly polynomial H
 >>> fit = tf.statespace.roger_fit(lam, H, n_lags=0)
->>> round(fit.D1[0, 0], 12)
+>>> print(round(float(fit.D1[0, 0]), 12))
 0.5
 """
 
