@@ -6,7 +6,7 @@
 
 TF_APT_PACKAGES="g++ make libeigen3-dev libsuitesparse-dev liblapack-dev catch2 pybind11-dev"
 TF_PIP_PACKAGES="scikit-build-core>=0.10 pybind11>=2.12 numpy>=1.22 matplotlib>=3.5 pytest>=7 cmake>=3.18 ninja
-    xarray>=2023.1 h5netcdf>=1.1 tqdm>=4.60 jsonschema>=4.17 tomli>=1.1;python_version<'3.11'
+    xarray>=2023.1 h5netcdf>=1.1 h5py>=3 tqdm>=4.60 jsonschema>=4.17 tomli>=1.1;python_version<'3.11'
     dask[distributed]>=2023.1 sphinx>=7 numpydoc>=1.6 myst-parser>=2"
 JOBS="${JOBS:-2}"
 

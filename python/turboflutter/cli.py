@@ -95,7 +95,8 @@ def _run(args) -> int:
         ds = case.run(threads=args.threads, progress=progress)
     from .case._output import write_all
 
-    files = write_all(ds, out, plots=not args.no_plots)
+    strips = case.strips() if ds.attrs["analysis"] == "pk" and not args.no_plots else None
+    files = write_all(ds, out, plots=not args.no_plots, strips=strips)
     for w in _warnings(ds):
         print(f"turboflutter: warning: {w}", file=sys.stderr)
     if not args.quiet:

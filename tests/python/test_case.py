@@ -112,43 +112,78 @@ def test_case_from_a_rotor_blade_builds_the_same_model():
 # --- validation ---------------------------------------------------------------------------------
 
 MALFORMED = [
-    # (edit, key path in the message, what else the message says)
-    (("frequency_hz = [300.0, 900.0]", "frequency_hz = [300.0, 900.0, 1200.0]"), "modes.plunge", "expected 3 lists"),
-    (("span = 0.04", "span = [0.04, 0.04]"), "rotor.span", "expected 3 values"),
-    (("n_blades = 20", "n_blades = \"twenty\""), "rotor.n_blades", "expected an integer"),
-    (("n_blades = 20", "n_blades = 0"), "rotor.n_blades", ">= 1"),
-    (("density = 1.2", "densty = 1.2"), "flow.densty", "did you mean 'density'"),
-    (("[analysis]", "[analysis]\nibpa = 3"), "analysis.ibpa", "unknown key"),
-    (("temperature = 288.15\n", ""), "flow.temperature", "exactly one of temperature"),
-    (("inflow_mach = 0.4", "inflow_mach = 1.2"), "flow.inflow_mach", "< 1"),
-    (("rpm = 6000.0", "rpm = 60000.0"), "flow.inflow_mach", ">= 1"),  # a station at M >= 1
-    (("type = \"pk\"", "type = \"flutter\""), "analysis.type", "expected one of"),
+    # (edit, key path in the message, what else the message says, line of the key in the edited text or None)
+    (("frequency_hz = [300.0, 900.0]", "frequency_hz = [300.0, 900.0, 1200.0]"), "structure.frequency_hz",
+     "expected 2 values (one per mode), got 3", "frequency_hz"),                                 # wrong length
+    (("modal_mass = [0.05, 2e-5]", "modal_mass = [0.05, 2e-5, 1.0]"), "structure.modal_mass",
+     "expected 2 values (one per mode), got 3", "modal_mass"),
+    (("span = 0.04", "span = [0.04, 0.04]"), "rotor.span", "expected 3 values", "span"),
+    (("n_blades = 20", "n_blades = \"twenty\""), "rotor.n_blades", "expected an integer", "n_blades"),  # wrong type
+    (("radius = [0.16, 0.20, 0.24]", "radius = [0.16, \"0.20\", 0.24]"), "rotor.radius[1]",
+     "expected a number, got a string", "radius"),
+    (("inflow_mach = 0.4", "inflow_mach = [0.4]"), "flow.inflow_mach", "expected a number, got an array",
+     "inflow_mach"),
+    (("n_blades = 20", "n_blades = 0"), "rotor.n_blades", ">= 1", "n_blades"),                  # out of range
+    (("pitch_axis = 0.5", "pitch_axis = 1.5"), "rotor.pitch_axis", "expected a value <= 1, got 1.5", "pitch_axis"),
+    (("frequency_hz = [300.0, 900.0]", "frequency_hz = [300.0, -900.0]"), "structure.frequency_hz[1]",
+     "expected a value > 0", "frequency_hz"),
+    (("density = 1.2", "densty = 1.2"), "flow.densty", "did you mean 'density'", "densty"),      # misspelt key
+    (("[rotor]", "[rotr]"), "rotr", "unknown key (did you mean 'rotor'?)", "[rotr]"),
+    (("[analysis]", "[analysis]\nibpa = 3"), "analysis.ibpa", "unknown key", "ibpa ="),
+    (("density = 1.2\n", ""), "flow.density", "missing key", "[flow]"),                         # missing key
+    (("temperature = 288.15\n", ""), "flow.temperature", "exactly one of temperature", None),
+    (("inflow_mach = 0.4", "inflow_mach = 1.2"), "flow.inflow_mach", "< 1", "inflow_mach"),
+    (("rpm = 6000.0", "rpm = 60000.0"), "flow.inflow_mach", "station 0 (radius 0.16 m) must be < 1",
+     "inflow_mach"),                                                                             # M >= 1 at a station
+    (("type = \"pk\"", "type = \"flutter\""), "analysis.type", "expected one of", "type ="),
     (("pitch = [[0.0, 0.0, 0.0], [0.1, 0.5, 1.0]]", "pitch = [[0.0, 0.0, 0.0], [0.1, 0.5]]"), "modes.pitch[1]",
-     "expected 3 values (one per strip)"),
-    (("stagger_deg = [35.0, 45.0, 55.0]", "stagger_deg = [35.0, 95.0, 55.0]"), "rotor.stagger_deg[1]", "< 90"),
-    (("chord = 0.06", "chord = 0.06\nchord = 0.07"), "", "invalid TOML"),
-    (("[structure]", "[structure]\nmass = [[1.0, 0.0], [0.0, 1.0]]"), "structure", "give one of"),
+     "expected 3 values (one per strip)", "pitch ="),
+    (("stagger_deg = [35.0, 45.0, 55.0]", "stagger_deg = [35.0, 95.0, 55.0]"), "rotor.stagger_deg[1]", "< 90",
+     "stagger_deg"),
+    (("chord = 0.06", "chord = 0.06\nchord = 0.07"), "", "invalid TOML", "chord = 0.07"),          # bad TOML
+    (("chord = 0.06", "chord = [0.06, 0.06"), "", "invalid TOML", None),
+    (("[structure]", "[structure]\nmass = [[1.0, 0.0], [0.0, 1.0]]"), "structure", "give one of", "[structure]"),
+    (("type = \"pk\"\nibpa_deg = [0.0, 18.0, -90.0, 180.0]",
+      "type = \"boundary\"\nparameter = \"rpm\"\nvalues = [1.0, 3.0, 2.0]"), "analysis.values",
+     "expected strictly monotone", "values ="),
+    (("[analysis]", "[analysis]\nsamples = 4"), "analysis.samples", "not used by analysis type \"pk\"", "samples"),
 ]
 
 
-@pytest.mark.parametrize("change,path,what", MALFORMED, ids=[m[1] or "toml" for m in MALFORMED])
-def test_malformed_case_names_the_key_path(change, path, what):
+def line_of(text, marker):
+    """1-based line of the first line of ``text`` that starts with ``marker``."""
+    return next(i for i, ln in enumerate(text.splitlines(), 1) if ln.startswith(marker))
+
+
+@pytest.mark.parametrize("change,path,what,line", MALFORMED, ids=[f"{i}-{m[1] or 'toml'}" for i, m in
+                                                                  enumerate(MALFORMED)])
+def test_malformed_case_names_the_key_path(change, path, what, line):
+    bad = edit(SMALL, *change)
     with pytest.raises(CaseError) as e:
-        tf.case.loads(edit(SMALL, *change), source="bad.toml")
-    text = str(e.value)
-    assert text.startswith("bad.toml:")
+        tf.case.loads(bad, source="bad.toml")
+    text = str(e.value).splitlines()[0]  # one line per problem (a misspelt key is also a missing one)
+    assert len(str(e.value).splitlines()) <= 2, str(e.value)
+    where = f"bad.toml:{line_of(bad, line)}" if line else "bad.toml"
+    assert text.startswith(where + ":"), text
     assert f": {path}:" in text or (not path and "invalid TOML" in text), text
     assert what in text, text
 
 
 def test_message_names_expected_count_and_line():
-    text = edit(SMALL, "frequency_hz = [300.0, 900.0]", "frequency_hz = [300.0, 900.0]\n")
-    text = edit(text, "plunge = [[0.1, 0.5, 1.0], [0.0, 0.0, 0.0]]",
+    # the issue's example: the mode shapes give P = 2 modes, the structure gives 3 frequencies
+    text = edit(SMALL, "frequency_hz = [300.0, 900.0]\nmodal_mass = [0.05, 2e-5]",
+                "frequency_hz = [300.0, 900.0, 1200.0]")
+    with pytest.raises(CaseError) as e:
+        tf.case.loads(text, source="case.toml")
+    line = text.splitlines().index("frequency_hz = [300.0, 900.0, 1200.0]") + 1
+    assert str(e.value) == f"case.toml:{line}: structure.frequency_hz: expected 2 values (one per mode), got 3"
+    # plunge and pitch of different mode counts
+    text = edit(SMALL, "plunge = [[0.1, 0.5, 1.0], [0.0, 0.0, 0.0]]",
                 "plunge = [[0.1, 0.5, 1.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]")
     with pytest.raises(CaseError) as e:
         tf.case.loads(text, source="case.toml")
-    line = text.splitlines().index("plunge = [[0.1, 0.5, 1.0], [0.0, 0.0, 0.0], [0.0, 0.0, 0.0]]") + 1
-    assert str(e.value) == f"case.toml:{line}: modes.plunge: expected 2 lists (one per mode), got 3"
+    line = text.splitlines().index("pitch = [[0.0, 0.0, 0.0], [0.1, 0.5, 1.0]]") + 1
+    assert str(e.value) == f"case.toml:{line}: modes.pitch: expected 3 lists (as many as plunge), got 2"
 
 
 def test_every_problem_is_reported():
@@ -309,10 +344,15 @@ def test_mistuned_samples_are_seeded_and_equal_mistuned_pk():
 
 
 def test_mistuned_without_mistuning_has_all_energy_in_one_travelling_wave():
+    # a tuned rotor's roots are travelling waves: with the cascade's coupling (LINSUB) each IBPA has
+    # its own roots, so the least damped root's energy lies in one wave, and it is pk's least damped
+    # root at that IBPA (mistuned_pk of a tuned rotor reproduces pk at the IBPAs 360 n / N)
     text = edit(edit(MISTUNED, "n_blades = 20", "n_blades = 6"), "frequency_std = 0.02", "frequency_std = 0.0")
-    text = edit(text, "[analysis]", "[analysis]\naero = \"theodorsen\"")
-    ds = tf.case.loads(text).run(progress=False)
-    # a tuned rotor's roots are travelling waves (degenerate pairs aside): the least damped root's
-    # energy lies in at most two waves n and N - n
-    c = np.sort(ds.ibpa_content.values, axis=1)[:, ::-1]
-    assert np.all(c[:, :2].sum(axis=1) > 1 - 1e-9)
+    text = edit(text, "samples = 3", "samples = 1")
+    c = tf.case.loads(text)
+    ds = c.run(progress=False)
+    np.testing.assert_allclose(np.sort(ds.ibpa_content.values[0])[::-1][0], 1.0, rtol=0, atol=1e-9)
+    r = fl.pk(c.model(), 60.0 * np.arange(6))
+    i, k = np.unravel_index(np.argmin(r.damping_ratio), r.damping_ratio.shape)
+    assert float(ds.dominant_ibpa_deg[0]) == 60.0 * i
+    assert float(ds.damping_ratio[0]) == pytest.approx(r.damping_ratio[i, k], rel=1e-6)

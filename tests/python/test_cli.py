@@ -5,6 +5,7 @@ import json
 import os
 import pathlib
 import pty
+import re
 import select
 import subprocess
 import sys
@@ -15,7 +16,7 @@ import pytest
 import turboflutter as tf
 from turboflutter.cli import main
 
-from test_case import BOUNDARY, MALFORMED, SMALL, edit
+from test_case import BOUNDARY, MALFORMED, SMALL, edit, line_of
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -39,14 +40,17 @@ def test_version_and_schema(capsys):
     assert json.loads(capsys.readouterr().out) == tf.case.schema()
 
 
-@pytest.mark.parametrize("change,path,what", MALFORMED, ids=[m[1] or "toml" for m in MALFORMED])
-def test_malformed_case_exits_2_with_key_path(tmp_path, capsys, change, path, what):
+@pytest.mark.parametrize("change,path,what,line", MALFORMED, ids=[f"{i}-{m[1] or 'toml'}" for i, m in
+                                                                  enumerate(MALFORMED)])
+def test_malformed_case_exits_2_with_key_path(tmp_path, capsys, change, path, what, line):
     f = tmp_path / "bad.toml"
-    f.write_text(edit(SMALL, *change))
+    bad = edit(SMALL, *change)
+    f.write_text(bad)
     assert main(["check", str(f)]) == 2
     err = capsys.readouterr().err
     assert "Traceback" not in err
-    assert err.startswith("bad.toml:") and what in err, err
+    where = f"bad.toml:{line_of(bad, line)}:" if line else "bad.toml:"
+    assert err.startswith(where) and what in err and (f" {path}: " in err or not path), err
     assert main(["run", str(f), "-o", str(tmp_path / "out")]) == 2
     assert not (tmp_path / "out").exists()
 
@@ -56,7 +60,7 @@ def test_subprocess_exit_codes_and_no_traceback(tmp_path):
     bad.write_text(edit(SMALL, "frequency_hz = [300.0, 900.0]", "frequency_hz = [300.0, 900.0, 1.0]"))
     r = cli("check", bad)
     assert r.returncode == 2 and "Traceback" not in r.stderr
-    assert "case.toml:" in r.stderr and "modes.plunge: expected 3 lists (one per mode), got 2" in r.stderr
+    assert r.stderr.startswith("case.toml:16: structure.frequency_hz: expected 2 values (one per mode), got 3"), r.stderr
     r = cli("check", tmp_path / "missing.toml")
     assert r.returncode == 1 and "no such case file" in r.stderr and "Traceback" not in r.stderr
     r = cli("run")
@@ -136,13 +140,13 @@ def test_progress_bar_on_a_terminal_and_not_in_a_pipe(tmp_path):
     text = _read_all(fd)
     _, status = os.waitpid(pid, 0)
     assert os.waitstatus_to_exitcode(status) == 0, text
-    assert "4/4" in text and "pt" in text, text  # tqdm's bar: n/total points
+    assert re.search(r"boundary: +\d+%\|.*\| [0-4]/4 \[", text), text  # tqdm's bar: n/total points
     r = cli("run", f, "-o", tmp_path / "pipe", "--no-plots")
     assert r.returncode == 0
-    assert "4/4" not in r.stderr and "\r" not in r.stderr, r.stderr
+    assert "/4 [" not in r.stderr and "\r" not in r.stderr, r.stderr
     pid, fd = pty.fork()
     if pid == 0:
         os.execve(sys.executable, args + ["--quiet"], _env())
     text = _read_all(fd)
     os.waitpid(pid, 0)
-    assert "4/4" not in text, text
+    assert "/4 [" not in text, text

@@ -143,6 +143,17 @@ class Case:
 
         return blade_model(self.spec, nodal_diameter)
 
+    def strips(self, nodal_diameter: Optional[int] = None):
+        """The strips at the operating point (those of a nodal diameter's mode shapes when the modes
+        are disk-coupled; default the first group's: the aerodynamics of a strip do not depend on
+        the mode shapes)."""
+        from .. import flutter as fl
+
+        h = nodal_diameter
+        if h is None and None not in self.spec.shapes:
+            h = sorted(self.spec.shapes)[0]
+        return fl.rotor_strips(**self.spec.rotor_kwargs(h))
+
     def rotor_blade(self, nodal_diameter: Optional[int] = None):
         """The RotorBlade of the case (needs a structure table over rpm, or constant matrices)."""
         from .. import flutter as fl

@@ -13,13 +13,15 @@ from typing import List
 import numpy as np
 
 
-def write_all(ds, out: Path, plots: bool = True) -> List[Path]:
+def write_all(ds, out: Path, plots: bool = True, strips=None) -> List[Path]:
+    """Write every output file of a run into ``out`` (created); ``strips`` (a BladeModel or its
+    strips, optional) marks the strips' acoustic-resonance IBPAs on the damping plot."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     files = [write_netcdf(ds, out / "results.nc"), write_csv(ds, out / "summary.csv"),
              write_summary(ds, out / "flutter_summary.txt")]
     if plots:
-        files += write_plots(ds, out)
+        files += write_plots(ds, out, strips=strips)
     return files
 
 
@@ -169,10 +171,11 @@ def _mistuned_summary(ds):
 def _pk_like(pt):
     ev = pt.growth_rate.values + 2j * math.pi * pt.frequency_hz.values
     return SimpleNamespace(ibpa_deg=pt.ibpa_deg.values, eigenvalues=ev, damping_ratio=pt.damping_ratio.values,
-                           frequency_hz=pt.frequency_hz.values, converged=pt.converged.values)
+                           frequency_hz=pt.frequency_hz.values, converged=pt.converged.values,
+                           reduced_frequency=pt.reduced_frequency.values)
 
 
-def write_plots(ds, out: Path) -> List[Path]:
+def write_plots(ds, out: Path, strips=None) -> List[Path]:
     files = []
     title = ds.attrs.get("title") or ds.attrs.get("case_file", "")
     if ds.attrs.get("analysis") == "mistuned":
@@ -190,13 +193,12 @@ def write_plots(ds, out: Path) -> List[Path]:
         p = out / "mistuned_damping_histogram.png"
         fig.savefig(p, dpi=120)
         return [p]
-    from .. import plot_flutter
+    from .. import plot as plot_flutter
 
     par = _sweep_dim(ds)
     if par is None:
         r = _pk_like(ds)
-        fig = plot_flutter.damping_ratio_vs_ibpa(r)
-        fig.axes[0].set_title(f"{title}: damping ratio vs IBPA")
+        fig = plot_flutter.damping_ratio_vs_ibpa(r, strips=strips, title=f"{title}: damping ratio vs IBPA")
         files.append(out / "damping_vs_ibpa.png")
         fig.savefig(files[-1], dpi=120)
         fig = plot_flutter.root_locus(r)

@@ -219,9 +219,15 @@ def progress_bar(progress, total, desc):
     show = progress if progress is not None else (hasattr(sys.stderr, "isatty") and sys.stderr.isatty())
     if not show:
         return None
+    import shutil
+
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=desc, unit="pt", file=sys.stderr, leave=False, dynamic_ncols=True)
+    # the size from the terminal, else $COLUMNS/$LINES, else 80 x 24 (a pseudo-terminal may report
+    # 0 x 0, for which tqdm would print nothing)
+    size = shutil.get_terminal_size(fallback=(80, 24))
+    return tqdm(total=total, desc=desc, unit="pt", file=sys.stderr, leave=False, ncols=max(40, size.columns),
+                nrows=max(2, size.lines))
 
 
 def work_units(case, tasks) -> int:

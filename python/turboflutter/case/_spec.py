@@ -233,77 +233,15 @@ def build_spec(data: dict, base_dir=None):
         if not mach < 1.0:
             c.add("flow.axial_velocity", f"expected a subsonic inflow (M1 < 1), got M1 = {mach:.4g}")
 
-    # structure
-    structure: Dict[Optional[int], Structure] = {}
-    kinds = [k for k in ("frequency_hz", "mass", "table", "nodal_diameter") if k in st or (k == "mass" and "stiffness" in st)]
-    if len(kinds) > 1:
-        c.add("structure", f"give one of frequency_hz, mass/stiffness, [[structure.table]], "
-                           f"[[structure.nodal_diameter]]; got {', '.join(kinds)}")
-    elif not kinds:
-        c.add("structure", "expected frequency_hz, mass/stiffness, [[structure.table]] or [[structure.nodal_diameter]]")
-    elif kinds[0] == "table":
-        extra = sorted(set(st) - {"table"})
-        for k in extra:
-            c.add(f"structure.{k}", "goes inside each [[structure.table]] entry")
-        entries, p = [], None
-        for i, e in enumerate(st["table"]):
-            path = f"structure.table[{i}]"
-            if "rpm" not in e:
-                c.add(f"{path}.rpm", "missing key")
-                continue
-            if "nodal_diameter" in e:
-                c.add(f"{path}.nodal_diameter", "not allowed in a table over rpm")
-            if "flat_plate" in e:
-                c.add(f"{path}.flat_plate", "not allowed in a table over rpm (give modal_mass)")
-                continue
-            s = _structure(c, e, path, p)
-            if s is not None:
-                p = s.n_modes
-                entries.append((float(e["rpm"]), s))
-        if entries and len(entries) == len(st["table"]):
-            rpm = np.array([r for r, _ in entries])
-            if np.any(np.diff(rpm) <= 0):
-                c.add("structure.table", "expected strictly increasing rpm over the entries")
-            stack = lambda a: np.stack(a)  # noqa: E731
-            damp = [s.damping for _, s in entries]
-            if any(d is None for d in damp) and not all(d is None for d in damp):
-                damp = [np.zeros_like(s.mass) if s.damping is None else s.damping for _, s in entries]
-            structure[None] = Structure(mass=stack([s.mass for _, s in entries]),
-                                        stiffness=stack([s.stiffness for _, s in entries]),
-                                        damping=None if damp[0] is None else stack(damp), table_rpm=rpm)
-    elif kinds[0] == "nodal_diameter":
-        p = None
-        for i, e in enumerate(st["nodal_diameter"]):
-            path = f"structure.nodal_diameter[{i}]"
-            if "nodal_diameter" not in e:
-                c.add(f"{path}.nodal_diameter", "missing key")
-                continue
-            if "rpm" in e:
-                c.add(f"{path}.rpm", "not allowed in a nodal-diameter entry")
-            h = int(e["nodal_diameter"])
-            if h > n_blades // 2:
-                c.add(f"{path}.nodal_diameter", f"expected 0 <= h <= N/2 = {n_blades // 2}, got {h}")
-                continue
-            if h in structure:
-                c.add(f"{path}.nodal_diameter", f"nodal diameter {h} given twice")
-                continue
-            s = _structure(c, e, path, p)
-            if s is not None:
-                p = s.n_modes
-                structure[h] = s
-    else:
-        s = _structure(c, st, "structure", None)
-        if s is not None:
-            structure[None] = s
-    p = next(iter(structure.values())).n_modes if structure else None
-
     # modes
+    # modes first: the mode shapes define the modes, the structure must match their number P
     shapes: Dict[Optional[int], np.ndarray] = {}
+    p = None
     mk = [k for k in ("plunge", "file", "nodal_diameter") if k in modes or (k == "plunge" and "pitch" in modes)]
     if len(mk) != 1:
         c.add("modes", "give plunge and pitch, or file, or [[modes.nodal_diameter]]" + (f"; got {', '.join(mk)}" if mk else ""))
     elif mk[0] == "file":
-        u = _fe_shapes(c, modes["file"], base_dir, radius, p)
+        u = _fe_shapes(c, modes["file"], base_dir, radius, chord, stagger, rot.get("pitch_axis", 0.5), n_blades)
         if u is not None:
             shapes.update(u)
     elif mk[0] == "nodal_diameter":
@@ -319,10 +257,76 @@ def build_spec(data: dict, base_dir=None):
             u = _shapes(c, e, path, p, m)
             if u is not None:
                 shapes[h] = u
+                p = u.shape[2]
     else:
         u = _shapes(c, modes, "modes", p, m)
         if u is not None:
             shapes[None] = u
+
+    p = next(iter(shapes.values())).shape[2] if shapes else None
+
+    # structure
+    structure: Dict[Optional[int], Structure] = {}
+    kinds = [k for k in ("frequency_hz", "mass", "table", "nodal_diameter") if k in st or (k == "mass" and "stiffness" in st)]
+    if len(kinds) > 1:
+        c.add("structure", f"give one of frequency_hz, mass/stiffness, [[structure.table]], "
+                           f"[[structure.nodal_diameter]]; got {', '.join(kinds)}")
+    elif not kinds:
+        c.add("structure", "expected frequency_hz, mass/stiffness, [[structure.table]] or [[structure.nodal_diameter]]")
+    elif kinds[0] == "table":
+        extra = sorted(set(st) - {"table"})
+        for k in extra:
+            c.add(f"structure.{k}", "goes inside each [[structure.table]] entry")
+        entries, pe = [], p
+        for i, e in enumerate(st["table"]):
+            path = f"structure.table[{i}]"
+            if "rpm" not in e:
+                c.add(f"{path}.rpm", "missing key")
+                continue
+            if "nodal_diameter" in e:
+                c.add(f"{path}.nodal_diameter", "not allowed in a table over rpm")
+            if "flat_plate" in e:
+                c.add(f"{path}.flat_plate", "not allowed in a table over rpm (give modal_mass)")
+                continue
+            s = _structure(c, e, path, pe)
+            if s is not None:
+                pe = s.n_modes
+                entries.append((float(e["rpm"]), s))
+        if entries and len(entries) == len(st["table"]):
+            rpm = np.array([r for r, _ in entries])
+            if np.any(np.diff(rpm) <= 0):
+                c.add("structure.table", "expected strictly increasing rpm over the entries")
+            stack = lambda a: np.stack(a)  # noqa: E731
+            damp = [s.damping for _, s in entries]
+            if any(d is None for d in damp) and not all(d is None for d in damp):
+                damp = [np.zeros_like(s.mass) if s.damping is None else s.damping for _, s in entries]
+            structure[None] = Structure(mass=stack([s.mass for _, s in entries]),
+                                        stiffness=stack([s.stiffness for _, s in entries]),
+                                        damping=None if damp[0] is None else stack(damp), table_rpm=rpm)
+    elif kinds[0] == "nodal_diameter":
+        pe = p
+        for i, e in enumerate(st["nodal_diameter"]):
+            path = f"structure.nodal_diameter[{i}]"
+            if "nodal_diameter" not in e:
+                c.add(f"{path}.nodal_diameter", "missing key")
+                continue
+            if "rpm" in e:
+                c.add(f"{path}.rpm", "not allowed in a nodal-diameter entry")
+            h = int(e["nodal_diameter"])
+            if h > n_blades // 2:
+                c.add(f"{path}.nodal_diameter", f"expected 0 <= h <= N/2 = {n_blades // 2}, got {h}")
+                continue
+            if h in structure:
+                c.add(f"{path}.nodal_diameter", f"nodal diameter {h} given twice")
+                continue
+            s = _structure(c, e, path, pe)
+            if s is not None:
+                pe = s.n_modes
+                structure[h] = s
+    else:
+        s = _structure(c, st, "structure", p)
+        if s is not None:
+            structure[None] = s
 
     # analysis
     kind = an["type"]
@@ -400,36 +404,74 @@ def build_spec(data: dict, base_dir=None):
     return spec, check_operating_point(spec)
 
 
-def _fe_shapes(c, name, base_dir, radius, p):
-    """[modes] file = ...: FE edge displacements through turboflutter.fe (when available)."""
-    try:
-        from .. import fe  # noqa: F401
-    except ImportError:
-        c.add("modes.file", "FE mode-shape files need turboflutter.fe, which this build does not have; "
-                            "give plunge and pitch")
-        return None
+def _fe_shapes(c, name, base_dir, radius, chord, stagger, pitch_axis, n_blades):
+    """``[modes] file = ...``: FE edge-node displacements (CSV or .npz, docs/fe-modes.md) converted
+    by :mod:`turboflutter.fe` to plunge and pitch at the strips (normal to the case's chord, at its
+    pitch axis).  A file whose modes carry several nodal diameters gives disk-coupled shapes (one
+    set per nodal diameter h = min(n, N - n)); otherwise one set for every IBPA.  Complex
+    (travelling-wave) shapes are turned to their real form when their phase is uniform (a standing
+    wave times a complex factor); a shape whose phase varies along the span cannot be given to
+    the strip model (real modal coordinates) and is an error."""
     from pathlib import Path
+
+    from .. import fe
 
     path = Path(name)
     if not path.is_absolute() and base_dir is not None:
         path = Path(base_dir) / path
-    if not path.exists():
-        c.add("modes.file", f"no such file: {path}")
-        return None
+    if chord is None or stagger is None:
+        return None  # reported already
     try:
-        modes = fe.load_fe_modes(path)
-        conv = getattr(modes, "strip_shapes", None) or getattr(modes, "to_strips", None)
-        if conv is None:
-            c.add("modes.file", "turboflutter.fe.load_fe_modes gave no per-strip conversion")
-            return None
-        u = np.asarray(conv(radius))
+        s = fe.load_fe_modes(path, n_blades=None).to_strips(radius, chord=chord, stagger_deg=stagger,
+                                                              pitch_axis=float(pitch_axis))
     except (ValueError, OSError) as e:
-        c.add("modes.file", f"{path.name}: {e}")
+        c.add("modes.file", " ".join(str(e).split()))
         return None
-    if u.ndim == 3:
-        return {None: np.real(u)}
-    c.add("modes.file", f"unexpected mode-shape array of shape {u.shape}")
-    return None
+    if s.n_blades is not None and s.n_blades != n_blades:
+        c.add("modes.file", f"{path.name} is for n_blades = {s.n_blades}, the case has rotor.n_blades = {n_blades}")
+        return None
+    u = s.mode_shapes()  # (M, 2, P)
+    if np.iscomplexobj(u):
+        u = _real_shapes(c, u, s.mode_labels, path.name)
+        if u is None:
+            return None
+    nd = s.nodal_diameter
+    if nd is None and s.harmonic_index is not None:
+        nd = np.array([min(int(n) % n_blades, (-int(n)) % n_blades) for n in s.harmonic_index])
+    if nd is None or np.unique(nd).size <= 1:
+        return {None: u}
+    out = {}
+    counts = {int(h): int(np.count_nonzero(nd == h)) for h in np.unique(nd)}
+    if len(set(counts.values())) != 1:
+        c.add("modes.file", f"{path.name}: expected the same number of modes at every nodal diameter, got "
+                            + ", ".join(f"{n} at nodal diameter {h}" for h, n in counts.items()))
+        return None
+    for h in counts:
+        if h > n_blades // 2:
+            c.add("modes.file", f"{path.name}: nodal diameter {h} is not in 0 .. N/2 = {n_blades // 2}")
+            return None
+        out[h] = u[:, :, np.flatnonzero(nd == h)]
+    return out
+
+
+def _real_shapes(c, u, labels, name):
+    """Real form of complex mode shapes (M, 2, P): each mode turned by the phase that makes it
+    real when its phase is uniform (relative imaginary part <= 1e-9), else a problem."""
+    out = np.empty(u.shape)
+    for k in range(u.shape[2]):
+        v = u[:, :, k]
+        z = np.sum(v * v)
+        phase = 0.5 * np.angle(z) if abs(z) > 0 else 0.0
+        w = v * np.exp(-1j * phase)
+        if np.linalg.norm(w.imag) > 1e-9 * max(np.linalg.norm(w), np.finfo(float).tiny):
+            c.add("modes.file", f"{name}: mode {labels[k]!r} is a travelling wave (its phase varies over the "
+                                f"strips); the strip model takes real (standing-wave) mode shapes: give the "
+                                f"real and imaginary parts as two modes")
+            return None
+        if w.real[np.unravel_index(np.argmax(np.abs(w.real)), w.shape)] < 0:
+            w = -w
+        out[:, :, k] = w.real
+    return out
 
 
 def check_operating_point(spec: Spec) -> List[Problem]:
