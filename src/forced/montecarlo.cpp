@@ -1,6 +1,6 @@
 #include "turboflutter/forced/montecarlo.hpp"
 
-#include "turboflutter/core/detail/parallel.hpp"
+#include "core/parallel.hpp"
 #include "turboflutter/core/error.hpp"
 
 #include <algorithm>

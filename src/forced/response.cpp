@@ -1,7 +1,7 @@
 #include "turboflutter/forced/response.hpp"
 
 #include "turboflutter/cascade/linsub.hpp"
-#include "turboflutter/core/detail/parallel.hpp"
+#include "core/parallel.hpp"
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/flutter/aero.hpp"
 #include "turboflutter/rotor/influence.hpp"
