@@ -25,6 +25,7 @@ from .cascade import (
 )
 from .energy import aerodynamic_damping, work_per_cycle
 from . import fe  # noqa: F401,E402  (tf.fe: FE mode shapes -> strip plunge and pitch)
+from . import forced  # noqa: F401,E402  (tf.forced: forced response, mistuning amplification)
 
 __all__ = [
     "__version__",
@@ -32,6 +33,7 @@ __all__ = [
     "case",
     "energy",
     "fe",
+    "forced",
     "flutter",
     "identification",
     "rotor",

@@ -533,3 +533,106 @@ class _IdentificationModule(ModuleType):
 
 
 identification: _IdentificationModule
+
+
+class _ForcedModule(ModuleType):
+    """turboflutter._core.forced (see turboflutter.forced for the public API; radians)."""
+
+    class ForcedResult:
+        frequency_hz: List[float]
+        n_blades: int
+        n_modes: int
+        n_strips: int
+        ibpa: float
+        mistuned: bool
+        modal_amplitude: npt.NDArray[np.complex128]
+        force: npt.NDArray[np.complex128]
+        peak_amplitude: npt.NDArray[np.float64]
+        peak_frequency_hz: npt.NDArray[np.float64]
+        peak_value: npt.NDArray[np.complex128]
+        solver_used: str
+        coupling_neighbours: int
+        coupling_dropped: float
+        residual: float
+        aero_samples: int
+        aero_interpolation_error: float
+        cascade_solves: int
+        tuned_eigenvalues: npt.NDArray[np.complex128]
+        tuned_damping_ratio: npt.NDArray[np.float64]
+        message: str
+
+    class MonteCarloResult:
+        std_dev: List[float]
+        n_samples: int
+        n_blades: int
+        amplification: npt.NDArray[np.float64]
+        mistuning: npt.NDArray[np.float64]
+        mean: npt.NDArray[np.float64]
+        std: npt.NDArray[np.float64]
+        max: npt.NDArray[np.float64]
+        whitehead_bound: float
+        tuned: "_ForcedModule.ForcedResult"
+        solver_used: str
+        residual: float
+
+    class Crossing:
+        mode: int
+        engine_order: int
+        nodal_diameter: int
+        ibpa: float
+        rpm: float
+        frequency_hz: float
+        converged: bool
+        eigenvalue: complex
+        damping_ratio: float
+        has_response: bool
+        peak_amplitude: float
+        peak_frequency_hz: float
+        message: str
+
+    class CampbellResult:
+        rpm: List[float]
+        frequency_hz: npt.NDArray[np.float64]
+        engine_orders: List[int]
+        n_blades: int
+        rotation: int
+        crossings: List["_ForcedModule.Crossing"]
+
+    @staticmethod
+    def response(model: Any, frequency_hz: List[float], n_blades: int, ibpa: float, vorticity: List[complex],
+                 pressure_upstream: List[complex], pressure_downstream: List[complex], blades: List[Any],
+                 coupling_neighbours: int = -1, solver: str = "auto", threads: int = 1, check_stability: bool = True,
+                 n_points: int = 0, kernel: str = "auto", aero_samples: int = -1,
+                 interpolation_tol: float = 1e-9) -> "_ForcedModule.ForcedResult": ...
+    @staticmethod
+    def engine_order_ibpa(engine_order: int, n_blades: int, rotation: int) -> float: ...
+    @staticmethod
+    def rotation_direction(model: Any) -> int: ...
+    @staticmethod
+    def sparse_available() -> bool: ...
+    @staticmethod
+    def whitehead_bound(n_blades: int) -> float: ...
+    @staticmethod
+    def amplification_factor(mistuned: "_ForcedModule.ForcedResult", tuned: "_ForcedModule.ForcedResult") -> float: ...
+    @staticmethod
+    def amplification_factor_per_mode(mistuned: "_ForcedModule.ForcedResult",
+                                      tuned: "_ForcedModule.ForcedResult") -> npt.NDArray[np.float64]: ...
+    @staticmethod
+    def mistuned_blades(tuned: Any, n_blades: int, stiffness_eps: List[float], mass_eps: List[float] = ...,
+                        damping_eps: List[float] = ...) -> List[Any]: ...
+    @staticmethod
+    def amplification_monte_carlo(model: Any, frequency_hz: List[float], n_blades: int, ibpa: float,
+                                  vorticity: List[complex], pressure_upstream: List[complex],
+                                  pressure_downstream: List[complex], std_dev: List[float], n_samples: int = 100,
+                                  seed: int = 0, distribution: str = "normal", threads: int = 1,
+                                  coupling_neighbours: int = -1, solver: str = "auto", check_stability: bool = True,
+                                  n_points: int = 0, kernel: str = "auto", aero_samples: int = -1,
+                                  interpolation_tol: float = 1e-9) -> "_ForcedModule.MonteCarloResult": ...
+    @staticmethod
+    def resonance_crossings(blade: Any, rpm: List[float], engine_orders: List[int], vorticity: List[complex],
+                            pressure_upstream: List[complex], pressure_downstream: List[complex], rotation: int = 0,
+                            response_points: int = 201, min_band: float = 0.005, threads: int = 1,
+                            n_points: int = 0, kernel: str = "auto") -> "_ForcedModule.CampbellResult": ...
+
+
+forced: _ForcedModule
