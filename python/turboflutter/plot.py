@@ -5,7 +5,10 @@
   :mod:`turboflutter.energy`);
 - p-k flutter results (:class:`turboflutter.flutter.PkResult`): :func:`damping_ratio_vs_ibpa`
   (Fig. 6.3 style), :func:`root_locus` (Fig. 6.4) and :func:`stability_map` (parameter x IBPA);
-  a root is stable when ``Re s < 0``, i.e. when its damping ratio ``-Re s / |s|`` is positive.
+  a root is stable when ``Re s < 0``, i.e. when its damping ratio ``-Re s / |s|`` is positive;
+- forced response (:mod:`turboflutter.forced`): :func:`forced_response` (amplitude against
+  frequency per blade), :func:`amplification_histogram` (with Whitehead's bound) and
+  :func:`campbell_diagram` (engine-order lines and their crossings).
 
 Every IBPA given is drawn: the IBPA plots wrap the angles to the plotted range (``ibpa_range``
 ``"symmetric"``: (-180, 180], or ``"positive"``: [0, 360)) or draw them against the nodal
@@ -36,6 +39,9 @@ __all__ = [
     "damping_ratio_vs_ibpa",
     "root_locus",
     "stability_map",
+    "forced_response",
+    "amplification_histogram",
+    "campbell_diagram",
 ]
 
 _STABLE = "#2ca02c"
@@ -780,3 +786,132 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
     lo, hi = axis.limits(yy)
     ax.set_ylim(min(lo, float(yy.min())), max(hi, float(yy.max())))
     return _save(fig, path)
+
+
+def forced_response(result, ax=None, path: Optional[str] = None, mode: int = 0, blades: Optional[Sequence[int]] = None,
+                    tuned=None, figsize=(7.0, 4.5)):
+    """Modal amplitude ``|q|`` of one mode against frequency, one curve per blade.
+
+    Parameters
+    ----------
+    result : turboflutter.forced.ForcedResponse
+        A tuned or mistuned sweep.
+    mode : int
+        The mode drawn.
+    blades : sequence of int, optional
+        Blades drawn (default: every blade; a tuned rotor's blades coincide).
+    tuned : turboflutter.forced.ForcedResponse, optional
+        The tuned rotor's response, drawn dashed for reference.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    ValueError
+        For ``mode`` or a blade out of range.
+    """
+    q = np.asarray(result.modal_amplitude)
+    f = np.asarray(result.frequency_hz, dtype=float)
+    n, p = q.shape[1], q.shape[2]
+    if not (0 <= int(mode) < p):
+        raise ValueError(f"mode must be in [0, {p - 1}], got {mode!r}")
+    idx = list(range(n)) if blades is None else [int(b) for b in blades]
+    for b in idx:
+        if not 0 <= b < n:
+            raise ValueError(f"blades: blade {b} is out of range [0, {n - 1}]")
+    fig, ax = _figure(ax, figsize)
+    import matplotlib
+
+    cmap = matplotlib.colormaps["viridis"]
+    for i, b in enumerate(idx):
+        color = cmap(i / max(len(idx) - 1, 1))
+        ax.plot(f, np.abs(q[:, b, int(mode)]), lw=1.0, color=color,
+                label=f"blade {b}" if len(idx) <= 8 or i in (0, len(idx) - 1) else None)
+    if tuned is not None:
+        ax.plot(np.asarray(tuned.frequency_hz), np.abs(np.asarray(tuned.modal_amplitude)[:, 0, int(mode)]), "k--",
+                lw=1.5, label="tuned")
+    ax.set_yscale("log")
+    kind = "mistuned" if getattr(result, "mistuned", False) else "tuned"
+    return _finish(fig, ax, path, f"forced response, mode {mode} ({kind}, IBPA {result.ibpa_deg:g} deg)",
+                   "frequency [Hz]", "|q| (modal amplitude)", 120)
+
+
+def amplification_histogram(amplification, n_blades: int, ax=None, path: Optional[str] = None, bins: int = 20,
+                            labels: Optional[Sequence[str]] = None, figsize=(7.0, 4.5)):
+    """Histogram of forced-response amplification factors with Whitehead's bound ``(1 + sqrt N)/2``.
+
+    Parameters
+    ----------
+    amplification : array_like, shape (n_samples,) or (n_std, n_samples)
+        Amplification factors (e.g. ``MonteCarloResult.amplification``), one histogram per row.
+    n_blades : int
+        Blade count N (for the bound).
+    bins : int
+    labels : sequence of str, optional
+        One label per row (e.g. the standard deviations).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    a = np.atleast_2d(np.asarray(amplification, dtype=float))
+    if a.ndim != 2:
+        raise ValueError(f"amplification must have shape (n_samples,) or (n_std, n_samples), got {np.shape(amplification)}")
+    if isinstance(n_blades, (bool, np.bool_)) or not isinstance(n_blades, (int, np.integer)) or n_blades < 1:
+        raise ValueError(f"n_blades must be an integer >= 1, got {n_blades!r}")
+    if labels is None:
+        labels = [None] * a.shape[0] if a.shape[0] == 1 else [f"set {i}" for i in range(a.shape[0])]
+    labels = list(labels)
+    if len(labels) != a.shape[0]:
+        raise ValueError(f"labels must give one label per row ({a.shape[0]}), got {len(labels)}")
+    bound = (1.0 + np.sqrt(n_blades)) / 2.0
+    fig, ax = _figure(ax, figsize)
+    finite = a[np.isfinite(a)]
+    hi = max(bound, float(finite.max()) if finite.size else bound)
+    edges = np.linspace(min(1.0, float(finite.min()) if finite.size else 1.0), hi * 1.02, int(bins) + 1)
+    for i, row in enumerate(a):
+        ax.hist(row[np.isfinite(row)], bins=edges, alpha=0.55, color=_COLORS[i % len(_COLORS)], label=labels[i])
+    ax.axvline(bound, color=_UNSTABLE, lw=1.5, ls="--", label=f"Whitehead bound {bound:.3f}")
+    ax.axvline(1.0, color="k", lw=0.8)
+    return _finish(fig, ax, path, f"amplification factor, N = {n_blades}", "amplification factor", "samples", 120)
+
+
+def campbell_diagram(campbell, ax=None, path: Optional[str] = None, mode_labels: Optional[Sequence[str]] = None,
+                     figsize=(7.0, 4.5)):
+    """Campbell diagram: blade-mode frequencies against speed, engine-order lines and crossings.
+
+    Parameters
+    ----------
+    campbell : turboflutter.forced.CampbellResult
+        From :func:`turboflutter.forced.resonance_crossings`; crossings are marked (filled when
+        the p-k root there converged) and labelled with their damping ratio.
+    mode_labels : sequence of str, optional
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    rpm = np.asarray(campbell.rpm, dtype=float)
+    fr = np.asarray(campbell.frequency_hz, dtype=float)
+    labels = _labels(mode_labels, fr.shape[1])
+    fig, ax = _figure(ax, figsize)
+    for k in range(fr.shape[1]):
+        ax.plot(rpm, fr[:, k], color=_COLORS[k % len(_COLORS)], lw=2, label=labels[k])
+    top = float(np.nanmax(fr)) * 1.15
+    for eo in campbell.engine_orders:
+        line = eo * rpm / 60.0
+        ax.plot(rpm, line, color=_RESONANCE, lw=0.8, ls="--")
+        j = int(np.searchsorted(line, top)) - 1 if line[-1] > top else rpm.size - 1
+        ax.annotate(f"EO {eo}", (rpm[max(j, 0)], line[max(j, 0)]), fontsize=7, color=_RESONANCE)
+    first = True
+    for c in campbell.crossings:
+        ax.plot(c.rpm, c.frequency_hz, "o", ms=7, mfc="k" if c.converged else "none", mec="k",
+                label="crossing" if first else None)
+        first = False
+        if np.isfinite(c.damping_ratio):
+            ax.annotate(f"ND {c.nodal_diameter}, zeta {100 * c.damping_ratio:.2f}%", (c.rpm, c.frequency_hz),
+                        xytext=(4, -10), textcoords="offset points", fontsize=7)
+    ax.set_ylim(0.0, top)
+    return _finish(fig, ax, path, f"Campbell diagram, N = {campbell.n_blades}", "speed [rpm]", "frequency [Hz]", 120)

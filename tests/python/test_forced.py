@@ -247,3 +247,35 @@ def test_invalid_input_names_the_parameter():
     t = tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0)
     with pytest.raises(ValueError, match="tuned"):
         tf.forced.amplification_factor(t, "x")
+
+
+def test_plots_write_pngs_and_reject_bad_arguments(tmp_path):
+    pytest.importorskip("matplotlib")
+    from turboflutter import plot
+
+    n = 6
+    b = blade()
+    f = np.linspace(130.0, 170.0, 30)
+    t = tf.forced.response(b, f, n, ibpa_deg=60.0, **EXC)
+    m = tf.forced.response(b, f, n, ibpa_deg=60.0, stiffness_mistuning=0.02 * np.sin(np.arange(n)), **EXC)
+    fig = plot.forced_response(m, mode=0, tuned=t, path=tmp_path / "r.png")
+    ax = fig.axes[0]
+    assert len(ax.lines) == n + 1  # one curve per blade and the tuned one
+    np.testing.assert_allclose(ax.lines[3].get_ydata(), np.abs(m.modal_amplitude[:, 3, 0]))
+    assert (tmp_path / "r.png").stat().st_size > 0
+    with pytest.raises(ValueError, match="mode"):
+        plot.forced_response(m, mode=2)
+    with pytest.raises(ValueError, match="blades"):
+        plot.forced_response(m, blades=[n])
+    fig = plot.amplification_histogram([[1.0, 1.1, 1.2], [1.3, 1.5, 1.9]], n, labels=["a", "b"],
+                                       path=tmp_path / "h.png")
+    bound = [ln.get_xdata()[0] for ln in fig.axes[0].lines if "Whitehead" in ln.get_label()]
+    assert bound == [pytest.approx((1 + np.sqrt(n)) / 2)]
+    with pytest.raises(ValueError, match="labels"):
+        plot.amplification_histogram([[1.0, 1.1]], n, labels=["a", "b"])
+    with pytest.raises(ValueError, match="n_blades"):
+        plot.amplification_histogram([1.0, 1.1], 0)
+    camp = tf.forced.CampbellResult(rpm=np.array([1000.0, 5000.0]), frequency_hz=np.array([[80.0], [90.0]]),
+                                    engine_orders=[2], n_blades=n, rotation=1, crossings=[])
+    fig = plot.campbell_diagram(camp, path=tmp_path / "c.png")
+    np.testing.assert_allclose(fig.axes[0].lines[1].get_ydata(), 2 * camp.rpm / 60)  # the EO 2 line
