@@ -279,3 +279,95 @@ def test_plots_write_pngs_and_reject_bad_arguments(tmp_path):
                                     engine_orders=[2], n_blades=n, rotation=1, crossings=[])
     fig = plot.campbell_diagram(camp, path=tmp_path / "c.png")
     np.testing.assert_allclose(fig.axes[0].lines[1].get_ydata(), 2 * camp.rpm / 60)  # the EO 2 line
+
+
+# --- case files: [analysis] type = "forced" -------------------------------------------------------
+
+FORCED_CASE = """
+title = "forced"
+[rotor]
+n_blades = 6
+rpm = 6000.0
+radius = [0.16, 0.20, 0.24]
+span = 0.04
+chord = 0.06
+stagger_deg = [35.0, 45.0, 55.0]
+pitch_axis = 0.5
+[flow]
+inflow_mach = 0.4
+temperature = 288.15
+density = 1.2
+[structure]
+frequency_hz = [300.0, 900.0]
+modal_mass = [0.05, 2e-5]
+damping_ratio = 0.002
+[modes]
+plunge = [[0.1, 0.5, 1.0], [0.0, 0.0, 0.0]]
+pitch = [[0.0, 0.0, 0.0], [0.1, 0.5, 1.0]]
+[analysis]
+type = "forced"
+engine_order = 2
+frequency_start_hz = 280.0
+frequency_stop_hz = 320.0
+frequency_num = 21
+vorticity = [1.0, 2.0, 3.0]
+stiffness_mistuning = [0.01, -0.02, 0.0, 0.03, -0.01, 0.02]
+"""
+
+
+def _case_model():
+    shapes = np.zeros((3, 2, 2))
+    shapes[:, 0, 0] = [0.1, 0.5, 1.0]
+    shapes[:, 1, 1] = [0.1, 0.5, 1.0]
+    strips = fl.rotor_strips(radius=[0.16, 0.20, 0.24], span=[0.04] * 3, chord=[0.06] * 3,
+                             stagger_deg=[35.0, 45.0, 55.0], n_blades=6, inflow_mach=0.4, temperature=288.15,
+                             density=1.2, rpm=6000.0, mode_shapes=shapes, pitch_axis=0.5)
+    m, k, d = fl.modal_structure([0.05, 2e-5], [300.0, 900.0], [0.002, 0.002])
+    return fl.BladeModel(mass=m, stiffness=k, strips=strips, damping=d)
+
+
+def test_case_file_forced_analysis_equals_the_library_call(tmp_path):
+    pytest.importorskip("xarray")
+    from turboflutter.case import CaseError
+    from turboflutter.case._output import write_all
+
+    ds = tf.case.loads(FORCED_CASE).run(progress=False)
+    eps = [0.01, -0.02, 0.0, 0.03, -0.01, 0.02]
+    f = np.linspace(280.0, 320.0, 21)
+    model = _case_model()
+    r = tf.forced.response(model, f, 6, engine_order=2, vorticity=[1.0, 2.0, 3.0], stiffness_mistuning=eps)
+    t = tf.forced.response(model, f, 6, engine_order=2, vorticity=[1.0, 2.0, 3.0])
+    assert ds.attrs["status"] == "ok"
+    assert ds.amplitude.dims == ("frequency_hz", "blade", "mode")
+    np.testing.assert_array_equal(ds.amplitude.values, np.abs(r.modal_amplitude))
+    np.testing.assert_array_equal(ds.peak_amplitude.values, r.peak_amplitude)
+    assert ds.attrs["amplification_factor"] == tf.forced.amplification_factor(r, t)
+    assert ds.attrs["ibpa_deg"] == pytest.approx(-120.0)  # positive stagger: rotation -1
+    files = write_all(ds, tmp_path)
+    assert all(p.stat().st_size > 0 for p in files)
+    assert "AMPLIFICATION FACTOR" in (tmp_path / "flutter_summary.txt").read_text()
+    # errors by key path
+    with pytest.raises(CaseError, match="analysis.ibpa_deg"):
+        tf.case.loads(FORCED_CASE.replace("engine_order = 2", "engine_order = 2\nibpa_deg = 60.0"))
+    with pytest.raises(CaseError, match="analysis.engine_order"):
+        tf.case.loads(FORCED_CASE.replace("engine_order = 2\n", ""))
+    with pytest.raises(CaseError, match="analysis.vorticity"):
+        tf.case.loads(FORCED_CASE.replace("vorticity = [1.0, 2.0, 3.0]\n", ""))
+    with pytest.raises(CaseError, match="analysis.vorticity"):
+        tf.case.loads(FORCED_CASE.replace("vorticity = [1.0, 2.0, 3.0]", "vorticity = [1.0, 2.0]"))
+    with pytest.raises(CaseError, match="analysis.stiffness_mistuning"):
+        tf.case.loads(FORCED_CASE.replace("0.03, -0.01, 0.02]", "0.03]"))
+    with pytest.raises(CaseError, match="analysis.samples"):
+        tf.case.loads(FORCED_CASE.replace("engine_order = 2", "engine_order = 2\nsamples = 3"))
+    # an unstable tuned rotor (negative structural damping) is a recorded failure, not a traceback
+    unstable = FORCED_CASE.replace("frequency_hz = [300.0, 900.0]\nmodal_mass = [0.05, 2e-5]\ndamping_ratio = 0.002",
+                                   "mass = [[0.05, 0.0], [0.0, 2e-5]]\n"
+                                   "stiffness = [[177652.88, 0.0], [0.0, 639.47]]\n"
+                                   "damping = [[-9.42, 0.0], [0.0, -0.0113]]")
+    assert unstable != FORCED_CASE
+    bad = tf.case.loads(unstable).run(progress=False)
+    assert bad.attrs["status"] == "failed"
+    assert "unstable" in bad.attrs["message"] and "ibpa" in bad.attrs["message"]
+    assert np.all(np.isnan(bad.amplitude.values))
+    files = write_all(bad, tmp_path / "bad")
+    assert "FAILED POINTS" in (tmp_path / "bad" / "flutter_summary.txt").read_text()

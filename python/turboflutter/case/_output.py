@@ -12,6 +12,8 @@ from typing import List
 
 import numpy as np
 
+from . import _forced
+
 
 def write_all(ds, out: Path, plots: bool = True) -> List[Path]:
     out = Path(out)
@@ -41,6 +43,8 @@ def _points(ds):
 
 
 def write_csv(ds, path: Path) -> Path:
+    if ds.attrs.get("analysis") == "forced":
+        return _forced.write_csv(ds, path)
     with open(path, "w", newline="", encoding="utf-8") as f:
         w = csv.writer(f)
         if ds.attrs.get("analysis") == "mistuned":
@@ -100,6 +104,8 @@ def write_summary(ds, path: Path) -> Path:
              f"RPM = {a.get('rpm', float('nan')):g}   OPTIONS = {a.get('options', '')}", ""]
     if a.get("analysis") == "mistuned":
         lines += _mistuned_summary(ds)
+    elif a.get("analysis") == "forced":
+        lines += _forced.summary_lines(ds)
     else:
         a = _arrays(ds)
         ib, nd = ds.ibpa_deg.values, ds.nodal_diameter.values
@@ -175,6 +181,8 @@ def _pk_like(pt):
 def write_plots(ds, out: Path) -> List[Path]:
     files = []
     title = ds.attrs.get("title") or ds.attrs.get("case_file", "")
+    if ds.attrs.get("analysis") == "forced":
+        return _forced.write_plots(ds, out, title)
     if ds.attrs.get("analysis") == "mistuned":
         from matplotlib.figure import Figure
 

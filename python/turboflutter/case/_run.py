@@ -18,7 +18,7 @@ from typing import Callable, List, Optional, Tuple
 
 import numpy as np
 
-from . import _spec
+from . import _forced, _spec
 
 MAX_LISTED = 10  # failed points listed one per line; beyond, an aggregated count
 
@@ -37,6 +37,8 @@ def chunks(case, samples_per_chunk: int = 1) -> List[Chunk]:
     """The tasks of a run of ``case``, in a fixed order."""
     spec = case.spec
     kind = spec.analysis["type"]
+    if kind == "forced":
+        return [Chunk(kind, None, ())]
     if kind == "mistuned":
         n = int(spec.analysis["samples"])
         return [Chunk(kind, None, tuple(range(i, min(n, i + samples_per_chunk))))
@@ -85,11 +87,13 @@ def run_chunk(case, chunk: Chunk, threads: int = 1, tick: Optional[Callable[[int
             out = dict(_roots(r), error="")
         elif chunk.kind == "boundary":
             out = _boundary_chunk(spec, chunk, threads, tick)
+        elif chunk.kind == "forced":
+            out = _forced.run_chunk(spec, threads)
         else:
             out = _mistuned_chunk(spec, chunk, threads, tick)
     except (ValueError, RuntimeError, ArithmeticError) as e:  # recorded, the other chunks go on
         out = dict(error=_one_line(e))
-    if tick is not None and chunk.kind == "pk":
+    if tick is not None and chunk.kind in ("pk", "forced"):
         tick(1)
     return out
 
@@ -230,7 +234,7 @@ def work_units(case, tasks) -> int:
         return len(tasks) * spec.values.size
     if spec.analysis["type"] == "mistuned":
         return int(spec.analysis["samples"])
-    return len(tasks)
+    return len(tasks)  # pk: one per group; forced: one
 
 
 def run_local(case, threads=1, progress=None):
@@ -297,6 +301,8 @@ def assemble(case, tasks: List[Chunk], slices: List[dict], run_opts: dict):
     attrs = _attrs(case, run_opts)
     if kind == "mistuned":
         return _assemble_mistuned(spec, tasks, slices, attrs)
+    if kind == "forced":
+        return _forced.assemble(spec, slices, attrs)
     n_ib, m = spec.ibpa_deg.size, spec.n_strips
     p = max(s.n_modes for s in spec.structure.values())
     coords = {"ibpa_deg": ("ibpa_deg", spec.ibpa_deg, {"units": "deg", "long_name": "inter-blade phase angle"}),

@@ -9,6 +9,7 @@ from typing import Dict, List, Optional
 
 import numpy as np
 
+from . import _forced
 from ._check import Problem
 
 TWO_PI = 2.0 * math.pi
@@ -327,7 +328,8 @@ def build_spec(data: dict, base_dir=None):
     # analysis
     kind = an["type"]
     allowed = {"pk": set(), "boundary": {"parameter", "values", "start", "stop", "num", "xtol", "max_refine"},
-               "mistuned": {"samples", "frequency_std", "stiffness_std", "seed"}}
+               "mistuned": {"samples", "frequency_std", "stiffness_std", "seed"},
+               "forced": _forced.KEYS}
     specific = set().union(*allowed.values())
     for k in sorted(set(an) & specific - allowed[kind]):
         c.add(f"analysis.{k}", f"not used by analysis type \"{kind}\"")
@@ -364,6 +366,8 @@ def build_spec(data: dict, base_dir=None):
                 c.add("analysis.values", f"expected {par} values {lo[1]}")
             if par == "inflow_mach" and "axial_velocity" in flow:
                 pass  # the sweep replaces M1 itself
+    elif kind == "forced":
+        _forced.check(c, an, n_blades, m, st, modes)
     elif kind == "mistuned":
         if "samples" not in an:
             c.add("analysis.samples", "missing key (number of random rotors)")
