@@ -126,6 +126,12 @@ double wrap_ibpa(double sigma) {
 
 std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
                                          double reduced_frequency) {
+    require(std::isfinite(gap_chord) && gap_chord > 0.0, "gap_chord", "finite and > 0", gap_chord);
+    turboflutter::detail::require_angle(std::isfinite(stagger) && std::abs(stagger) < 0.5 * kPi, "stagger",
+                                        "finite and in (-90, 90) deg", stagger);
+    require(std::isfinite(mach) && mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
+    require(std::isfinite(reduced_frequency) && reduced_frequency >= 0.0, "reduced_frequency", "finite and >= 0",
+            reduced_frequency);
     const double me = mach * std::sin(stagger);
     const double mx = mach * std::cos(stagger);
     const double f = mach * reduced_frequency * gap_chord / (1.0 - mach * mach);
@@ -137,14 +143,14 @@ void CascadeParams::validate() const {
     require_finite(gap_chord, "gap_chord");
     require(gap_chord > 0.0, "gap_chord", "> 0", gap_chord);
     require(gap_chord <= 1e4, "gap_chord", "<= 1e4", gap_chord);
-    require_finite(stagger, "stagger");
-    require(std::abs(stagger) < 0.5 * kPi, "stagger", "in (-90, 90) deg", stagger);
+    turboflutter::detail::require_angle(std::isfinite(stagger) && std::abs(stagger) < 0.5 * kPi, "stagger",
+                                        "finite and in (-90, 90) deg", stagger);
     require_finite(mach, "mach");
     require(mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
     require_finite(reduced_frequency, "reduced_frequency");
     require(reduced_frequency >= 0.0, "reduced_frequency", ">= 0", reduced_frequency);
     require(reduced_frequency <= 100.0, "reduced_frequency", "<= 100", reduced_frequency);
-    require_finite(ibpa, "ibpa");
+    turboflutter::detail::require_angle(std::isfinite(ibpa), "ibpa", "finite", ibpa);
     turboflutter::detail::require_axis(pitch_axis, "pitch_axis");
     if (n_points != 0) require(n_points >= 2 && n_points <= 1024, "n_points", "in [2, 1024] (or 0 for the default)", n_points);
     require(series_tol >= kDefaultSeriesTol && series_tol <= kMaxSeriesTol, "series_tol",

@@ -95,7 +95,7 @@ void CascadeSweep::validate() const {
             at(i).validate();
         } catch (const InvalidArgument& e) {
             if (n == 1) throw;
-            throw InvalidArgument(std::string(e.what()) + " (at point " + std::to_string(i) + ")");
+            throw InvalidArgument(e, "", " (at point " + std::to_string(i) + ")");
         }
     }
 }

@@ -21,6 +21,7 @@
 #include "cascade/axis.hpp"
 #include "core/constants.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -102,11 +103,20 @@ double work_per_cycle(const Eigen::Ref<const Eigen::MatrixXcd>& coefficients, do
                       const Motion& motion, double coefficient_axis) {
     motion.validate();
     const Eigen::Matrix2cd A = work_matrix(coefficients, reduced_frequency, motion.pitch_axis, coefficient_axis);
-    const cdouble y = motion.plunge;
-    const cdouble th = motion.pitch;
+    // the quadratic form of the amplitudes scaled to at most 1 (no intermediate overflow), then
+    // the scale squared: a C_w beyond the double range is refused, never returned as +-inf
+    const double scale = std::max(std::abs(motion.plunge), std::abs(motion.pitch));
+    if (scale == 0.0) return 0.0;
+    const cdouble y = motion.plunge / scale;
+    const cdouble th = motion.pitch / scale;
     const double form = A(0, 0).real() * std::norm(y) + A(1, 1).real() * std::norm(th) +
                         2.0 * (std::conj(y) * A(0, 1) * th).real();
-    return kPi * form;
+    const double w = kPi * form * scale * scale;
+    if (!std::isfinite(w))
+        throw InvalidArgument("plunge and pitch: the work per cycle C_w = " + detail::to_string_prec(kPi * form) +
+                              " x " + detail::to_string_prec(scale) +
+                              "^2 is beyond the double range; scale the amplitudes down (C_w is quadratic in them)");
+    return w;
 }
 
 double work_per_cycle(const Eigen::Ref<const Eigen::MatrixXcd>& coefficients, double reduced_frequency,
@@ -148,7 +158,11 @@ double work_per_cycle_integrated(const Eigen::Ref<const Eigen::MatrixXcd>& coeff
         sum += f_t * ydot_t + m_t * thdot_t;
     }
     // W / (rho U^2 c^2) = integral; C_w = W / (rho U^2 c^2 / 2)
-    return 2.0 * sum * dt;
+    const double w = 2.0 * sum * dt;
+    if (!std::isfinite(w))
+        throw InvalidArgument("plunge and pitch: the integrated work per cycle is beyond the double range; scale "
+                              "the amplitudes down (C_w is quadratic in them)");
+    return w;
 }
 
 double aerodynamic_damping(const Eigen::Ref<const Eigen::MatrixXcd>& coefficients, double reduced_frequency,
@@ -190,7 +204,12 @@ double aerodynamic_damping(const Eigen::Ref<const Eigen::MatrixXcd>& coefficient
 double damping_from_work(double work, double amplitude) {
     require_finite(work, "work");
     require(std::isfinite(amplitude) && amplitude != 0.0, "amplitude", "finite and non-zero", amplitude);
-    return -work / (kPi * amplitude * amplitude);
+    const double xi = -(work / (kPi * amplitude)) / amplitude;
+    if (!std::isfinite(xi))
+        throw InvalidArgument("amplitude: the damping -work / (pi amplitude^2) = -" + detail::to_string_prec(work) +
+                              " / (pi " + detail::to_string_prec(amplitude) +
+                              "^2) is beyond the double range; use a larger amplitude");
+    return xi;
 }
 
 }  // namespace turboflutter::energy

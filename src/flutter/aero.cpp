@@ -17,6 +17,14 @@ const cdouble kI(0.0, 1.0);
 
 cdouble theodorsen_function(double k) {
     require(std::isfinite(k) && k > 0, "k", "finite and > 0 (semi-chord reduced frequency)", k);
+    if (k < 1e-8) {
+        // small-argument forms of k H0^(2)(k) and k H1^(2)(k) (relative error O(k^2 log k)):
+        // Y1 ~ -2/(pi k) overflows for subnormal k, the k-scaled Hankel functions do not
+        const double L = std::log(k) - 0.69314718055994531 + 0.57721566490153286;  // log(k/2) + Euler gamma (k/2 underflows for subnormal k)
+        const cdouble kh1(0.5 * k * k, 2.0 / kPi - k * k / kPi * (L - 0.5));
+        const cdouble kh0(k, -2.0 / kPi * k * L);
+        return kh1 / (kh1 + kI * kh0);
+    }
     const cdouble h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
     const cdouble h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
     return h1 / (h1 + kI * h0);

@@ -75,7 +75,7 @@ void BoundaryOptions::validate() const {
     pk.validate();
     require(std::isfinite(xtol) && xtol > 0 && xtol < 1, "xtol", "in (0, 1)", xtol);
     require(max_refine >= 1, "max_refine", ">= 1", max_refine);
-    require(threads >= 1, "threads", ">= 1", threads);
+    require(threads >= 1 && threads <= 1024, "threads", "in [1, 1024]", threads);
 }
 
 double BoundaryResult::critical_parameter() const {
@@ -99,7 +99,7 @@ BladeModel build_at(const ModelBuilder& builder, double p) {
     try {
         return builder(p);
     } catch (const InvalidArgument& e) {
-        throw InvalidArgument("model builder at parameter = " + to_string_prec(p) + ": " + e.what());
+        throw InvalidArgument(e, "model builder at parameter = " + to_string_prec(p) + ": ");
     }
 }
 

@@ -34,7 +34,7 @@ constexpr size_t kSeedStride = 4;
 void PkOptions::validate() const {
     require(std::isfinite(tol) && tol > 0 && tol < 1, "tol", "in (0, 1)", tol);
     require(max_iter >= 1, "max_iter", ">= 1", max_iter);
-    require(threads >= 1, "threads", ">= 1", threads);
+    require(threads >= 1 && threads <= 1024, "threads", "in [1, 1024]", threads);
 }
 
 Eigen::MatrixXcd PkResult::eigenvalues() const {
@@ -264,7 +264,8 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
     options.validate();
     require(!ibpa.empty(), "ibpa.size", ">= 1", 0.0);
     for (size_t i = 0; i < ibpa.size(); ++i)
-        require(std::isfinite(ibpa[i]), "ibpa[" + std::to_string(i) + "]", "finite (radians)", ibpa[i]);
+        turboflutter::detail::require_angle(std::isfinite(ibpa[i]), "ibpa[" + std::to_string(i) + "]", "finite",
+                                            ibpa[i]);
     if (start != nullptr) {
         if (start->rows() != static_cast<Eigen::Index>(ibpa.size()) || start->cols() != model.n_modes())
             throw InvalidArgument("start_frequency must have shape (n_ibpa, P) = (" + std::to_string(ibpa.size()) +
@@ -274,9 +275,9 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
             for (Eigen::Index k = 0; k < start->cols(); ++k) {
                 const double w = (*start)(i, k);
                 if (!std::isnan(w))
-                    require(std::isfinite(w) && w > 0,
-                            "start_frequency(" + std::to_string(i) + ", " + std::to_string(k) + ")",
-                            "> 0 and finite [rad/s], or NaN for the default start", w);
+                    turboflutter::detail::require_angular_frequency(
+                        std::isfinite(w) && w > 0, "start_frequency[" + std::to_string(i) + ", " + std::to_string(k) + "]",
+                        "> 0 and finite, or NaN for the default start", w);
             }
     }
     const AeroProvider aero = aero_in ? aero_in : linsub_aero();

@@ -27,8 +27,8 @@ void Strip::validate(int index, int n_modes) const {
     pos(chord, "chord");
     pos(span, "span");
     pos(gap_chord, "gap_chord");
-    require(std::isfinite(stagger) && std::abs(stagger) < 0.5 * kPi, field(index, "stagger"),
-            "finite with |stagger| < pi/2 rad", stagger);
+    turboflutter::detail::require_angle(std::isfinite(stagger) && std::abs(stagger) < 0.5 * kPi,
+                                        field(index, "stagger"), "finite and in (-90, 90) deg", stagger);
     require(std::isfinite(mach) && mach >= 0 && mach < 1, field(index, "mach"), "in [0, 1)", mach);
     pos(velocity, "velocity");
     pos(density, "density");
@@ -119,12 +119,13 @@ void RotorStripsParams::validate() const {
         require(std::isfinite(chord[i]) && chord[i] > 0, "chord[" + std::to_string(i) + "]", "finite and > 0",
                 chord[i]);
     for (size_t i = 0; i < stagger.size(); ++i)
-        require(std::isfinite(stagger[i]) && std::abs(stagger[i]) < 0.5 * kPi, "stagger[" + std::to_string(i) + "]",
-                "finite with |stagger| < pi/2 rad", stagger[i]);
+        turboflutter::detail::require_angle(std::isfinite(stagger[i]) && std::abs(stagger[i]) < 0.5 * kPi,
+                                            "stagger[" + std::to_string(i) + "]", "finite and in (-90, 90) deg",
+                                            stagger[i]);
     require(n_blades >= 1, "n_blades", ">= 1", n_blades);
     require(std::isfinite(inflow_mach) && inflow_mach >= 0, "inflow_mach", "finite and >= 0", inflow_mach);
-    require(std::isfinite(flow_angle) && std::abs(flow_angle) < 0.5 * kPi, "flow_angle", "|flow_angle| < pi/2 rad",
-            flow_angle);
+    turboflutter::detail::require_angle(std::isfinite(flow_angle) && std::abs(flow_angle) < 0.5 * kPi, "flow_angle",
+                                        "finite and in (-90, 90) deg", flow_angle);
     require(std::isfinite(temperature) && temperature > 0, "temperature", "finite and > 0 K", temperature);
     require(std::isfinite(density) && density > 0, "density", "finite and > 0", density);
     require(std::isfinite(rpm) && rpm >= 0, "rpm", "finite and >= 0", rpm);

@@ -137,7 +137,7 @@ void StructuralTable::validate() const {
         try {
             models[j].validate();
         } catch (const InvalidArgument& e) {
-            throw InvalidArgument("models[" + std::to_string(j) + "]: " + e.what());
+            throw InvalidArgument(e, "models[" + std::to_string(j) + "]: ");
         }
         if (models[j].n_modes() != models[0].n_modes())
             throw InvalidArgument("models[" + std::to_string(j) + "] must have P = " +

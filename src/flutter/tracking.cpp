@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <string>
 
 namespace turboflutter::flutter {
 
@@ -14,10 +15,17 @@ double mac(const Eigen::Ref<const Eigen::VectorXcd>& a, const Eigen::Ref<const E
     if (a.size() != b.size())
         throw InvalidArgument("mac: vectors must have the same length, got " + std::to_string(a.size()) + " and " +
                               std::to_string(b.size()));
+    if (a.size() == 0) throw InvalidArgument("a must not be empty (mac of two vectors), got length 0");
     if (!a.allFinite() || !b.allFinite()) return 0.0;
     const double na = a.squaredNorm(), nb = b.squaredNorm();
-    if (!(na > 0) || !(nb > 0)) return 0.0;
-    return std::norm(a.dot(b)) / (na * nb);
+    const double m = std::norm(a.dot(b)) / (na * nb);
+    if (std::isfinite(m) && na * nb >= std::numeric_limits<double>::min() && std::isfinite(na * nb))
+        return std::min(m, 1.0);
+    // the squared norms over- or underflow: MAC is invariant to scaling either vector
+    const double sa = a.cwiseAbs().maxCoeff(), sb = b.cwiseAbs().maxCoeff();
+    if (!(sa > 0) || !(sb > 0)) return 0.0;
+    const Eigen::VectorXcd as = a / sa, bs = b / sb;
+    return std::min(std::norm(as.dot(bs)) / (as.squaredNorm() * bs.squaredNorm()), 1.0);
 }
 
 Eigen::MatrixXd mac_matrix(const Eigen::Ref<const Eigen::MatrixXcd>& reference,
@@ -133,8 +141,11 @@ void track_ibpa(PkResult& result, const Eigen::Ref<const Eigen::MatrixXcd>& refe
 
 void track_sweep(std::vector<PkResult>& sweep) {
     for (size_t j = 1; j < sweep.size(); ++j) {
-        if (sweep[j].ibpa.size() != sweep[0].ibpa.size() || sweep[j].n_modes != sweep[0].n_modes)
-            throw InvalidArgument("track_sweep: every sweep point must have the same IBPAs and modes");
+        if (sweep[j].ibpa != sweep[0].ibpa || sweep[j].n_modes != sweep[0].n_modes ||
+            sweep[j].roots.size() != sweep[0].roots.size())
+            throw InvalidArgument("results[" + std::to_string(j) +
+                                  "] must have the IBPAs and modes of results[0] (track_sweep follows each "
+                                  "IBPA's modes from point to point)");
         for (int i = 0; i < static_cast<int>(sweep[j].ibpa.size()); ++i) {
             const Eigen::MatrixXcd fallback = Eigen::MatrixXcd::Identity(sweep[0].n_modes, sweep[0].n_modes);
             relabel(sweep[j], i, vectors_of(sweep[j - 1], i, fallback));

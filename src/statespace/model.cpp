@@ -35,7 +35,7 @@ std::vector<RogerFit> fit_strips(const flutter::BladeModel& model, double ibpa,
                                  const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
                                  const RogerOptions& options, const flutter::AeroProvider& aero_in) {
     model.validate();
-    require_finite(ibpa, "ibpa");
+    turboflutter::detail::require_angle(std::isfinite(ibpa), "ibpa", "finite", ibpa);
     for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k)
         require(std::isfinite(reduced_frequency(k)) && reduced_frequency(k) >= 0.0,
                 "reduced_frequency[" + std::to_string(k) + "]", ">= 0 and finite", reduced_frequency(k));

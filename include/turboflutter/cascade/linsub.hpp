@@ -111,7 +111,8 @@ struct CascadeResult {
 double wrap_ibpa(double sigma);
 
 /// The two r = 0 acoustic-resonance IBPAs (eq. 3.36), lower first [rad].  At lambda = 0 or
-/// M = 0 both are 0.
+/// M = 0 both are 0.  InvalidArgument for s/c not > 0, |stagger| >= pi/2, M outside [0, 1) or
+/// lambda < 0 (or any of them non-finite).
 std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
                                          double reduced_frequency);
 

@@ -293,7 +293,7 @@ TEST_CASE("p-k from given start frequencies: at the converged roots every root c
     CHECK_THROWS_WITH(pk(m, sig, o, aero, Eigen::MatrixXd::Constant(n, 3, NAN)), Catch::Contains("start_frequency must have shape"));
     Eigen::MatrixXd neg = none;
     neg(2, 1) = -5.0;
-    CHECK_THROWS_WITH(pk(m, sig, o, aero, neg), Catch::Contains("start_frequency(2, 1)"));
+    CHECK_THROWS_WITH(pk(m, sig, o, aero, neg), Catch::Contains("start_frequency[2, 1]"));
     neg(2, 1) = INFINITY;
     CHECK_THROWS_AS(pk(m, sig, o, aero, neg), InvalidArgument);
 }
