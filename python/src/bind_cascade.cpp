@@ -72,15 +72,50 @@ void bind_cascade(py::module_& m) {
                         p.pitch_axis, tc::kernel_name(p.kernel), p.series_tol);
         });
 
-    py::class_<tc::CascadeResult>(m, "CascadeResult", "Result of one cascade solve (angles in radians).")
-        .def_readonly("coefficients", &tc::CascadeResult::coefficients, "complex (5, 5) LINSUB matrix")
+    py::class_<tc::CascadeResult>(m, "CascadeResult", R"doc(Result of one cascade solve (read-only).
+
+Attributes
+----------
+coefficients : numpy.ndarray
+    complex128 array of shape (5, 5), LINSUB's coefficient matrix (see turboflutter.cascade for
+    the order of rows and columns and their normalisation).
+waves_propagate : bool
+    True when the r = 0 acoustic waves propagate (IBPA between the two resonances); else rows
+    and columns 3-4 of `coefficients` are exactly zero.
+resonance_ibpa_deg : tuple of float
+    The two acoustic-resonance IBPAs (lower, upper) in degrees (``resonance_ibpa_lower`` /
+    ``resonance_ibpa_upper``: radians).
+n_points : int
+    Number of collocation points used.
+kernel : str
+    Kernel actually used: ``"smith"`` or ``"whitehead"`` (``kernel_used``: the enum).
+series_terms : int
+    Kernel series terms evaluated (all matrix entries together).
+truncation_error : float
+    Estimated relative truncation error of the kernel entries.
+)doc")
+        .def_property_readonly("coefficients",
+                               [](const tc::CascadeResult& r) {
+                                   return Eigen::Matrix<std::complex<double>, 5, 5, Eigen::RowMajor>(r.coefficients);
+                               },
+                               "complex (5, 5) LINSUB matrix (a new array)")
         .def_readonly("waves_propagate", &tc::CascadeResult::waves_propagate)
         .def_readonly("resonance_ibpa_lower", &tc::CascadeResult::resonance_ibpa_lower)
         .def_readonly("resonance_ibpa_upper", &tc::CascadeResult::resonance_ibpa_upper)
+        .def_property_readonly("resonance_ibpa_deg",
+                               [](const tc::CascadeResult& r) {
+                                   constexpr double deg = 57.29577951308232;
+                                   return py::make_tuple(r.resonance_ibpa_lower * deg, r.resonance_ibpa_upper * deg);
+                               })
         .def_readonly("n_points", &tc::CascadeResult::n_points)
         .def_readonly("kernel_used", &tc::CascadeResult::kernel_used)
+        .def_property_readonly("kernel", [](const tc::CascadeResult& r) { return tc::kernel_name(r.kernel_used); })
         .def_readonly("series_terms", &tc::CascadeResult::series_terms)
-        .def_readonly("truncation_error", &tc::CascadeResult::truncation_error);
+        .def_readonly("truncation_error", &tc::CascadeResult::truncation_error)
+        .def("__repr__", [](const tc::CascadeResult& r) {
+            return py::str("CascadeResult(n_points={}, kernel='{}', waves_propagate={}, truncation_error={:.3g})")
+                .format(r.n_points, tc::kernel_name(r.kernel_used), r.waves_propagate, r.truncation_error);
+        });
 
     m.def("resonance_ibpa", &tc::resonance_ibpa, py::arg("gap_chord"), py::arg("stagger"), py::arg("mach"),
           py::arg("reduced_frequency"), "The two r = 0 acoustic resonance IBPAs [rad], lower first.");

@@ -59,83 +59,261 @@ tf::PkOptions pk_options(double tol, int max_iter, int threads, bool secant, boo
     return o;
 }
 
-// PkResult -> dict of numpy arrays
-py::dict pk_to_dict(const tf::PkResult& r) {
-    const auto n = static_cast<py::ssize_t>(r.ibpa.size());
-    const py::ssize_t p = r.n_modes, m = r.n_strips;
-    py::array_t<cd> ev({n, p}), vec({n, p, p});
-    py::array_t<double> zeta({n, p}), fhz({n, p}), lam({n, p, m}), res({n, p});
-    py::array_t<bool> conv({n, p});
-    py::array_t<int> it({n, p}), start({n, p});
-    py::list messages;
-    auto e = ev.mutable_unchecked<2>();
-    auto v = vec.mutable_unchecked<3>();
-    auto z = zeta.mutable_unchecked<2>();
-    auto f = fhz.mutable_unchecked<2>();
-    auto l = lam.mutable_unchecked<3>();
-    auto rs = res.mutable_unchecked<2>();
-    auto c = conv.mutable_unchecked<2>();
-    auto iv = it.mutable_unchecked<2>();
-    auto sm = start.mutable_unchecked<2>();
-    for (py::ssize_t i = 0; i < n; ++i) {
-        py::list row;
-        for (py::ssize_t k = 0; k < p; ++k) {
-            const tf::PkRoot& q = r.root(static_cast<int>(i), static_cast<int>(k));
-            e(i, k) = q.eigenvalue;
-            z(i, k) = q.damping_ratio;
-            f(i, k) = q.frequency_hz;
-            rs(i, k) = q.residual;
-            c(i, k) = q.converged;
-            iv(i, k) = q.iterations;
-            sm(i, k) = q.start_mode;
-            for (py::ssize_t j = 0; j < p; ++j)
-                v(i, k, j) = q.eigenvector.size() == p ? q.eigenvector(j) : cd(NAN, NAN);
-            for (py::ssize_t j = 0; j < m; ++j) l(i, k, j) = q.reduced_frequency.size() == m ? q.reduced_frequency(j) : NAN;
-            row.append(q.message);
-        }
-        messages.append(row);
-    }
-    py::dict d;
-    d["ibpa"] = r.ibpa;
-    d["eigenvalues"] = ev;
-    d["eigenvectors"] = vec;
-    d["damping_ratio"] = zeta;
-    d["frequency_hz"] = fhz;
-    d["reduced_frequency"] = lam;
-    d["residuals"] = res;
-    d["converged_roots"] = conv;
-    d["iterations_roots"] = it;
-    d["start_mode"] = start;
-    d["messages"] = messages;
-    d["converged"] = r.converged;
-    d["iterations"] = r.iterations;
-    d["residual"] = r.residual;
-    d["message"] = r.message;
-    d["mass_factor"] = r.mass_factor;
-    return d;
+constexpr double kDeg = 57.29577951308232;  // degrees per radian
+
+// Per-root arrays of a set of roots laid out (rows x cols): a(i, k) = get(root(i, k)).
+template <class T, class Roots, class Get>
+py::array_t<T> root_array(const Roots& roots, py::ssize_t rows, py::ssize_t cols, Get get) {
+    py::array_t<T> a({rows, cols});
+    auto v = a.template mutable_unchecked<2>();
+    for (py::ssize_t i = 0; i < rows; ++i)
+        for (py::ssize_t k = 0; k < cols; ++k) v(i, k) = get(roots[static_cast<size_t>(i * cols + k)]);
+    return a;
 }
 
-py::dict crossing_to_dict(const tf::Crossing& c) {
-    py::dict d;
-    d["parameter"] = c.parameter;
-    d["ibpa"] = c.ibpa;
-    d["ibpa_index"] = c.ibpa_index;
-    d["mode"] = c.mode;
-    d["eigenvalue"] = c.eigenvalue;
-    d["frequency_hz"] = c.frequency_hz;
-    d["direction"] = c.direction;
-    d["bracket_low"] = c.bracket_low;
-    d["bracket_high"] = c.bracket_high;
-    d["iterations"] = c.iterations;
-    d["converged"] = c.converged;
-    d["message"] = c.message;
-    return d;
+// (rows, cols, n) array of a per-root vector (NaN where a root has none of length n)
+template <class T, class Roots, class Get>
+py::array_t<T> root_vectors(const Roots& roots, py::ssize_t rows, py::ssize_t cols, py::ssize_t n, Get get) {
+    py::array_t<T> a({rows, cols, n});
+    auto v = a.template mutable_unchecked<3>();
+    for (py::ssize_t i = 0; i < rows; ++i)
+        for (py::ssize_t k = 0; k < cols; ++k) {
+            const auto& x = get(roots[static_cast<size_t>(i * cols + k)]);
+            for (py::ssize_t j = 0; j < n; ++j) v(i, k, j) = x.size() == n ? T(x(j)) : T(NAN);
+        }
+    return a;
+}
+
+py::list root_messages(const std::vector<tf::PkRoot>& roots, py::ssize_t rows, py::ssize_t cols) {
+    py::list out;
+    for (py::ssize_t i = 0; i < rows; ++i) {
+        py::list row;
+        for (py::ssize_t k = 0; k < cols; ++k) row.append(roots[static_cast<size_t>(i * cols + k)].message);
+        out.append(row);
+    }
+    return out;
+}
+
+py::ssize_t n_ibpa(const tf::PkResult& r) { return static_cast<py::ssize_t>(r.ibpa.size()); }
+
+py::array_t<double> to_array(const std::vector<double>& v, double scale = 1.0) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+    auto w = a.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < w.shape(0); ++i) w(i) = v[static_cast<size_t>(i)] * scale;
+    return a;
+}
+
+// PkResult, read-only: every array property is a new numpy array (n_ibpa, P[, ...]).
+void bind_pk_result(py::module_& m) {
+    using R = tf::PkResult;
+    using Root = tf::PkRoot;
+    auto roots = [](const R& r, auto get) {
+        return root_array<decltype(get(std::declval<const Root&>()))>(r.roots, n_ibpa(r), r.n_modes, get);
+    };
+    py::class_<R>(m, "PkResult", R"doc(p-k roots over ``n_ibpa`` IBPAs and ``P`` modes (read-only).
+
+Attributes
+----------
+ibpa_deg : ndarray, shape (n_ibpa,)
+    IBPAs [deg] in the order requested (``ibpa``: the same in radians).
+eigenvalues : ndarray of complex, shape (n_ibpa, P)
+    ``s`` [1/s], ``Im s > 0`` (NaN where a root failed; see ``converged``/``messages``).
+damping_ratio, frequency_hz : ndarray, shape (n_ibpa, P)
+    ``-Re s / |s|`` and ``Im s / (2 pi)``.
+reduced_frequency : ndarray, shape (n_ibpa, P, M)
+    Per-strip ``lambda_m = w c_m / V_m`` at each root.
+eigenvectors : ndarray of complex, shape (n_ibpa, P, P)
+    ``eigenvectors[i, k]`` is the modal vector of root ``k`` (unit norm, largest entry real).
+converged, iterations, residual : ndarray, shape (n_ibpa, P)
+    Per-root status, eigen-solves and relative frequency residual.
+start_mode : ndarray of int, shape (n_ibpa, P)
+    Structural mode each root's branch started from (columns are MAC-tracked modes).
+messages : list of list of str
+    Per-root messages (empty when converged).
+all_converged : bool
+message : str
+    Summary of the non-converged roots.
+mass_factor : ndarray, shape (P, P), or None
+    Upper Cholesky factor ``L^T`` of the modal mass ``M = L L^T``: mode tracking compares
+    eigenvectors by the mass-weighted MAC (the plain MAC of ``L^T a`` and ``L^T b``), which
+    does not depend on how the modal coordinates are scaled.  None: the plain MAC.
+)doc")
+        .def_property_readonly("ibpa", [](const R& r) { return to_array(r.ibpa); }, "IBPAs [rad]")
+        .def_property_readonly("ibpa_deg", [](const R& r) { return to_array(r.ibpa, kDeg); }, "IBPAs [deg]")
+        .def_property_readonly("n_ibpa", [](const R& r) { return n_ibpa(r); })
+        .def_property_readonly("n_modes", [](const R& r) { return r.n_modes; })
+        .def_property_readonly("n_strips", [](const R& r) { return r.n_strips; })
+        .def_property_readonly("eigenvalues", [roots](const R& r) { return roots(r, [](const Root& q) { return q.eigenvalue; }); })
+        .def_property_readonly("damping_ratio", [roots](const R& r) { return roots(r, [](const Root& q) { return q.damping_ratio; }); })
+        .def_property_readonly("frequency_hz", [roots](const R& r) { return roots(r, [](const Root& q) { return q.frequency_hz; }); })
+        .def_property_readonly("converged", [roots](const R& r) { return roots(r, [](const Root& q) { return q.converged; }); })
+        .def_property_readonly("iterations", [roots](const R& r) { return roots(r, [](const Root& q) { return q.iterations; }); })
+        .def_property_readonly("residual", [roots](const R& r) { return roots(r, [](const Root& q) { return q.residual; }); })
+        .def_property_readonly("start_mode", [roots](const R& r) { return roots(r, [](const Root& q) { return q.start_mode; }); })
+        .def_property_readonly("reduced_frequency", [](const R& r) {
+            return root_vectors<double>(r.roots, n_ibpa(r), r.n_modes, r.n_strips,
+                                        [](const Root& q) -> const Eigen::VectorXd& { return q.reduced_frequency; });
+        })
+        .def_property_readonly("eigenvectors", [](const R& r) {
+            return root_vectors<cd>(r.roots, n_ibpa(r), r.n_modes, r.n_modes,
+                                    [](const Root& q) -> const Eigen::VectorXcd& { return q.eigenvector; });
+        })
+        .def_property_readonly("messages", [](const R& r) { return root_messages(r.roots, n_ibpa(r), r.n_modes); })
+        .def_property_readonly("all_converged", [](const R& r) { return r.converged; })
+        .def_property_readonly("message", [](const R& r) { return r.message; })
+        .def_property_readonly("mass_factor", [](const R& r) -> py::object {
+            if (r.mass_factor.size() == 0) return py::none();
+            return py::cast(r.mass_factor);
+        })
+        .def("__repr__", [](const R& r) {
+            return py::str("PkResult(n_ibpa={}, P={}, M={}, all_converged={})")
+                .format(n_ibpa(r), r.n_modes, r.n_strips, r.converged);
+        });
+}
+
+void bind_boundary_result(py::module_& m) {
+    using C = tf::Crossing;
+    py::class_<C>(m, "Crossing", R"doc(A zero crossing of ``Re s`` (flutter onset when ``direction == +1``), read-only.
+
+Attributes
+----------
+parameter : float
+    Critical parameter value.
+ibpa_deg : float
+    IBPA [deg] (``ibpa``: radians); ``ibpa_index`` its index in the sweep's IBPAs.
+mode : int
+    Tracked mode label (column of the sweep results).
+eigenvalue : complex
+    Root at the critical value (``Re s ~ 0``).
+frequency_hz : float
+direction : int
+    +1: becomes unstable with increasing parameter, -1: becomes stable.
+bracket : tuple of float
+    Final bracket ``(low, high)``.
+iterations : int
+    p-k solves in the refinement.
+converged : bool
+message : str
+)doc")
+        .def_property_readonly("parameter", [](const C& c) { return c.parameter; })
+        .def_property_readonly("ibpa", [](const C& c) { return c.ibpa; })
+        .def_property_readonly("ibpa_deg", [](const C& c) { return c.ibpa * kDeg; })
+        .def_property_readonly("ibpa_index", [](const C& c) { return c.ibpa_index; })
+        .def_property_readonly("mode", [](const C& c) { return c.mode; })
+        .def_property_readonly("eigenvalue", [](const C& c) { return c.eigenvalue; })
+        .def_property_readonly("frequency_hz", [](const C& c) { return c.frequency_hz; })
+        .def_property_readonly("direction", [](const C& c) { return c.direction; })
+        .def_property_readonly("bracket", [](const C& c) { return py::make_tuple(c.bracket_low, c.bracket_high); })
+        .def_property_readonly("iterations", [](const C& c) { return c.iterations; })
+        .def_property_readonly("converged", [](const C& c) { return c.converged; })
+        .def_property_readonly("message", [](const C& c) { return c.message; })
+        .def("__repr__", [](const C& c) {
+            return py::str("Crossing(parameter={}, ibpa_deg={}, mode={}, direction={:+d}, frequency_hz={}, converged={})")
+                .format(c.parameter, c.ibpa * kDeg, c.mode, c.direction, c.frequency_hz, c.converged);
+        });
+
+    using B = tf::BoundaryResult;
+    py::class_<B>(m, "BoundaryResult", R"doc(Sweep result: tracked p-k results and every zero crossing of ``Re s`` (read-only).
+
+Attributes
+----------
+parameter : ndarray
+    Swept values.
+sweep : list of PkResult
+    One per value (modes tracked along the sweep by MAC).
+crossings : list of Crossing
+    Sorted by parameter.
+critical_parameter : float
+    Lowest value at which a root becomes unstable (NaN if none).
+converged : bool
+message : str
+)doc")
+        .def_property_readonly("parameter", [](const B& b) { return to_array(b.parameter); })
+        .def_property_readonly("sweep", [](const B& b) { return b.sweep; })
+        .def_property_readonly("crossings", [](const B& b) { return b.crossings; })
+        .def_property_readonly("critical_parameter", &B::critical_parameter)
+        .def_property_readonly("converged", [](const B& b) { return b.converged; })
+        .def_property_readonly("message", [](const B& b) { return b.message; })
+        .def(
+            "real_part",
+            [](const B& b) {
+                const py::ssize_t n = static_cast<py::ssize_t>(b.sweep.size());
+                const py::ssize_t ni = n ? n_ibpa(b.sweep[0]) : 0, p = n ? b.sweep[0].n_modes : 0;
+                py::array_t<double> a({n, ni, p});
+                auto v = a.mutable_unchecked<3>();
+                for (py::ssize_t j = 0; j < n; ++j)
+                    for (py::ssize_t i = 0; i < ni; ++i)
+                        for (py::ssize_t k = 0; k < p; ++k)
+                            v(j, i, k) = b.sweep[static_cast<size_t>(j)].root(static_cast<int>(i), static_cast<int>(k)).eigenvalue.real();
+                return a;
+            },
+            "``Re s`` as an array of shape (n_values, n_ibpa, P).")
+        .def("__repr__", [](const B& b) {
+            return py::str("BoundaryResult(n_values={}, crossings={}, critical_parameter={}, converged={})")
+                .format(b.parameter.size(), b.crossings.size(), b.critical_parameter(), b.converged);
+        });
+}
+
+void bind_mistuned_result(py::module_& m) {
+    using R = tf::MistunedPkResult;
+    using Root = tf::PkRoot;
+    auto col = [](const R& r, auto get) {
+        auto a = root_array<decltype(get(std::declval<const Root&>()))>(r.roots, 1, static_cast<py::ssize_t>(r.roots.size()), get);
+        return a.attr("reshape")(-1);
+    };
+    py::class_<R>(m, "MistunedPkResult", R"doc(p-k roots of a rotor in individual-blade coordinates (``N*P`` roots by frequency), read-only.
+
+Attributes
+----------
+eigenvalues, damping_ratio, frequency_hz, converged, iterations, residual : ndarray, shape (N*P,)
+reduced_frequency : ndarray, shape (N*P, M)
+eigenvectors : ndarray of complex, shape (N*P, N*P)
+    ``eigenvectors[r]`` is root r's vector, blade-major (entry ``j*P + p``: mode p of blade j).
+messages : list of str
+all_converged : bool
+message : str
+n_blades, n_modes, n_strips : int
+)doc")
+        .def_property_readonly("n_blades", [](const R& r) { return r.n_blades; })
+        .def_property_readonly("n_modes", [](const R& r) { return r.n_modes; })
+        .def_property_readonly("n_strips", [](const R& r) { return r.n_strips; })
+        .def_property_readonly("eigenvalues", [col](const R& r) { return col(r, [](const Root& q) { return q.eigenvalue; }); })
+        .def_property_readonly("damping_ratio", [col](const R& r) { return col(r, [](const Root& q) { return q.damping_ratio; }); })
+        .def_property_readonly("frequency_hz", [col](const R& r) { return col(r, [](const Root& q) { return q.frequency_hz; }); })
+        .def_property_readonly("converged", [col](const R& r) { return col(r, [](const Root& q) { return q.converged; }); })
+        .def_property_readonly("iterations", [col](const R& r) { return col(r, [](const Root& q) { return q.iterations; }); })
+        .def_property_readonly("residual", [col](const R& r) { return col(r, [](const Root& q) { return q.residual; }); })
+        .def_property_readonly("reduced_frequency", [](const R& r) {
+            const auto n = static_cast<py::ssize_t>(r.roots.size());
+            return root_vectors<double>(r.roots, 1, n, r.n_strips,
+                                        [](const Root& q) -> const Eigen::VectorXd& { return q.reduced_frequency; })
+                .attr("reshape")(n, r.n_strips);
+        })
+        .def_property_readonly("eigenvectors", [](const R& r) {
+            const auto n = static_cast<py::ssize_t>(r.roots.size());
+            return root_vectors<cd>(r.roots, 1, n, n, [](const Root& q) -> const Eigen::VectorXcd& { return q.eigenvector; })
+                .attr("reshape")(n, n);
+        })
+        .def_property_readonly("messages", [](const R& r) {
+            py::list out;
+            for (const auto& q : r.roots) out.append(q.message);
+            return out;
+        })
+        .def_property_readonly("all_converged", [](const R& r) { return r.converged; })
+        .def_property_readonly("message", [](const R& r) { return r.message; })
+        .def("__repr__", [](const R& r) {
+            return py::str("MistunedPkResult(N={}, P={}, M={}, all_converged={})")
+                .format(r.n_blades, r.n_modes, r.n_strips, r.converged);
+        });
 }
 
 }  // namespace
 
 void bind_flutter(py::module_& m) {
     m.doc() = "p-k flutter eigenvalues of blade rows: structure, strips, p-k, tracking, boundaries (radians).";
+    bind_pk_result(m);
+    bind_boundary_result(m);
+    bind_mistuned_result(m);
 
     py::class_<tf::StructuralModel>(m, "StructuralModel", "Modal M, K, C (P x P); empty damping means C = 0.")
         .def(py::init([](const Eigen::MatrixXd& mass, const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
@@ -282,14 +460,14 @@ void bind_flutter(py::module_& m) {
                 py::gil_scoped_release release;
                 r = has_start ? tf::pk(model, ibpa, o, a, w0) : tf::pk(model, ibpa, o, a);
             }
-            return pk_to_dict(r);
+            return r;
         },
         py::arg("model"), py::arg("ibpa"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
         py::arg("secant") = true, py::arg("track") = true, py::arg("selection") = "frequency",
         py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
         py::arg("start_frequency") = py::none(),
         "p-k over the IBPAs (radians), optionally from given start frequencies (rad/s, NaN: the default "
-        "start); returns a dict of numpy arrays (see turboflutter.flutter.pk).");
+        "start); returns a PkResult (see turboflutter.flutter.pk).");
 
     m.def(
         "flutter_boundary",
@@ -319,17 +497,7 @@ void bind_flutter(py::module_& m) {
                 py::gil_scoped_release release;
                 r = tf::flutter_boundary(builder, values, ibpa, o, a);
             }
-            py::dict d;
-            d["parameter"] = r.parameter;
-            py::list sweep, crossings;
-            for (const auto& s : r.sweep) sweep.append(pk_to_dict(s));
-            for (const auto& c : r.crossings) crossings.append(crossing_to_dict(c));
-            d["sweep"] = sweep;
-            d["crossings"] = crossings;
-            d["converged"] = r.converged;
-            d["message"] = r.message;
-            d["critical_parameter"] = r.critical_parameter();
-            return d;
+            return r;
         },
         py::arg("model"), py::arg("parameter"), py::arg("values"), py::arg("ibpa"), py::arg("tol") = 1e-8,
         py::arg("max_iter") = 50, py::arg("secant") = true, py::arg("selection") = "frequency",
@@ -348,23 +516,19 @@ void bind_flutter(py::module_& m) {
                 py::gil_scoped_release release;
                 r = tf::mistuned_pk(rotor, o, a);
             }
-            tf::PkResult flat;  // reuse the (n_ibpa = 1, P = N*P) array conversion
-            flat.ibpa = {0.0};
-            flat.n_modes = r.n_blades * r.n_modes;
-            flat.n_strips = r.n_strips;
-            flat.roots = r.roots;
-            flat.converged = r.converged;
-            flat.iterations = r.iterations;
-            flat.residual = r.residual;
-            flat.message = r.message;
-            py::dict d = pk_to_dict(flat);
-            d["n_blades"] = r.n_blades;
-            d["n_modes"] = r.n_modes;
-            return d;
+            return r;
         },
         py::arg("blades"), py::arg("strips"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
         py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto");
 
+    m.def(
+        "track_sweep",
+        [](std::vector<tf::PkResult> results) {
+            tf::track_sweep(results);
+            return results;
+        },
+        py::arg("results"),
+        "Relabel a sweep of PkResults (same IBPAs and P) so that mode k follows its eigenvector; new results.");
     m.def("mac", &tf::mac, py::arg("a"), py::arg("b"));
     m.def("mac_matrix", &tf::mac_matrix, py::arg("reference"), py::arg("candidates"));
     m.def("assign_max", &tf::assign_max, py::arg("score"));

@@ -97,21 +97,33 @@ void bind_statespace(py::module_& m) {
 
     m.def("state_space", &ts::state_space, py::arg("model"), py::arg("fits"),
           "Assemble the state-space model from a BladeModel and one Roger fit per strip.");
-    m.def(
-        "state_space_roots",
-        [](const ts::StateSpaceModel& ss) {
-            const ts::StateSpaceRoots r = ts::state_space_roots(ss);
-            py::dict d;
-            d["eigenvalues"] = r.eigenvalues;
-            d["aeroelastic"] = r.aeroelastic;
-            d["damping_ratio"] = r.damping_ratio;
-            d["frequency_hz"] = r.frequency_hz;
-            d["modal_vectors"] = r.modal_vectors;
-            d["complete"] = r.complete;
-            d["message"] = r.message;
-            return d;
-        },
-        py::arg("model"), "Eigenvalues of a state-space model (dict).");
+    py::class_<ts::StateSpaceRoots>(m, "StateSpaceRoots", R"doc(Eigenvalues of a state-space model (read-only).
+
+Attributes
+----------
+eigenvalues : ndarray of complex
+    All eigenvalues of the state matrix [1/s].
+aeroelastic : ndarray of complex, shape (P,)
+    The oscillatory roots (Im > 0) assigned to the structural modes, by increasing frequency.
+damping_ratio, frequency_hz : ndarray, shape (P,)
+modal_vectors : ndarray of complex, shape (P, P)
+complete : bool
+    All P aeroelastic roots found.
+message : str
+)doc")
+        .def_readonly("eigenvalues", &ts::StateSpaceRoots::eigenvalues)
+        .def_readonly("aeroelastic", &ts::StateSpaceRoots::aeroelastic)
+        .def_readonly("damping_ratio", &ts::StateSpaceRoots::damping_ratio)
+        .def_readonly("frequency_hz", &ts::StateSpaceRoots::frequency_hz)
+        .def_readonly("modal_vectors", &ts::StateSpaceRoots::modal_vectors)
+        .def_readonly("complete", &ts::StateSpaceRoots::complete)
+        .def_readonly("message", &ts::StateSpaceRoots::message)
+        .def("__repr__", [](const ts::StateSpaceRoots& r) {
+            return py::str("StateSpaceRoots(n_eigenvalues={}, P={}, complete={})")
+                .format(r.eigenvalues.size(), r.aeroelastic.size(), r.complete);
+        });
+    m.def("state_space_roots", &ts::state_space_roots, py::arg("model"),
+          "Eigenvalues of a state-space model (a StateSpaceRoots).");
     m.def("free_response", &ts::free_response, py::arg("model"), py::arg("z0"), py::arg("times"),
           "Modal coordinates q(t) (P x n_times) from the initial state z0.");
 }

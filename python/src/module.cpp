@@ -11,6 +11,18 @@
 #include <turboflutter/core/version.hpp>
 
 #include <exception>
+#include <string>
+
+namespace turboflutter_py {
+// "stagger" -> "stagger<suffix>", "strips[2].stagger" -> "strips[2].stagger<suffix>", "ibpa[3]" -> "ibpa<suffix>[3]"
+std::string unit_name(const std::string& name, const char* suffix) {
+    if (name.empty()) return name;
+    const std::size_t dot = name.rfind('.');
+    std::size_t end = name.find('[', dot == std::string::npos ? 0 : dot);
+    if (end == std::string::npos) end = name.size();
+    return name.substr(0, end) + suffix + name.substr(end);
+}
+}  // namespace turboflutter_py
 
 namespace py = pybind11;
 
@@ -25,12 +37,33 @@ PYBIND11_MODULE(_core, m) {
     m.def("have_suitesparse", &turboflutter::have_suitesparse,
           "True when the library was built with SuiteSparse (UMFPACK: sparse forced-response solves).");
 
-    // turboflutter::InvalidArgument (a std::invalid_argument) -> ValueError, message kept.
+    // turboflutter::InvalidArgument -> turboflutter._core.InvalidArgument (a ValueError) with the
+    // attributes parameter, requirement, value; an angle (ArgumentUnit::Angle: value in radians,
+    // requirement in degrees) is restated in the Python API's units: "<name>_deg must be
+    // <requirement>, got <value in degrees>".
+    // (never destroyed: a static py::object would be released after the interpreter's finalisation)
+    static auto* invalid = new py::exception<turboflutter::InvalidArgument>(m, "InvalidArgument", PyExc_ValueError);
+    m.attr("InvalidArgument").attr("__doc__") =
+        "Invalid argument (a ValueError): .parameter names it, .requirement and .value (in the Python API's "
+        "units) restate the rule when known.";
     py::register_exception_translator([](std::exception_ptr p) {
         try {
             if (p) std::rethrow_exception(p);
         } catch (const turboflutter::InvalidArgument& e) {
-            PyErr_SetString(PyExc_ValueError, e.what());
+            std::string name = e.parameter(), message = e.what();
+            double value = e.value();
+            if (e.unit() != turboflutter::ArgumentUnit::None) {
+                const bool angle = e.unit() == turboflutter::ArgumentUnit::Angle;
+                name = turboflutter_py::unit_name(name, angle ? "_deg" : "_hz");
+                value *= angle ? 57.29577951308232 : 1.0 / 6.283185307179586;
+                message = e.prefix() + name + " must be " + e.requirement() + ", got " +
+                          turboflutter::detail::to_string_prec(value) + e.suffix();
+            }
+            py::object exc = py::handle(invalid->ptr())(message);  // an instance of the exception type
+            exc.attr("parameter") = name;
+            exc.attr("requirement") = e.requirement();
+            exc.attr("value") = e.structured() ? py::cast(value) : py::none();
+            PyErr_SetObject(invalid->ptr(), exc.ptr());
         }
     });
 

@@ -13,7 +13,7 @@ Examples
 (5, 5)
 """
 
-from ._core import __version__, have_suitesparse
+from ._core import InvalidArgument, __version__, have_suitesparse
 from . import cascade, energy, flutter, identification, rotor, statespace  # noqa: F401  (tf.energy.*, ...)
 from . import case  # noqa: F401,E402  (case files: tf.case.load, ...; imports xarray only to run)
 from .cascade import (
@@ -37,6 +37,7 @@ __all__ = [
     "rotor",
     "statespace",
     "have_suitesparse",
+    "InvalidArgument",
     "CascadeResult",
     "aero_matrix",
     "linsub",

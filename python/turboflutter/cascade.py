@@ -25,15 +25,13 @@ Rows and columns 3-4 are exactly zero where the acoustic waves are cut off
 from __future__ import annotations
 
 import math
-import numbers
 import os
-from dataclasses import dataclass
 from typing import Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _args, _core
 
 __all__ = [
     "CascadeResult",
@@ -49,153 +47,47 @@ _c = _core.cascade
 #: Names accepted by the ``kernel`` argument.
 KERNELS = ("auto", "smith", "whitehead")
 
-# --------------------------------------------------------------------------- input checking
-def _real(name: str, value) -> float:
-    """``value`` as a finite float, else ValueError naming ``name``."""
-    if isinstance(value, (bool, np.bool_)):
-        raise ValueError(f"{name} must be a finite real number, got {value!r}")
-    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
-        value = value[()]
-    if not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a finite real number, got {type(value).__name__} {value!r}")
-    x = float(value)
-    if not math.isfinite(x):
-        raise ValueError(f"{name} must be a finite real number, got {x!r}")
-    return x
-
-
-def _check(ok: bool, name: str, allowed: str, value) -> None:
-    if not ok:
-        raise ValueError(f"{name} must be {allowed}, got {value!r}")
-
-
-def _flow(gap_chord, stagger_deg, mach) -> Tuple[float, float, float]:
-    s = _real("gap_chord", gap_chord)
-    _check(s > 0.0, "gap_chord", "> 0 (gap-to-chord ratio s/c)", s)
-    th = _real("stagger_deg", stagger_deg)
-    _check(abs(th) < 90.0, "stagger_deg", "in (-90, 90) degrees", th)
-    m = _real("mach", mach)
-    _check(0.0 <= m < 1.0, "mach", "in [0, 1) (subsonic)", m)
-    return s, th, m
-
-
-def _frequency(value, name: str = "reduced_frequency") -> float:
-    lam = _real(name, value)
-    _check(lam >= 0.0, name, ">= 0 (lambda = omega c / U)", lam)
-    return lam
-
-
-def _n_points(value) -> int:
-    """C++ convention: 0 selects the converged default."""
-    if value is None:
-        return 0
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        if isinstance(value, numbers.Real) and math.isfinite(float(value)) and float(value).is_integer():
-            value = int(value)
-        else:
-            raise ValueError(f"n_points must be None or an integer >= 2, got {value!r}")
-    n = int(value)
-    _check(n >= 2, "n_points", "None or an integer >= 2", n)
-    return n
-
-
-def _kernel(value):
-    if not isinstance(value, str) or value.lower() not in KERNELS:
-        raise ValueError(f"kernel must be one of {', '.join(repr(k) for k in KERNELS)}, got {value!r}")
-    return _c.parse_kernel(value.lower())
-
-
+# --------------------------------------------------------------------------- conversion
 def _wrap_deg(sigma_deg: float) -> float:
-    """Exact wrap to (-180, 180] in degrees."""
+    """Exact wrap to (-180, 180] in degrees (sigma + 360 gives bit-identical results); NaN and
+    infinities pass unchanged (C++ refuses them)."""
+    if not math.isfinite(sigma_deg):
+        return sigma_deg
     w = math.remainder(sigma_deg, 360.0)
     return 180.0 if w == -180.0 else w
 
 
+def _ibpa(ibpa_deg, name: str = "ibpa_deg") -> float:
+    """An IBPA [deg] as radians, wrapped exactly in degrees first."""
+    if ibpa_deg is None:
+        raise _args.ArgumentTypeError(f"{name} must be given (a real number), got None")
+    return math.radians(_wrap_deg(_args.real(ibpa_deg, name)))
+
+
 def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel,
             grid_base=False):
-    """CascadeParams from the user-facing arguments; only a grid's base (``grid_base``) leaves
-    the reduced frequency and IBPA unset (the grid fills them in)."""
-    s, th, m = _flow(gap_chord, stagger_deg, mach)
+    """CascadeParams from the user-facing arguments (converted only; CascadeParams::validate and
+    the solver check them); a grid's base (``grid_base``) leaves the reduced frequency and IBPA
+    unset (the grid fills them in)."""
     p = _c.CascadeParams()
-    p.gap_chord = s
-    p.stagger = math.radians(th)
-    p.mach = m
+    p.gap_chord = _args.real(gap_chord, "gap_chord")
+    p.stagger = _args.angle(stagger_deg, "stagger_deg")
+    p.mach = _args.real(mach, "mach")
     if not grid_base:
-        for name, v in (("reduced_frequency", reduced_frequency), ("ibpa_deg", ibpa_deg)):
-            if v is None:
-                raise ValueError(f"{name} must be given (a finite real number), got None")
-    p.reduced_frequency = 0.0 if reduced_frequency is None else _frequency(reduced_frequency)
-    p.ibpa = 0.0 if ibpa_deg is None else math.radians(_wrap_deg(_real("ibpa_deg", ibpa_deg)))
-    p.n_points = _n_points(n_points)
-    p.pitch_axis = _real("pitch_axis", pitch_axis)
-    p.kernel = _kernel(kernel)
+        if reduced_frequency is None:
+            raise _args.ArgumentTypeError("reduced_frequency must be given (a real number), got None")
+        p.reduced_frequency = _args.real(reduced_frequency, "reduced_frequency")
+        p.ibpa = _ibpa(ibpa_deg)
+    p.n_points = _args.n_points(n_points)
+    p.pitch_axis = _args.real(pitch_axis, "pitch_axis")
+    p.kernel = _c.parse_kernel(_args.text(kernel, "kernel").lower())
     return p
 
 
-def _reraise_with_degrees(err: ValueError, gap_chord, stagger_deg, mach, reduced_frequency):
-    """Add the resonance IBPAs in degrees to a resonance error of the core."""
-    msg = str(err)
-    if "resonan" in msg.lower() and "deg" not in msg:
-        try:
-            lo, hi = resonance_ibpa_deg(gap_chord, stagger_deg, mach, reduced_frequency)
-            msg = f"{msg} (ibpa_deg at an acoustic resonance; resonance IBPAs {lo:.10g} and {hi:.10g} degrees)"
-        except ValueError:
-            pass
-    return ValueError(msg)
-
-
-def _real_array(name: str, value) -> Tuple[np.ndarray, Tuple[int, ...]]:
-    """A scalar or 1-D array of finite reals as a 1-D float64 array, and its original shape."""
-    if isinstance(value, (str, bytes)):
-        raise ValueError(f"{name} must be a real scalar or a 1-D array of finite reals, got {value!r}")
-    try:
-        a = np.asarray(value)
-    except Exception as exc:  # ragged sequences and the like
-        raise ValueError(f"{name} must be a real scalar or a 1-D array of finite reals: {exc}") from None
-    if a.dtype.kind not in "iuf":
-        raise ValueError(f"{name} must be a real scalar or a 1-D array of finite reals, got dtype {a.dtype}")
-    if a.ndim > 1:
-        raise ValueError(f"{name} must be a real scalar or a 1-D array, got an array of shape {a.shape}")
-    shape = a.shape
-    a = np.ascontiguousarray(a, dtype=np.float64).reshape(-1)
-    bad = np.flatnonzero(~np.isfinite(a))
-    if bad.size:
-        raise ValueError(f"{name} must be finite, got {a[bad[0]]!r} at index {int(bad[0])}")
-    return a, shape
-
-
 # --------------------------------------------------------------------------- results
-@dataclass(frozen=True)
-class CascadeResult:
-    """Result of one cascade solve (:func:`linsub`).
-
-    Attributes
-    ----------
-    coefficients : numpy.ndarray
-        complex128 array of shape (5, 5), LINSUB's coefficient matrix (see the module docstring
-        for the order of rows and columns and their normalisation).
-    waves_propagate : bool
-        True when the r = 0 acoustic waves propagate (IBPA between the two resonances); else rows
-        and columns 3-4 of `coefficients` are exactly zero.
-    resonance_ibpa_deg : tuple of float
-        The two acoustic-resonance IBPAs (lower, upper) in degrees.
-    n_points : int
-        Number of collocation points used.
-    kernel : str
-        Kernel actually used: ``"smith"`` or ``"whitehead"``.
-    series_terms : int
-        Kernel series terms evaluated (all matrix entries together).
-    truncation_error : float
-        Estimated relative truncation error of the kernel entries.
-    """
-
-    coefficients: np.ndarray
-    waves_propagate: bool
-    resonance_ibpa_deg: Tuple[float, float]
-    n_points: int
-    kernel: str
-    series_terms: int
-    truncation_error: float
+#: Result of :func:`linsub` (bound C++ class, read-only; attributes in its docstring).
+CascadeResult = _c.CascadeResult
+CascadeResult.__module__ = __name__
 
 
 # --------------------------------------------------------------------------- API
@@ -266,20 +158,9 @@ def linsub(
     ((5, 5), dtype('complex128'))
     """
     p = _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel)
-    p.series_tol = _real("series_tol", series_tol)
-    try:
-        res = _c.linsub(p)
-    except ValueError as err:
-        raise _reraise_with_degrees(err, gap_chord, stagger_deg, mach, reduced_frequency) from None
-    return CascadeResult(
-        coefficients=np.array(res.coefficients, dtype=np.complex128, order="C"),
-        waves_propagate=bool(res.waves_propagate),
-        resonance_ibpa_deg=(math.degrees(res.resonance_ibpa_lower), math.degrees(res.resonance_ibpa_upper)),
-        n_points=int(res.n_points),
-        kernel=_c.kernel_name(res.kernel_used),
-        series_terms=int(res.series_terms),
-        truncation_error=float(res.truncation_error),
-    )
+    p.series_tol = _args.real(series_tol, "series_tol")
+    res = _c.linsub(p)
+    return res
 
 
 def linsub_grid(
@@ -337,26 +218,12 @@ def linsub_grid(
     (7, 2, 5, 5)
     """
     base = _params(gap_chord, stagger_deg, mach, None, None, n_points, pitch_axis, kernel, grid_base=True)
-    lam, lam_shape = _real_array("reduced_frequency", reduced_frequency)
-    bad = np.flatnonzero(lam < 0.0)
-    if bad.size:
-        raise ValueError(f"reduced_frequency must be >= 0, got {lam[bad[0]]!r} at index {int(bad[0])}")
-    sig, sig_shape = _real_array("ibpa_deg", ibpa_deg)
-    sig_rad = [math.radians(_wrap_deg(float(x))) for x in sig]
-    if threads is None:
-        nthreads = max(1, min(os.cpu_count() or 1, 64))
-    else:
-        if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, numbers.Integral):
-            raise ValueError(f"threads must be None or an integer in [1, 256], got {threads!r}")
-        nthreads = int(threads)
-        _check(1 <= nthreads <= 256, "threads", "None or an integer in [1, 256]", nthreads)
-    if lam.size == 0 or sig.size == 0:
-        out = np.zeros((sig.size, lam.size, 5, 5), dtype=np.complex128)
-    else:
-        try:
-            out = _c.linsub_grid(base, sig_rad, lam.tolist(), nthreads)
-        except ValueError as err:
-            raise ValueError(f"linsub_grid: {err}") from None
+    lam = _args.real_array(reduced_frequency, "reduced_frequency", ndim=(0, 1))
+    sig = _args.real_array(ibpa_deg, "ibpa_deg", ndim=(0, 1))
+    lam_shape, sig_shape = lam.shape, sig.shape
+    sig_rad = [math.radians(_wrap_deg(float(x))) for x in sig.reshape(-1)]
+    nthreads = max(1, min(os.cpu_count() or 1, 64)) if threads is None else _args.integer(threads, "threads")
+    out = _c.linsub_grid(base, sig_rad, lam.reshape(-1).tolist(), nthreads)
     return out.reshape(sig_shape + lam_shape + (5, 5))
 
 
@@ -398,10 +265,7 @@ def aero_matrix(
         As :func:`linsub`.
     """
     p = _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel)
-    try:
-        h = _c.aero_matrix(p)
-    except ValueError as err:
-        raise _reraise_with_degrees(err, gap_chord, stagger_deg, mach, reduced_frequency) from None
+    h = _c.aero_matrix(p)
     return np.array(h, dtype=np.complex128, order="C")
 
 
@@ -425,7 +289,6 @@ def resonance_ibpa_deg(gap_chord: float, stagger_deg: float, mach: float, reduce
     ValueError
         For an input out of range, NaN, infinite or of the wrong type.
     """
-    s, th, m = _flow(gap_chord, stagger_deg, mach)
-    lam = _frequency(reduced_frequency)
-    lo, hi = _c.resonance_ibpa(s, math.radians(th), m, lam)
+    lo, hi = _c.resonance_ibpa(_args.real(gap_chord, "gap_chord"), _args.angle(stagger_deg, "stagger_deg"),
+                               _args.real(mach, "mach"), _args.real(reduced_frequency, "reduced_frequency"))
     return (math.degrees(lo), math.degrees(hi))

@@ -31,13 +31,12 @@ real signals (``method="integrate"``), an independent route.
 
 from __future__ import annotations
 
-import numbers
 from typing import Optional, Union
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _args, _core
 
 __all__ = [
     "MODES",
@@ -59,85 +58,17 @@ _MODE_ALIASES = {"plunge": "plunge", "pitch": "pitch", "bending": "plunge", "tor
 FloatOrArray = Union[float, np.ndarray]
 
 
-# --------------------------------------------------------------------------- input checking
-def _mode(mode) -> str:
-    if not isinstance(mode, str) or mode.lower() not in _MODE_ALIASES:
-        raise ValueError(f'mode must be "plunge" or "pitch" (also "bending" or "torsion"), got {mode!r}')
-    return _MODE_ALIASES[mode.lower()]
-
-
-def _finite_array(name: str, value, kinds: str, dtype, what: str) -> np.ndarray:
-    """``value`` as a finite array of ``dtype`` (numpy kinds ``kinds``), else ValueError naming ``name``."""
-    if isinstance(value, (str, bytes)) or value is None:
-        raise ValueError(f"{name} must be {what}, got {value!r}")
-    try:
-        a = np.asarray(value)
-    except Exception as exc:
-        raise ValueError(f"{name} must be {what}: {exc}") from None
-    if a.dtype.kind == "b" or a.dtype.kind not in kinds:
-        raise ValueError(f"{name} must be {what}, got dtype {a.dtype}")
-    a = a.astype(dtype)
-    bad = ~np.isfinite(a)
-    if bad.any():
-        raise ValueError(f"{name} must be finite, got {a[bad].flat[0]!r}")
-    return a
-
-
-def _real(name: str, value) -> np.ndarray:
-    """``value`` as a float64 array of finite reals, else ValueError naming ``name``."""
-    return _finite_array(name, value, "iuf", np.float64, "a finite real number or array")
-
-
-def _complex(name: str, value) -> np.ndarray:
-    return _finite_array(name, value, "iufc", np.complex128, "a finite (complex) amplitude or array")
-
-
-def _check(ok, name: str, allowed: str, values: np.ndarray) -> None:
-    ok = np.asarray(ok)
-    if not ok.all():
-        raise ValueError(f"{name} must be {allowed}, got {np.asarray(values)[~ok].flat[0]!r}")
-
-
-def _flow(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis):
-    s = _real("gap_chord", gap_chord)
-    _check(s > 0.0, "gap_chord", "> 0 (gap-to-chord ratio s/c)", s)
-    th = _real("stagger_deg", stagger_deg)
-    _check(np.abs(th) < 90.0, "stagger_deg", "in (-90, 90) degrees", th)
-    m = _real("mach", mach)
-    _check((m >= 0.0) & (m < 1.0), "mach", "in [0, 1) (subsonic)", m)
-    lam = _real("reduced_frequency", reduced_frequency)
-    _check(lam >= 0.0, "reduced_frequency", ">= 0 (lambda = omega c / U)", lam)
-    sig = _real("ibpa_deg", ibpa_deg)
-    x = _real("pitch_axis", pitch_axis)
-    return s, th, m, lam, sig, x
+# --------------------------------------------------------------------------- conversion
+def _mode(mode):
+    """``mode`` as the C++ enum (C++ checks the name; case-insensitive)."""
+    return _e.parse_mode(_args.text(mode, "mode").lower())
 
 
 def _wrap_deg(sig: np.ndarray) -> np.ndarray:
-    """Exact wrap to (-180, 180] degrees (sigma + 360 gives bit-identical results)."""
+    """Exact wrap to (-180, 180] degrees (sigma + 360 gives bit-identical results; NaN and
+    infinities pass to C++, which refuses them)."""
     w = np.mod(sig, 360.0)
-    return np.where(w > 180.0, w - 360.0, w)
-
-
-def _n_points(value) -> int:
-    if value is None:
-        return 0
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"n_points must be None or an integer >= 2, got {value!r}")
-    if int(value) < 2:
-        raise ValueError(f"n_points must be None or an integer >= 2, got {value!r}")
-    return int(value)
-
-
-def _threads(value) -> int:
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral) or not 1 <= int(value) <= 256:
-        raise ValueError(f"threads must be an integer in [1, 256], got {value!r}")
-    return int(value)
-
-
-def _kernel(value) -> str:
-    if not isinstance(value, str) or value.lower() not in ("auto", "smith", "whitehead"):
-        raise ValueError(f"kernel must be one of 'auto', 'smith', 'whitehead', got {value!r}")
-    return value.lower()
+    return np.where(np.isfinite(sig), np.where(w > 180.0, w - 360.0, w), sig)
 
 
 def _out(a: np.ndarray, shape) -> FloatOrArray:
@@ -145,32 +76,24 @@ def _out(a: np.ndarray, shape) -> FloatOrArray:
     return float(a) if a.ndim == 0 else a
 
 
-def _resonance_note(err: ValueError, s, th, m, lam) -> ValueError:
-    msg = str(err)
-    if "resonan" in msg.lower() and "resonance IBPAs" not in msg:
-        try:
-            from .cascade import resonance_ibpa_deg
-
-            lo, hi = resonance_ibpa_deg(float(s.flat[0]), float(th.flat[0]), float(m.flat[0]), float(lam.flat[0]))
-            if s.size == th.size == m.size == lam.size == 1:
-                msg += f" (resonance IBPAs {lo:.10g} and {hi:.10g} degrees)"
-        except Exception:  # pragma: no cover - best effort only
-            pass
-    return ValueError(msg)
+def _solver(n_points, kernel, threads):
+    return _args.n_points(n_points), _args.text(kernel, "kernel").lower(), _args.integer(threads, "threads")
 
 
-def _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis, *extra):
-    """Broadcast the cascade arguments (and extra arrays); flat C++ inputs and the result shape."""
-    s, th, m, lam, sig, x = _flow(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis)
-    try:
-        arrays = np.broadcast_arrays(s, th, m, lam, sig, x, *extra)
-    except ValueError as exc:
-        raise ValueError(f"arguments cannot be broadcast together: {exc}") from None
-    shape = arrays[0].shape
-    flat = [np.ascontiguousarray(a).reshape(-1) for a in arrays]
+def _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis, **extra):
+    """The cascade arguments (and complex ``extra`` arrays) converted and broadcast: the result
+    shape and the flat arrays for C++ (stagger and IBPA in radians)."""
+    named = [("gap_chord", _args.real_array(gap_chord, "gap_chord")),
+             ("stagger_deg", _args.real_array(stagger_deg, "stagger_deg")),
+             ("mach", _args.real_array(mach, "mach")),
+             ("reduced_frequency", _args.real_array(reduced_frequency, "reduced_frequency")),
+             ("ibpa_deg", _args.real_array(ibpa_deg, "ibpa_deg")),
+             ("pitch_axis", _args.real_array(pitch_axis, "pitch_axis"))]
+    named += [(k, _args.complex_array(v, k)) for k, v in extra.items()]
+    shape, flat = _args.broadcast(named)
     flat[1] = np.deg2rad(flat[1])
     flat[4] = np.deg2rad(_wrap_deg(flat[4]))
-    return shape, flat, (s, th, m, lam)
+    return shape, flat
 
 
 # --------------------------------------------------------------------------- cascade API
@@ -238,13 +161,9 @@ def aerodynamic_damping(
     (36,)
     """
     md = _mode(mode)
-    n_pts, kern, nthr = _n_points(n_points), _kernel(kernel), _threads(threads)
-    shape, f, raw = _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis)
-    try:
-        out = _e.damping_sweep(*f, _e.parse_mode(md), n_pts, kern, nthr)
-    except ValueError as err:
-        raise _resonance_note(err, *raw) from None
-    return _out(out, shape)
+    n_pts, kern, nthr = _solver(n_points, kernel, threads)
+    shape, f = _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis)
+    return _out(_e.damping_sweep(*f, md, n_pts, kern, nthr), shape)
 
 
 def work_per_cycle(
@@ -300,15 +219,10 @@ def work_per_cycle(
     >>> cw.shape
     (2,)
     """
-    n_pts, kern, nthr = _n_points(n_points), _kernel(kernel), _threads(threads)
-    y = _complex("plunge", plunge)
-    t = _complex("pitch", pitch)
-    shape, f, raw = _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis, y, t)
-    try:
-        out = _e.work_sweep(*f[:6], f[6].astype(np.complex128), f[7].astype(np.complex128), n_pts, kern, nthr)
-    except ValueError as err:
-        raise _resonance_note(err, *raw) from None
-    return _out(out, shape)
+    n_pts, kern, nthr = _solver(n_points, kernel, threads)
+    shape, f = _sweep_args(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, pitch_axis,
+                           plunge=plunge, pitch=pitch)
+    return _out(_e.work_sweep(*f, n_pts, kern, nthr), shape)
 
 
 def mode_damping(
@@ -347,12 +261,12 @@ def mode_damping(
         As :func:`work_per_cycle`, for an unknown ``reference`` and where the reference
         amplitude is zero.
     """
-    ref = _mode(reference)
-    a = _complex(ref, plunge if ref == "plunge" else pitch)
+    ref = _e.mode_name(_mode(reference))
+    a = _args.complex_array(plunge if ref == "plunge" else pitch, ref)
     if (a == 0).any():
         raise ValueError(f"{ref} amplitude must be non-zero for a damping normalised by the {ref} amplitude, got 0")
     cw = work_per_cycle(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, plunge, pitch, pitch_axis, **solver)
-    return _out(-np.asarray(cw) / (np.pi * np.abs(a) ** 2), np.broadcast(np.asarray(cw), a).shape)
+    return damping_from_work(cw, np.abs(a))
 
 
 def damping_from_work(work: ArrayLike, amplitude: ArrayLike) -> FloatOrArray:
@@ -374,48 +288,37 @@ def damping_from_work(work: ArrayLike, amplitude: ArrayLike) -> FloatOrArray:
     ValueError
         For non-finite values or a zero amplitude.
     """
-    w = _real("work", work)
-    a = np.abs(_complex("amplitude", amplitude))
-    if (a == 0).any():
-        raise ValueError("amplitude must be finite and non-zero, got 0")
-    w, a = np.broadcast_arrays(w, a)
-    return _out(-w / (np.pi * a**2), w.shape)
+    shape, (w, a) = _args.broadcast([("work", _args.real_array(work, "work")),
+                                     ("amplitude", np.abs(_args.complex_array(amplitude, "amplitude")))])
+    return _out([_e.damping_from_work(wi, ai) for wi, ai in zip(w.tolist(), a.tolist())], shape)
 
 
 # --------------------------------------------------------------------------- given coefficients
 def _blocks(coefficients) -> tuple:
     """(..., 2, 2) or (..., 5, 5) complex array -> (batch shape, (n, 4) blocks array)."""
-    try:
-        c = np.asarray(coefficients)
-    except Exception as exc:
-        raise ValueError(f"coefficients must be a complex array of shape (..., 2, 2) or (..., 5, 5): {exc}") from None
-    if c.dtype.kind not in "iufc" or c.ndim < 2 or c.shape[-2:] not in ((2, 2), (5, 5)):
-        raise ValueError(
-            f"coefficients must be a complex array of shape (..., 2, 2) or (..., 5, 5), got shape {c.shape}"
-        )
-    b = c[..., :2, :2].astype(np.complex128)
-    if not np.isfinite(b).all():
-        raise ValueError("coefficients must be finite (in the motion block [..., :2, :2])")
+    what = "a complex array of shape (..., 2, 2) or (..., 5, 5)"
+    c = _args.complex_array(coefficients, "coefficients", what=what)
+    if c.ndim < 2 or c.shape[-2:] not in ((2, 2), (5, 5)):
+        raise ValueError(f"coefficients must be {what}, got shape {c.shape}")
+    b = c[..., :2, :2]
     return b.shape[:-2], b
 
 
 def _coefficient_setup(coefficients, reduced_frequency, pitch_axis, coefficient_axis, *extra):
     bshape, b = _blocks(coefficients)
-    lam = _real("reduced_frequency", reduced_frequency)
-    _check(lam >= 0.0, "reduced_frequency", ">= 0 (lambda = omega c / U)", lam)
-    x = _real("pitch_axis", pitch_axis)
-    x0 = x if coefficient_axis is None else _real("coefficient_axis", coefficient_axis)
-    try:
-        shape = np.broadcast_shapes(bshape, lam.shape, x.shape, x0.shape, *(e.shape for e in extra))
-    except ValueError as exc:
-        raise ValueError(f"arguments cannot be broadcast together: {exc}") from None
+    lam = _args.real_array(reduced_frequency, "reduced_frequency")
+    x = _args.real_array(pitch_axis, "pitch_axis")
+    x0 = x if coefficient_axis is None else _args.real_array(coefficient_axis, "coefficient_axis")
+    named = [("coefficients", np.empty(bshape)), ("reduced_frequency", lam), ("pitch_axis", x),
+             ("coefficient_axis", x0)] + [(k, e) for k, e in extra]
+    shape, _ = _args.broadcast(named)
     n = int(np.prod(shape, dtype=np.int64))
     blocks = np.ascontiguousarray(np.broadcast_to(b, shape + (2, 2)).reshape(n, 4))
 
     def flat(a, dtype=np.float64):
         return np.ascontiguousarray(np.broadcast_to(a, shape).reshape(n), dtype=dtype)
 
-    return shape, blocks, flat(lam), flat(x), flat(x0), [flat(e, np.complex128) for e in extra]
+    return shape, blocks, flat(lam), flat(x), flat(x0), [flat(e, np.complex128) for _, e in extra]
 
 
 def damping_from_coefficients(
@@ -461,7 +364,7 @@ def damping_from_coefficients(
     """
     md = _mode(mode)
     shape, blocks, lam, x, x0, _ = _coefficient_setup(coefficients, reduced_frequency, pitch_axis, coefficient_axis)
-    return _out(_e.damping_blocks(blocks, lam, _e.parse_mode(md), x, x0), shape)
+    return _out(_e.damping_blocks(blocks, lam, md, x, x0), shape)
 
 
 def work_per_cycle_from_coefficients(
@@ -499,17 +402,16 @@ def work_per_cycle_from_coefficients(
     ValueError
         For a wrong shape, non-finite entries or amplitudes, an unknown ``method``, ``n_steps < 3``.
     """
-    if method not in ("closed", "integrate"):
+    if _args.text(method, "method") not in ("closed", "integrate"):
         raise ValueError(f'method must be "closed" or "integrate", got {method!r}')
-    if method == "integrate":
-        if isinstance(n_steps, (bool, np.bool_)) or not isinstance(n_steps, numbers.Integral) or n_steps < 3:
-            raise ValueError(f"n_steps must be an integer >= 3, got {n_steps!r}")
-    y = _complex("plunge", plunge)
-    t = _complex("pitch", pitch)
+    steps = 0 if method == "closed" else _args.integer(n_steps, "n_steps")
+    if method == "integrate" and steps == 0:  # 0 is the binding's "closed form"
+        raise ValueError("n_steps must be >= 3, got 0")
+    y = _args.complex_array(plunge, "plunge")
+    t = _args.complex_array(pitch, "pitch")
     shape, blocks, lam, x, x0, (yf, tf_) = _coefficient_setup(
-        coefficients, reduced_frequency, pitch_axis, coefficient_axis, y, t
+        coefficients, reduced_frequency, pitch_axis, coefficient_axis, ("plunge", y), ("pitch", t)
     )
-    steps = 0 if method == "closed" else int(n_steps)
     return _out(_e.work_per_cycle_blocks(blocks, lam, yf, tf_, x, x0, steps), shape)
 
 

@@ -26,11 +26,11 @@ True
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from typing import Callable, List, Optional, Sequence, Union
 
 import numpy as np
 
+from . import _args
 from ._core import flutter as _c
 
 __all__ = [
@@ -62,74 +62,19 @@ __all__ = [
 ]
 
 
-def _deg2rad(x):
-    return np.deg2rad(np.asarray(x, dtype=float))
-
-
-def _real(x, name):
-    """A real scalar as float, with a ValueError naming the field (None, text, bool, arrays, or a
-    complex value with a non-zero imaginary part)."""
-    bad = ValueError(f"{name} must be a real number, got {x!r}")
-    if x is None or isinstance(x, (str, bytes, bool, np.bool_)):
-        raise bad
-    try:
-        a = np.asarray(x)
-    except Exception:
-        raise bad from None
-    if a.ndim != 0 or a.dtype.kind not in "iufc":
-        raise bad
-    if a.dtype.kind == "c":
-        if a.imag != 0:
-            raise bad
-        a = a.real
-    return float(a)
-
-
-def _int(x, name, lo, hi=2**31 - 1):
-    """An integer option in [lo, hi] (a float is accepted only when it is integral)."""
-    v = _real(x, name)
-    if not (np.isfinite(v) and v == int(v)):
-        raise ValueError(f"{name} must be an integer, got {x!r}")
-    if not lo <= int(v) <= hi:
-        raise ValueError(f"{name} must be in [{lo}, {hi}], got {int(v)}")
-    return int(v)
-
-
-def _numeric(x, name, what):
-    """np.asarray(x) as float64 when it holds real numbers (complex ones with zero imaginary
-    parts), else a ValueError naming the field."""
-    try:
-        a = np.asarray(x)
-    except Exception:
-        raise ValueError(f"{name} must be {what}, got {type(x).__name__}") from None
-    if a.dtype.kind == "c":
-        if np.any(np.imag(a) != 0):
-            raise ValueError(f"{name} must be real, got complex entries")
-        a = np.real(a)
-    elif a.dtype.kind not in "iuf":
-        raise ValueError(f"{name} must be {what}, got {x!r}" if a.ndim == 0 else
-                         f"{name} must be {what}, got an array of dtype {a.dtype}")
-    return np.asarray(a, dtype=float)
+def _ibpa_rad(ibpa_deg):
+    """IBPAs [deg], a scalar or a sequence, as a list of radians (C++ checks each is finite)."""
+    if ibpa_deg is None:
+        raise _args.ArgumentTypeError("ibpa_deg must be given (IBPAs in degrees), got None")
+    return list(_args.angle_array(ibpa_deg, "ibpa_deg", ndim=(0, 1)).ravel())
 
 
 def _matrix(x, name):
-    """A real (P, P)-shaped float array (ValueError for None, text, complex entries or more than 2
-    dimensions)."""
-    a = np.atleast_2d(_numeric(x, name, "a real (P, P) matrix"))
+    """A real matrix (a scalar is 1 x 1; C++ checks the shape against P)."""
+    a = np.atleast_2d(_args.real_array(x, name, what="a real (P, P) matrix"))
     if a.ndim != 2:
-        raise ValueError(f"{name} must be a (P, P) matrix, got shape {a.shape}")
+        raise _args.ArgumentTypeError(f"{name} must be a (P, P) matrix, got shape {a.shape}")
     return a
-
-
-def _ibpa_rad(ibpa_deg):
-    """IBPAs [deg] -> 1-D radians, each finite (ValueError naming the entry)."""
-    if ibpa_deg is None:
-        raise ValueError("ibpa_deg must be given (IBPAs in degrees)")
-    a = np.atleast_1d(_numeric(ibpa_deg, "ibpa_deg", "real numbers [deg]")).ravel()
-    bad = np.flatnonzero(~np.isfinite(a))
-    if bad.size:
-        raise ValueError(f"ibpa_deg[{bad[0]}] must be finite [deg], got {a[bad[0]]}")
-    return np.deg2rad(a)
 
 
 class Strip:
@@ -172,27 +117,21 @@ class Strip:
     def __init__(self, chord, span, stagger_deg, mach, velocity, density, mode_shape, gap_chord=None,
                  pitch_axis=0.5, radius=None, n_blades=None):
         c = _c.Strip()
-        c.chord = _real(chord, "strip.chord")
-        c.span = _real(span, "strip.span")
+        c.chord = _args.real(chord, "strip.chord")
+        c.span = _args.real(span, "strip.span")
         if gap_chord is None:
             if radius is None or n_blades is None:
-                raise ValueError("strip.gap_chord must be given, or radius and n_blades (s = 2 pi r / N)")
-            gap_chord = _c.gap_chord_from_radius(_real(radius, "strip.radius"), _int(n_blades, "strip.n_blades", 1),
-                                                 c.chord)
-        c.gap_chord = _real(gap_chord, "strip.gap_chord")
-        st = _real(stagger_deg, "strip.stagger_deg")
-        if np.isfinite(st) and not abs(st) < 90.0:
-            raise ValueError(f"strip.stagger_deg must be in (-90, 90) deg, got {st}")
-        c.stagger = float(np.deg2rad(st))
-        c.mach = _real(mach, "strip.mach")
-        c.velocity = _real(velocity, "strip.velocity")
-        c.density = _real(density, "strip.density")
-        c.pitch_axis = _real(pitch_axis, "strip.pitch_axis")
-        u = _matrix(mode_shape, "strip.mode_shape")
-        if u.shape[0] != 2:
-            raise ValueError(f"strip.mode_shape must have shape (2, P), got {np.shape(mode_shape)}")
-        c.mode_shape = u
-        c.radius = 0.0 if radius is None else _real(radius, "strip.radius")
+                raise _args.ArgumentTypeError("strip.gap_chord must be given, or radius and n_blades (s = 2 pi r / N)")
+            gap_chord = _c.gap_chord_from_radius(_args.real(radius, "strip.radius"),
+                                                 _args.integer(n_blades, "strip.n_blades"), c.chord)
+        c.gap_chord = _args.real(gap_chord, "strip.gap_chord")
+        c.stagger = _args.angle(stagger_deg, "strip.stagger_deg")
+        c.mach = _args.real(mach, "strip.mach")
+        c.velocity = _args.real(velocity, "strip.velocity")
+        c.density = _args.real(density, "strip.density")
+        c.pitch_axis = _args.real(pitch_axis, "strip.pitch_axis")
+        c.mode_shape = _matrix(mode_shape, "strip.mode_shape")
+        c.radius = _args.optional_real(radius, "strip.radius", 0.0)
         c.validate(-1, -1)
         self._c = c
 
@@ -244,13 +183,7 @@ class BladeModel:
         m = _matrix(mass, "mass")
         k = _matrix(stiffness, "stiffness")
         d = np.zeros((0, 0)) if damping is None else _matrix(damping, "damping")
-        if strips is None or isinstance(strips, (str, bytes, Strip)) or not hasattr(strips, "__iter__"):
-            raise ValueError(f"strips must be a sequence of turboflutter.flutter.Strip, got {type(strips).__name__}")
-        core_strips = []
-        for i, s in enumerate(strips):
-            if not isinstance(s, Strip):
-                raise ValueError(f"strips[{i}] must be a turboflutter.flutter.Strip, got {type(s).__name__}")
-            core_strips.append(s._c)
+        core_strips = [x._c for x in _args.instances(strips, "strips", Strip)]
         self._c = _build_blade(m, k, d, core_strips)
 
     @classmethod
@@ -293,11 +226,11 @@ class StructuralTable:
     """
 
     def __init__(self, rpm, mass, stiffness, damping=None):
-        rpm = np.atleast_1d(np.asarray(rpm, dtype=float))
+        rpm = _args.real_array(rpm, "rpm", ndim=(0, 1)).reshape(-1)
         n = rpm.size
 
         def per_speed(a, name):
-            a = np.asarray(a, dtype=float)
+            a = _args.real_array(a, name, what="a real (P, P) or (n, P, P) array")
             if a.ndim == 2:
                 return [a] * n
             if a.ndim != 3 or a.shape[0] != n:
@@ -315,27 +248,28 @@ class StructuralTable:
 
     def at(self, rpm: float):
         """Interpolated ``(mass, stiffness, damping)`` at ``rpm`` (damping None if not tabulated)."""
-        s = self._c.at(float(rpm))
+        s = self._c.at(_args.real(rpm, "rpm"))
         return (np.array(s.mass), np.array(s.stiffness), np.array(s.damping) if s.damping.size else None)
 
 
 def _rotor_params(radius, span, chord, stagger_deg, n_blades, inflow_mach, temperature, density, rpm,
                   mode_shapes, flow_angle_deg=0.0, pitch_axis=0.5, gamma=1.4, gas_constant=287.0):
     p = _c.RotorStripsParams()
-    p.radius = list(np.atleast_1d(np.asarray(radius, dtype=float)))
-    p.span = list(np.atleast_1d(np.asarray(span, dtype=float)))
-    p.chord = list(np.atleast_1d(np.asarray(chord, dtype=float)))
-    p.stagger = list(np.atleast_1d(_deg2rad(stagger_deg)))
-    p.n_blades = int(n_blades)
-    p.inflow_mach = float(inflow_mach)
-    p.flow_angle = float(np.deg2rad(flow_angle_deg))
-    p.temperature = float(temperature)
-    p.density = float(density)
-    p.rpm = float(rpm)
-    p.pitch_axis = float(pitch_axis)
-    p.gamma = float(gamma)
-    p.gas_constant = float(gas_constant)
-    u = np.asarray(mode_shapes, dtype=float)
+    vector = lambda x, name: list(_args.real_array(x, name, ndim=(0, 1)).reshape(-1))  # noqa: E731
+    p.radius = vector(radius, "radius")
+    p.span = vector(span, "span")
+    p.chord = vector(chord, "chord")
+    p.stagger = list(_args.angle_array(stagger_deg, "stagger_deg", ndim=(0, 1)).reshape(-1))
+    p.n_blades = _args.integer(n_blades, "n_blades")
+    p.inflow_mach = _args.real(inflow_mach, "inflow_mach")
+    p.flow_angle = _args.angle(flow_angle_deg, "flow_angle_deg")
+    p.temperature = _args.real(temperature, "temperature")
+    p.density = _args.real(density, "density")
+    p.rpm = _args.real(rpm, "rpm")
+    p.pitch_axis = _args.real(pitch_axis, "pitch_axis")
+    p.gamma = _args.real(gamma, "gamma")
+    p.gas_constant = _args.real(gas_constant, "gas_constant")
+    u = _args.real_array(mode_shapes, "mode_shapes", what="a real (M, 2, P) array")
     if u.ndim != 3 or u.shape[1] != 2:
         raise ValueError(f"mode_shapes must have shape (M, 2, P), got {u.shape}")
     p.mode_shapes = [np.array(b) for b in u]
@@ -396,8 +330,7 @@ class RotorBlade:
     """
 
     def __init__(self, structure: StructuralTable, **rotor_kwargs):
-        if not isinstance(structure, StructuralTable):
-            raise ValueError("structure must be a turboflutter.flutter.StructuralTable")
+        _args.instance(structure, "structure", StructuralTable)
         self._c = _c.RotorBlade(_rotor_params(**rotor_kwargs), structure._c)
 
     def model(self, rpm: Optional[float] = None) -> BladeModel:
@@ -406,85 +339,21 @@ class RotorBlade:
         if rpm is not None:
             c = _c.RotorBlade(self._c.strips, self._c.structure)
             p = c.strips
-            p.rpm = float(rpm)
+            p.rpm = _args.real(rpm, "rpm")
             c.strips = p
         return BladeModel._from_core(c.model())
 
 
-@dataclass
-class PkResult:
-    """p-k roots over ``n_ibpa`` IBPAs and ``P`` modes.
-
-    Attributes
-    ----------
-    ibpa_deg : ndarray, shape (n_ibpa,)
-        IBPAs in the order requested.
-    eigenvalues : ndarray of complex, shape (n_ibpa, P)
-        ``s`` [1/s], ``Im s > 0`` (NaN where a root failed; see ``converged``/``messages``).
-    damping_ratio, frequency_hz : ndarray, shape (n_ibpa, P)
-        ``-Re s / |s|`` and ``Im s / (2 pi)``.
-    reduced_frequency : ndarray, shape (n_ibpa, P, M)
-        Per-strip ``lambda_m = w c_m / V_m`` at each root.
-    eigenvectors : ndarray of complex, shape (n_ibpa, P, P)
-        ``eigenvectors[i, k]`` is the modal vector of root ``k`` (unit norm, largest entry real).
-    converged, iterations, residual : ndarray, shape (n_ibpa, P)
-        Per-root status, eigen-solves and relative frequency residual.
-    start_mode : ndarray of int, shape (n_ibpa, P)
-        Structural mode each root's branch started from (columns are MAC-tracked modes).
-    messages : list of list of str
-        Per-root messages (empty when converged).
-    all_converged : bool
-    message : str
-        Summary of the non-converged roots.
-    mass_factor : ndarray, shape (P, P), optional
-        Upper Cholesky factor ``L^T`` of the modal mass ``M = L L^T``: mode tracking compares
-        eigenvectors by the mass-weighted MAC (the plain MAC of ``L^T a`` and ``L^T b``), which
-        does not depend on how the modal coordinates are scaled.  None: the plain MAC.
-    """
-
-    ibpa_deg: np.ndarray
-    eigenvalues: np.ndarray
-    damping_ratio: np.ndarray
-    frequency_hz: np.ndarray
-    reduced_frequency: np.ndarray
-    eigenvectors: np.ndarray
-    converged: np.ndarray
-    iterations: np.ndarray
-    residual: np.ndarray
-    start_mode: np.ndarray
-    messages: list
-    all_converged: bool
-    message: str
-    mass_factor: Optional[np.ndarray] = None
-
-    @classmethod
-    def _from_dict(cls, d) -> "PkResult":
-        return cls(ibpa_deg=np.rad2deg(np.asarray(d["ibpa"], dtype=float)), eigenvalues=d["eigenvalues"],
-                   damping_ratio=d["damping_ratio"], frequency_hz=d["frequency_hz"],
-                   reduced_frequency=d["reduced_frequency"], eigenvectors=d["eigenvectors"],
-                   converged=d["converged_roots"], iterations=d["iterations_roots"], residual=d["residuals"],
-                   start_mode=d["start_mode"], messages=d["messages"], all_converged=bool(d["converged"]),
-                   message=d["message"], mass_factor=np.asarray(d["mass_factor"]) if "mass_factor" in d else None)
+#: p-k result (bound C++ class, read-only; attributes in its docstring).
+PkResult = _c.PkResult
 
 
 AeroSpec = Union[None, str, Callable[[int, float, float], np.ndarray]]
 
 
-def _aero_arg(aero: AeroSpec):
-    if aero is None or isinstance(aero, str):
-        return aero
-    if not callable(aero):
-        raise ValueError("aero must be None, 'linsub', 'theodorsen', 'none' or a callable")
-
-    def rad_wrapper(index, lam, sigma):  # the user's callable sees degrees
-        return np.asarray(aero(index, lam, float(np.rad2deg(sigma))), dtype=complex)
-
-    return rad_wrapper
-
-
 def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threads: int = 1,
        secant: bool = True, track: bool = True, selection: str = "frequency", aero: AeroSpec = None,
-       n_points: int = 0, kernel: str = "auto", start_frequency_hz=None) -> PkResult:
+       n_points: Optional[int] = None, kernel: str = "auto", start_frequency_hz=None) -> PkResult:
     """p-k flutter eigenvalues for every requested IBPA and mode (eq. 6.7-6.12).
 
     For each IBPA and mode the frequency ``w`` is iterated (each strip at its own
@@ -523,7 +392,7 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
         coarser solve (half the collocation points, 1e-6) that only steers the iteration: the
         convergence test always uses the full provider.
     n_points, kernel
-        Cascade-solver options (collocation points, 0 = default; 'auto' | 'smith' | 'whitehead').
+        Cascade-solver options (collocation points, None = default; 'auto' | 'smith' | 'whitehead').
     start_frequency_hz : None or array_like, shape (n_ibpa, P)
         Starting frequencies [Hz] of branch k (the k-th root by frequency, or by MAC with
         ``selection='mac'``) at each IBPA instead of the rule above, e.g. the roots of a
@@ -544,76 +413,32 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
         For invalid input.  A root that does not converge is reported in ``converged`` and
         ``messages``, never silently.
     """
-    if not isinstance(model, BladeModel):
-        raise ValueError("model must be a turboflutter.flutter.BladeModel")
+    _args.instance(model, "model", BladeModel)
     ib = _ibpa_rad(ibpa_deg)
     start = None
     if start_frequency_hz is not None:
-        f0 = np.asarray(start_frequency_hz, dtype=float)
-        shape = (ib.size, model.n_modes)
+        f0 = _args.real_array(start_frequency_hz, "start_frequency_hz")
+        shape = (len(ib), model.n_modes)
         if f0.shape != shape:
             raise ValueError(f"start_frequency_hz must have shape (n_ibpa, P) = {shape}, got {f0.shape}")
-        bad = ~(np.isnan(f0) | (np.isfinite(f0) & (f0 > 0)))
-        if bad.any():
-            i, k = np.argwhere(bad)[0]
-            raise ValueError(f"start_frequency_hz[{i}, {k}] must be > 0 and finite [Hz], or NaN for the "
-                             f"default start, got {f0[i, k]}")
-        start = 2.0 * np.pi * f0
-    d = _c.pk(model._c, list(ib), tol=_real(tol, "tol"), max_iter=_int(max_iter, "max_iter", 1),
-              threads=_int(threads, "threads", 1, 1024), secant=bool(secant), track=bool(track), selection=selection,
-              aero=_aero_arg(aero), n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel, start_frequency=start)
-    return PkResult._from_dict(d)
+        start = 2.0 * np.pi * f0  # NaN stays NaN (the default start); C++ checks the rest
+    return _c.pk(model._c, ib, tol=_args.real(tol, "tol"), max_iter=_args.integer(max_iter, "max_iter"),
+                 threads=_args.integer(threads, "threads"), secant=_args.flag(secant, "secant"),
+                 track=_args.flag(track, "track"), selection=_args.text(selection, "selection"),
+                 aero=_args.aero(aero), n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel"),
+                 start_frequency=start)
 
 
-@dataclass
-class Crossing:
-    """A zero crossing of ``Re s`` (flutter onset when ``direction == +1``)."""
+#: A zero crossing of ``Re s`` (bound C++ class, read-only).
+Crossing = _c.Crossing
 
-    parameter: float
-    ibpa_deg: float
-    mode: int
-    eigenvalue: complex
-    frequency_hz: float
-    direction: int
-    bracket: tuple
-    iterations: int
-    converged: bool
-    message: str
-
-
-@dataclass
-class BoundaryResult:
-    """Sweep result: tracked p-k results and every zero crossing of ``Re s``.
-
-    Attributes
-    ----------
-    parameter : ndarray
-        Swept values.
-    sweep : list of PkResult
-        One per value (modes tracked along the sweep by MAC).
-    crossings : list of Crossing
-        Sorted by parameter.
-    critical_parameter : float
-        Lowest value at which a root becomes unstable (NaN if none).
-    converged : bool
-    message : str
-    """
-
-    parameter: np.ndarray
-    sweep: List[PkResult]
-    crossings: List[Crossing]
-    critical_parameter: float
-    converged: bool
-    message: str
-
-    def real_part(self) -> np.ndarray:
-        """``Re s`` as an array of shape (n_values, n_ibpa, P)."""
-        return np.array([r.eigenvalues.real for r in self.sweep])
+#: Sweep result of :func:`flutter_boundary` (bound C++ class, read-only).
+BoundaryResult = _c.BoundaryResult
 
 
 def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, tol: float = 1e-8,
                      max_iter: int = 50, xtol: float = 1e-6, max_refine: int = 60, threads: int = 1,
-                     selection: str = "frequency", aero: AeroSpec = None, n_points: int = 0,
+                     selection: str = "frequency", aero: AeroSpec = None, n_points: Optional[int] = None,
                      kernel: str = "auto") -> BoundaryResult:
     """Locate every zero crossing of ``Re s`` over a swept parameter.
 
@@ -674,53 +499,26 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
 
         parameter = parameter or "callback"
     else:
-        raise ValueError("model must be a BladeModel, a RotorBlade or a callable(value) -> BladeModel")
-    vals = np.atleast_1d(np.asarray(values, dtype=float)).ravel()
-    ib = _ibpa_rad(ibpa_deg)
-    d = _c.flutter_boundary(core_model, parameter, list(vals), list(ib), tol=_real(tol, "tol"),
-                            max_iter=_int(max_iter, "max_iter", 1), secant=True, selection=selection,
-                            xtol=_real(xtol, "xtol"), max_refine=_int(max_refine, "max_refine", 1),
-                            threads=_int(threads, "threads", 1, 1024), aero=_aero_arg(aero),
-                            n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel)
-    crossings = [Crossing(parameter=c["parameter"], ibpa_deg=float(np.rad2deg(c["ibpa"])), mode=c["mode"],
-                          eigenvalue=c["eigenvalue"], frequency_hz=c["frequency_hz"], direction=c["direction"],
-                          bracket=(c["bracket_low"], c["bracket_high"]), iterations=c["iterations"],
-                          converged=c["converged"], message=c["message"]) for c in d["crossings"]]
-    return BoundaryResult(parameter=np.asarray(d["parameter"]), sweep=[PkResult._from_dict(s) for s in d["sweep"]],
-                          crossings=crossings, critical_parameter=float(d["critical_parameter"]),
-                          converged=bool(d["converged"]), message=d["message"])
+        raise _args.ArgumentTypeError("model must be a BladeModel, a RotorBlade or a callable(value) -> BladeModel, "
+                                      f"got {type(model).__name__}")
+    vals = list(_args.real_array(values, "values", ndim=(0, 1)).reshape(-1))
+    return _c.flutter_boundary(core_model, _args.text(parameter, "parameter"), vals, _ibpa_rad(ibpa_deg),
+                               tol=_args.real(tol, "tol"), max_iter=_args.integer(max_iter, "max_iter"), secant=True,
+                               selection=_args.text(selection, "selection"), xtol=_args.real(xtol, "xtol"),
+                               max_refine=_args.integer(max_refine, "max_refine"),
+                               threads=_args.integer(threads, "threads"), aero=_args.aero(aero),
+                               n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel"))
 
 
-@dataclass
-class MistunedPkResult:
-    """p-k roots of a rotor in individual-blade coordinates (``N*P`` roots by frequency).
+#: Mistuned p-k result (bound C++ class, read-only).
+MistunedPkResult = _c.MistunedPkResult
 
-    Attributes
-    ----------
-    eigenvalues, damping_ratio, frequency_hz, converged, iterations, residual : ndarray, shape (N*P,)
-    reduced_frequency : ndarray, shape (N*P, M)
-    eigenvectors : ndarray of complex, shape (N*P, N*P)
-        ``eigenvectors[r]`` is root r's vector, blade-major (entry ``j*P + p``: mode p of blade j).
-    messages : list of str
-    all_converged : bool
-    message : str
-    """
-
-    eigenvalues: np.ndarray
-    damping_ratio: np.ndarray
-    frequency_hz: np.ndarray
-    reduced_frequency: np.ndarray
-    eigenvectors: np.ndarray
-    converged: np.ndarray
-    iterations: np.ndarray
-    residual: np.ndarray
-    messages: list
-    all_converged: bool
-    message: str
+for _cls in (PkResult, Crossing, BoundaryResult, MistunedPkResult):
+    _cls.__module__ = __name__  # the public home of the bound result classes
 
 
 def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mistuning=None, blades=None,
-                tol: float = 1e-8, max_iter: int = 50, threads: int = 1, aero: AeroSpec = None, n_points: int = 0,
+                tol: float = 1e-8, max_iter: int = 50, threads: int = 1, aero: AeroSpec = None, n_points: Optional[int] = None,
                 kernel: str = "auto") -> MistunedPkResult:
     """p-k of a (mistuned) rotor in individual-blade coordinates; each root iterates its own frequency.
 
@@ -754,39 +552,41 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
         Not exactly one of the three rotor descriptions, mistuning ``<= -1`` or non-finite, an
         invalid blade structure (the message names ``blades[j]``), or invalid options.
     """
-    if not isinstance(model, BladeModel):
-        raise ValueError("model must be a turboflutter.flutter.BladeModel")
+    _args.instance(model, "model", BladeModel)
     given = sum(x is not None for x in (n_blades, stiffness_mistuning, blades))
     if given != 1:
         raise ValueError("give exactly one of n_blades, stiffness_mistuning, blades")
     m0, k0 = model.mass, model.stiffness
     d0 = model.damping if model._c.structure.damping.size else np.zeros((0, 0))
     if n_blades is not None:
-        if int(n_blades) < 1:
-            raise ValueError(f"n_blades must be >= 1, got {n_blades}")
-        structs = [(m0, k0, d0)] * int(n_blades)
+        n = _args.integer(n_blades, "n_blades")
+        if n < 1:
+            raise ValueError(f"n_blades must be >= 1, got {n}")
+        structs = [(m0, k0, d0)] * n
     elif stiffness_mistuning is not None:
-        eps = np.atleast_1d(np.asarray(stiffness_mistuning, dtype=float))
-        if np.any(~np.isfinite(eps)) or np.any(eps <= -1):
-            raise ValueError("stiffness_mistuning must be finite and > -1")
+        eps = _args.real_array(stiffness_mistuning, "stiffness_mistuning", ndim=(0, 1)).reshape(-1)
+        bad = np.flatnonzero(~(np.isfinite(eps) & (eps > -1)))
+        if bad.size:
+            raise ValueError(f"stiffness_mistuning[{bad[0]}] must be finite and > -1, got {eps[bad[0]]}")
         structs = [(m0, (1 + e) * k0, d0) for e in eps]
     else:
-        structs = [tuple(b) + ((np.zeros((0, 0)),) if len(b) == 2 else ()) for b in blades]
+        if isinstance(blades, (str, bytes)) or not hasattr(blades, "__iter__"):
+            raise _args.ArgumentTypeError(f"blades must be a sequence of (mass, stiffness[, damping]) tuples, "
+                                          f"got {type(blades).__name__}")
+        structs = []
+        for j, b in enumerate(blades):
+            if isinstance(b, (str, bytes)) or not hasattr(b, "__len__") or len(b) not in (2, 3):
+                raise _args.ArgumentTypeError(f"blades[{j}] must be a (mass, stiffness[, damping]) tuple")
+            structs.append(tuple(_matrix(x, f"blades[{j}]") for x in b) + ((np.zeros((0, 0)),) if len(b) == 2 else ()))
     core = []
     for j, (m, k, d) in enumerate(structs):
         try:
-            core.append(_c.StructuralModel(np.atleast_2d(m), np.atleast_2d(k), np.atleast_2d(d)))
+            core.append(_c.StructuralModel(m, k, d))
         except ValueError as e:
             raise ValueError(f"blades[{j}]: {e}") from None
-    d = _c.mistuned_pk(core, model._c.strips, tol=_real(tol, "tol"), max_iter=_int(max_iter, "max_iter", 1),
-                       threads=_int(threads, "threads", 1, 1024), aero=_aero_arg(aero),
-                       n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel)
-    return MistunedPkResult(eigenvalues=d["eigenvalues"][0], damping_ratio=d["damping_ratio"][0],
-                            frequency_hz=d["frequency_hz"][0], reduced_frequency=d["reduced_frequency"][0],
-                            eigenvectors=d["eigenvectors"][0], converged=d["converged_roots"][0],
-                            iterations=d["iterations_roots"][0], residual=d["residuals"][0],
-                            messages=list(d["messages"][0]), all_converged=bool(d["converged"]),
-                            message=d["message"])
+    return _c.mistuned_pk(core, model._c.strips, tol=_args.real(tol, "tol"),
+                          max_iter=_args.integer(max_iter, "max_iter"), threads=_args.integer(threads, "threads"),
+                          aero=_args.aero(aero), n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel"))
 
 
 def structural_roots(mass, stiffness, damping=None):
@@ -811,12 +611,12 @@ def structural_roots(mass, stiffness, damping=None):
     ValueError
         Invalid matrices, or fewer than P oscillatory roots (e.g. an indefinite stiffness).
     """
-    d = np.zeros((0, 0)) if damping is None else damping
-    return _c.structural_roots(_c.StructuralModel(np.atleast_2d(mass), np.atleast_2d(stiffness), np.atleast_2d(d)))
+    d = np.zeros((0, 0)) if damping is None else _matrix(damping, "damping")
+    return _c.structural_roots(_c.StructuralModel(_matrix(mass, "mass"), _matrix(stiffness, "stiffness"), d))
 
 
 def generalized_aero_force(model: BladeModel, omega: float, ibpa_deg: float, aero: AeroSpec = None,
-                           n_points: int = 0, kernel: str = "auto") -> np.ndarray:
+                           n_points: Optional[int] = None, kernel: str = "auto") -> np.ndarray:
     """Generalized aerodynamic force matrix ``A(w) = sum_m span_m U_m^T Q_m U_m``.
 
     Each strip's force matrix ``Q_m`` is evaluated at its own ``lambda_m = w c_m / V_m``; the p-k
@@ -837,8 +637,10 @@ def generalized_aero_force(model: BladeModel, omega: float, ibpa_deg: float, aer
     ndarray of complex, shape (P, P)
         Modal forces [N m per unit modal coordinate] for harmonic motion ``exp(i w t)``.
     """
-    return _c.generalized_aero_force(model._c, float(omega), float(np.deg2rad(ibpa_deg)), aero=_aero_arg(aero),
-                                     n_points=n_points, kernel=kernel)
+    _args.instance(model, "model", BladeModel)
+    return _c.generalized_aero_force(model._c, _args.real(omega, "omega"), _args.angle(ibpa_deg, "ibpa_deg"),
+                                     aero=_args.aero(aero), n_points=_args.n_points(n_points),
+                                     kernel=_args.text(kernel, "kernel"))
 
 
 def modal_structure(modal_mass, frequency_hz, damping_ratio=None):
@@ -860,9 +662,9 @@ def modal_structure(modal_mass, frequency_hz, damping_ratio=None):
     damping : ndarray, shape (P, P) or None
         ``diag(2 zeta m 2 pi f)``, or None without damping ratios.
     """
-    z = np.zeros(0) if damping_ratio is None else np.atleast_1d(np.asarray(damping_ratio, dtype=float))
-    s = _c.modal_structure(np.atleast_1d(np.asarray(modal_mass, dtype=float)),
-                           np.atleast_1d(np.asarray(frequency_hz, dtype=float)), z)
+    vector = lambda x, name: _args.real_array(x, name, ndim=(0, 1)).reshape(-1)  # noqa: E731
+    z = np.zeros(0) if damping_ratio is None else vector(damping_ratio, "damping_ratio")
+    s = _c.modal_structure(vector(modal_mass, "modal_mass"), vector(frequency_hz, "frequency_hz"), z)
     return np.array(s.mass), np.array(s.stiffness), (np.array(s.damping) if s.damping.size else None)
 
 
@@ -885,7 +687,8 @@ def flat_plate_section(material_density, thickness, chord, pitch_axis):
         (positive when the centre of mass lies aft of it) [kg], and moment of inertia about it
         [kg m] - per unit span.
     """
-    s = _c.flat_plate_section(material_density, thickness, chord, pitch_axis)
+    s = _c.flat_plate_section(_args.real(material_density, "material_density"), _args.real(thickness, "thickness"),
+                              _args.real(chord, "chord"), _args.real(pitch_axis, "pitch_axis"))
     return s.mass_per_length, s.static_moment, s.inertia
 
 
@@ -904,8 +707,14 @@ def modal_mass(strips: Sequence[Strip], sections) -> np.ndarray:
     ndarray, shape (P, P)
         ``sum_m span_m U_m^T [[m', S'], [S', I']]_m U_m`` (symmetric).
     """
-    secs = [_c.SectionInertia(*map(float, s)) for s in sections]
-    return np.array(_c.modal_mass([s._c for s in strips], secs))
+    core_strips = [s._c for s in _args.instances(strips, "strips", Strip)]
+    if isinstance(sections, (str, bytes)) or not hasattr(sections, "__iter__"):
+        raise _args.ArgumentTypeError(f"sections must be a sequence of (m', S', I') tuples, got {type(sections).__name__}")
+    secs = []
+    for j, s in enumerate(sections):
+        v = _args.real_array(s, f"sections[{j}]", shape=(3,))
+        secs.append(_c.SectionInertia(*map(float, v)))
+    return np.array(_c.modal_mass(core_strips, secs))
 
 
 def cantilever_bending_shape(xi):
@@ -921,7 +730,7 @@ def cantilever_bending_shape(xi):
     ndarray
         The Euler-Bernoulli mode shape (``beta L = 1.8751``), normalised to 1 at the tip.
     """
-    return _c.cantilever_bending_shape(np.asarray(xi, dtype=float))
+    return _c.cantilever_bending_shape(_args.real_array(xi, "xi"))
 
 
 def cantilever_torsion_shape(xi):
@@ -937,7 +746,7 @@ def cantilever_torsion_shape(xi):
     ndarray
         ``sin(pi xi / 2)`` (1 at the tip).
     """
-    return _c.cantilever_torsion_shape(np.asarray(xi, dtype=float))
+    return _c.cantilever_torsion_shape(_args.real_array(xi, "xi"))
 
 
 def theodorsen_function(k: float) -> complex:
@@ -954,7 +763,7 @@ def theodorsen_function(k: float) -> complex:
         ``C(k) = H1(k) / (H1(k) + i H0(k))`` with Hankel functions of the second kind
         (time factor ``exp(+i w t)``).
     """
-    return _c.theodorsen_function(float(k))
+    return _c.theodorsen_function(_args.real(k, "k"))
 
 
 def theodorsen_coefficients(reduced_frequency: float, pitch_axis: float) -> np.ndarray:
@@ -973,7 +782,8 @@ def theodorsen_coefficients(reduced_frequency: float, pitch_axis: float) -> np.n
         Lift and moment due to plunge velocity and pitch in LINSUB's normalisation - the limit of
         the cascade solver for large gap and M -> 0, used by ``aero='theodorsen'``.
     """
-    return np.array(_c.theodorsen_coefficients(float(reduced_frequency), float(pitch_axis)))
+    return np.array(_c.theodorsen_coefficients(_args.real(reduced_frequency, "reduced_frequency"),
+                                                _args.real(pitch_axis, "pitch_axis")))
 
 
 def gap_chord_from_radius(radius: float, n_blades: int, chord: float) -> float:
@@ -993,7 +803,8 @@ def gap_chord_from_radius(radius: float, n_blades: int, chord: float) -> float:
     float
         ``s / c = 2 pi r / (N c)``.
     """
-    return _c.gap_chord_from_radius(float(radius), int(n_blades), float(chord))
+    return _c.gap_chord_from_radius(_args.real(radius, "radius"), _args.integer(n_blades, "n_blades"),
+                                    _args.real(chord, "chord"))
 
 
 def mac(a, b) -> float:
@@ -1010,7 +821,7 @@ def mac(a, b) -> float:
         ``|a^H b|^2 / ((a^H a)(b^H b))`` in [0, 1] (0 if either vector is zero or non-finite).
         For the mass-weighted MAC pass ``L^T a`` and ``L^T b`` (``PkResult.mass_factor``).
     """
-    return _c.mac(np.asarray(a, dtype=complex), np.asarray(b, dtype=complex))
+    return _c.mac(_args.complex_array(a, "a", ndim=1), _args.complex_array(b, "b", ndim=1))
 
 
 def mac_matrix(reference, candidates) -> np.ndarray:
@@ -1026,7 +837,8 @@ def mac_matrix(reference, candidates) -> np.ndarray:
     ndarray, shape (p, q)
         Entry ``(i, j) = mac(reference[:, i], candidates[:, j])``.
     """
-    return np.array(_c.mac_matrix(np.asarray(reference, dtype=complex), np.asarray(candidates, dtype=complex)))
+    return np.array(_c.mac_matrix(_args.complex_array(reference, "reference", ndim=2),
+                                  _args.complex_array(candidates, "candidates", ndim=2)))
 
 
 def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
@@ -1035,28 +847,12 @@ def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
     For every IBPA, mode k at point j+1 is the root that best matches mode k at point j
     (one-to-one MAC assignment, mass-weighted with each result's ``mass_factor`` when it has
     one).  Returns new PkResult objects; the inputs are not modified.
-    """
-    def weighted(r, v):  # v: (P, P) columns = modal vectors
-        w = getattr(r, "mass_factor", None)
-        return v if w is None or np.shape(w) != (v.shape[0], v.shape[0]) else np.asarray(w) @ v
 
-    out = []
-    prev = None
-    for r in results:
-        n, p = r.eigenvalues.shape
-        perm = np.tile(np.arange(p), (n, 1))
-        if prev is not None:
-            for i in range(n):
-                score = mac_matrix(weighted(prev, prev.eigenvectors[i].T), weighted(r, r.eigenvectors[i].T))
-                perm[i] = _c.assign_max(np.nan_to_num(score))
-        take = lambda a: np.take_along_axis(a, perm.reshape(perm.shape + (1,) * (a.ndim - 2)), axis=1)  # noqa: E731
-        new = PkResult(ibpa_deg=r.ibpa_deg, eigenvalues=take(r.eigenvalues), damping_ratio=take(r.damping_ratio),
-                       frequency_hz=take(r.frequency_hz), reduced_frequency=take(r.reduced_frequency),
-                       eigenvectors=take(r.eigenvectors), converged=take(r.converged), iterations=take(r.iterations),
-                       residual=take(r.residual), start_mode=take(r.start_mode),
-                       messages=[[r.messages[i][perm[i, k]] for k in range(p)] for i in range(n)],
-                       all_converged=r.all_converged, message=r.message,
-                       mass_factor=getattr(r, "mass_factor", None))
-        out.append(new)
-        prev = new
-    return out
+    Raises
+    ------
+    TypeError
+        ``results`` is not a sequence of PkResult.
+    ValueError
+        The results do not share the same IBPAs and number of modes.
+    """
+    return _c.track_sweep(_args.instances(results, "results", PkResult))

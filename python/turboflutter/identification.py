@@ -20,7 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from . import _core
+from . import _args, _core
 
 _c = _core.identification
 
@@ -29,8 +29,8 @@ HarmonicFit = _c.HarmonicFit
 __all__ = ["HarmonicFit", "harmonic_fit", "work_per_cycle", "frequency_response", "step_motion", "coefficient"]
 
 
-def _vec(x) -> np.ndarray:
-    return np.asarray(x, dtype=float).ravel()
+def _vec(x, name: str) -> np.ndarray:
+    return _args.real_array(x, name, ndim=(0, 1)).reshape(-1)
 
 
 def harmonic_fit(t, y, omega: float, periods: int = 0, n_harmonics: int = 3) -> HarmonicFit:
@@ -55,7 +55,8 @@ def harmonic_fit(t, y, omega: float, periods: int = 0, n_harmonics: int = 3) -> 
         ``distortion`` (largest harmonic / fundamental), ``residual`` (rms misfit relative),
         ``periods``, ``samples``.
     """
-    return _c.harmonic_fit(_vec(t), _vec(y), float(omega), int(periods), int(n_harmonics))
+    return _c.harmonic_fit(_vec(t, "t"), _vec(y, "y"), _args.real(omega, "omega"), _args.integer(periods, "periods"),
+                           _args.integer(n_harmonics, "n_harmonics"))
 
 
 def coefficient(t, motion, load, omega: float, periods: int = 0, n_harmonics: int = 3) -> complex:
@@ -71,7 +72,8 @@ def work_per_cycle(t, q, y, omega: float, periods: int = 0) -> float:
     """Work of the load ``y`` on the motion ``q`` per period, ``(1/periods) * integral y dq`` over the
     last whole periods (positive: energy fed into the motion; ``pi |Q|^2 Im C`` for harmonic
     signals ``y = Re(C Q exp(i w t))``)."""
-    return float(_c.work_per_cycle(_vec(t), _vec(q), _vec(y), float(omega), int(periods)))
+    return float(_c.work_per_cycle(_vec(t, "t"), _vec(q, "q"), _vec(y, "y"), _args.real(omega, "omega"),
+                                   _args.integer(periods, "periods")))
 
 
 def frequency_response(t, q, y, omega) -> np.ndarray:
@@ -90,9 +92,10 @@ def frequency_response(t, q, y, omega) -> np.ndarray:
     -------
     ndarray of complex, shape (len(omega),)
     """
-    return np.asarray(_c.frequency_response(_vec(t), _vec(q), _vec(y), _vec(omega)))
+    return np.asarray(_c.frequency_response(_vec(t, "t"), _vec(q, "q"), _vec(y, "y"), _vec(omega, "omega")))
 
 
 def step_motion(t, amplitude: float, t0: float, tau: float) -> np.ndarray:
     """The step of eq. 8.6 with a cosine ramp of duration ``tau`` starting at ``t0``, at times ``t``."""
-    return np.array([_c.step_motion(float(x), float(amplitude), float(t0), float(tau)) for x in np.atleast_1d(t)])
+    a, t0, tau = _args.real(amplitude, "amplitude"), _args.real(t0, "t0"), _args.real(tau, "tau")
+    return np.array([_c.step_motion(x, a, t0, tau) for x in _vec(t, "t").tolist()])

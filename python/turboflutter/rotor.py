@@ -44,14 +44,13 @@ True
 
 from __future__ import annotations
 
-import numbers
 from dataclasses import dataclass
 from typing import List, Optional, Tuple
 
 import numpy as np
 from numpy.typing import ArrayLike
 
-from . import _core
+from . import _args, _core
 
 _r = _core.rotor
 
@@ -96,48 +95,6 @@ __all__ = [
 # ---------------------------------------------------------------------------------------------
 
 
-def _int(name: str, value, minimum: int = 1) -> int:
-    if isinstance(value, bool) or not isinstance(value, numbers.Integral):
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value!r}")
-    if value < minimum:
-        raise ValueError(f"{name} must be an integer >= {minimum}, got {value}")
-    return int(value)
-
-
-def _float(name: str, value) -> float:
-    """A real scalar (also a 0-d numeric array), with a ValueError naming the parameter (None,
-    text, bool, complex, arrays)."""
-    if isinstance(value, np.ndarray) and value.ndim == 0 and value.dtype.kind in "iuf":
-        value = value.item()
-    if isinstance(value, (bool, np.bool_, str, bytes)) or not isinstance(value, numbers.Real):
-        raise ValueError(f"{name} must be a real number, got {value!r}")
-    return float(value)
-
-
-def _real_array(name: str, value) -> np.ndarray:
-    try:
-        a = np.asarray(value)
-    except Exception as err:  # pragma: no cover - numpy raises for ragged input
-        raise ValueError(f"{name} must be a numeric array: {err}") from None
-    if a.dtype == object or not np.issubdtype(a.dtype, np.number):
-        raise ValueError(f"{name} must be a numeric array, got dtype {a.dtype}")
-    if np.iscomplexobj(a):
-        if np.any(a.imag != 0):
-            raise ValueError(f"{name} must be real")
-        a = a.real
-    return np.asarray(a, dtype=float)
-
-
-def _complex_array(name: str, value) -> np.ndarray:
-    try:
-        a = np.asarray(value)
-    except Exception as err:  # pragma: no cover
-        raise ValueError(f"{name} must be a numeric array: {err}") from None
-    if a.dtype == object or not np.issubdtype(a.dtype, np.number):
-        raise ValueError(f"{name} must be a numeric array, got dtype {a.dtype}")
-    return np.asarray(a, dtype=complex)
-
-
 def _block_diag(blocks: np.ndarray) -> np.ndarray:
     n, g, _ = blocks.shape
     out = np.zeros((n * g, n * g), dtype=blocks.dtype)
@@ -146,9 +103,9 @@ def _block_diag(blocks: np.ndarray) -> np.ndarray:
     return out
 
 
-def _rotor_matrix(name: str, value) -> Tuple[np.ndarray, Optional[int]]:
+def _rotor_matrix(value, name: str) -> Tuple[np.ndarray, Optional[int]]:
     """A whole-rotor structural matrix from (N,), (N, G, G) or (N*G, N*G); returns (full, N or None)."""
-    a = _real_array(name, value)
+    a = _args.real_array(value, name)
     if a.ndim == 1:
         if a.size == 0:
             raise ValueError(f"{name} must not be empty")
@@ -164,9 +121,9 @@ def _rotor_matrix(name: str, value) -> Tuple[np.ndarray, Optional[int]]:
     raise ValueError(f"{name} must have shape (N,), (N, G, G) or (N*G, N*G), got shape {a.shape}")
 
 
-def _blade_matrix(name: str, value) -> np.ndarray:
+def _blade_matrix(value, name: str) -> np.ndarray:
     """A blade matrix: scalar (one DOF) or (G, G)."""
-    a = _real_array(name, value)
+    a = _args.real_array(value, name)
     if a.ndim == 0:
         return a.reshape(1, 1)
     if a.ndim == 2 and a.shape[0] == a.shape[1] and a.shape[0] > 0:
@@ -174,9 +131,9 @@ def _blade_matrix(name: str, value) -> np.ndarray:
     raise ValueError(f"{name} must be a scalar (one DOF) or a square (G, G) blade matrix, got shape {a.shape}")
 
 
-def _stacked(name: str, value, dtype=complex) -> Tuple[np.ndarray, int, int]:
+def _stacked(value, name: str, dtype=complex) -> Tuple[np.ndarray, int, int]:
     """Per-wave or per-blade (N,) / (N, G, G) -> stacked ((N*G), G), N, G."""
-    a = _complex_array(name, value) if dtype is complex else _real_array(name, value)
+    a = _args.complex_array(value, name) if dtype is complex else _args.real_array(value, name)
     if a.ndim == 1 and a.size > 0:
         return a.reshape(-1, 1), a.shape[0], 1
     if a.ndim == 3 and a.shape[0] > 0 and a.shape[1] == a.shape[2] and a.shape[1] > 0:
@@ -193,8 +150,8 @@ def _unstack(blocks: np.ndarray, n: int) -> np.ndarray:
     return blocks.reshape(n, g, g).copy()
 
 
-def _vectors(name: str, q) -> Tuple[np.ndarray, bool]:
-    a = _complex_array(name, q)
+def _vectors(q, name: str) -> Tuple[np.ndarray, bool]:
+    a = _args.complex_array(q, name)
     if a.ndim == 1:
         return a.reshape(-1, 1), True
     if a.ndim == 2:
@@ -203,17 +160,17 @@ def _vectors(name: str, q) -> Tuple[np.ndarray, bool]:
 
 
 def _convert(fn, q, n_blades: int) -> np.ndarray:
-    v, one = _vectors("q", q)
-    out = np.asarray(fn(v, _int("n_blades", n_blades)))
+    v, one = _vectors(q, "q")
+    out = np.asarray(fn(v, _args.integer(n_blades, "n_blades")))
     return out[:, 0] if one else out
 
 
 def _kind(kind: str):
-    return _r.parse_mistuning_kind(str(kind))
+    return _r.parse_mistuning_kind(_args.text(kind, "kind"))
 
 
 def _distribution(distribution: str):
-    return _r.parse_distribution(str(distribution))
+    return _r.parse_distribution(_args.text(distribution, "distribution"))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -234,7 +191,7 @@ def ibpa_deg(n_blades: int) -> np.ndarray:
     numpy.ndarray
         ``(N,)`` float: ``sigma_n = 360 n / N`` degrees, ``n = 0..N-1`` (in ``[0, 360)``).
     """
-    return np.degrees(np.asarray(_r.ibpa_values(_int("n_blades", n_blades))))
+    return np.degrees(np.asarray(_r.ibpa_values(_args.integer(n_blades, "n_blades"))))
 
 
 def fourier_matrix(n_blades: int, dofs: int = 1) -> np.ndarray:
@@ -253,7 +210,7 @@ def fourier_matrix(n_blades: int, dofs: int = 1) -> np.ndarray:
         Complex ``(N*G, N*G)``: ``E[k, l] = exp(i 2 pi k l / N) / sqrt(N)``; column ``n`` is
         travelling wave ``n``.  ``E @ E.conj().T`` is the identity.
     """
-    return np.asarray(_r.fourier_matrix(_int("n_blades", n_blades), _int("dofs", dofs)))
+    return np.asarray(_r.fourier_matrix(_args.integer(n_blades, "n_blades"), _args.integer(dofs, "dofs")))
 
 
 def standing_wave_matrix(n_blades: int, dofs: int = 1) -> np.ndarray:
@@ -273,7 +230,7 @@ def standing_wave_matrix(n_blades: int, dofs: int = 1) -> np.ndarray:
         ``sin(k r 2 pi/N)`` in the order of :func:`standing_wave_labels`.  ``D = P.T @ P`` is
         diagonal (:func:`standing_wave_scale`).
     """
-    return np.asarray(_r.standing_wave_matrix(_int("n_blades", n_blades), _int("dofs", dofs)))
+    return np.asarray(_r.standing_wave_matrix(_args.integer(n_blades, "n_blades"), _args.integer(dofs, "dofs")))
 
 
 def standing_wave_scale(n_blades: int, dofs: int = 1) -> np.ndarray:
@@ -291,7 +248,7 @@ def standing_wave_scale(n_blades: int, dofs: int = 1) -> np.ndarray:
     numpy.ndarray
         Real diagonal ``(N*G, N*G)``: ``N`` for ``c0`` and (N even) ``c_{N/2}``, ``N/2`` otherwise.
     """
-    return np.diag(np.asarray(_r.standing_wave_scale(_int("n_blades", n_blades), _int("dofs", dofs))))
+    return np.diag(np.asarray(_r.standing_wave_scale(_args.integer(n_blades, "n_blades"), _args.integer(dofs, "dofs"))))
 
 
 def standing_wave_labels(n_blades: int) -> List[str]:
@@ -307,7 +264,7 @@ def standing_wave_labels(n_blades: int) -> List[str]:
     list of str
         ``N`` labels, ``"c<r>"`` for the cosine and ``"s<r>"`` for the sine of harmonic ``r``.
     """
-    return [("s" if sine else "c") + str(r) for r, sine in _r.standing_wave_columns(_int("n_blades", n_blades))]
+    return [("s" if sine else "c") + str(r) for r, sine in _r.standing_wave_columns(_args.integer(n_blades, "n_blades"))]
 
 
 def permutation_matrix(n_blades: int, n_stations: int, dofs_per_station: int = 1) -> np.ndarray:
@@ -331,7 +288,7 @@ def permutation_matrix(n_blades: int, n_stations: int, dofs_per_station: int = 1
     """
     return np.asarray(
         _r.permutation_matrix(
-            _int("n_blades", n_blades), _int("n_stations", n_stations), _int("dofs_per_station", dofs_per_station)
+            _args.integer(n_blades, "n_blades"), _args.integer(n_stations, "n_stations"), _args.integer(dofs_per_station, "dofs_per_station")
         )
     )
 
@@ -420,7 +377,7 @@ def influence_coefficients(l: ArrayLike) -> np.ndarray:
         ``L_K = (1/N) sum_n l_n exp(+i 2 pi K n / N)`` (eq. 2.14, by FFT).  Its eigenvalues are the
         ``l_n`` (the eigenvalues of the blocks ``l[n]`` for ``G > 1``).
     """
-    blocks, _, _ = _stacked("l", l)
+    blocks, _, _ = _stacked(l, "l")
     return np.asarray(_r.influence_coefficients(blocks))
 
 
@@ -438,7 +395,7 @@ def influence_blocks(l: ArrayLike) -> np.ndarray:
         The same shape as ``l``: ``L_0`` (the self term of one blade), ``L_1`` (load on blade
         ``j + 1`` due to blade ``j``), ...  The first column of ``L``.
     """
-    blocks, n, _ = _stacked("l", l)
+    blocks, n, _ = _stacked(l, "l")
     return _unstack(np.asarray(_r.influence_blocks(blocks)), n)
 
 
@@ -460,8 +417,8 @@ def travelling_wave_coefficients(L: ArrayLike, n_blades: int) -> np.ndarray:
         ``K``).  Exact inverse of :func:`influence_coefficients` for a block-circulant ``L``; the
         block-circulant projection otherwise (see :func:`circulant_deviation`).
     """
-    n = _int("n_blades", n_blades)
-    return _unstack(np.asarray(_r.travelling_wave_coefficients(_complex_array("L", L), n)), n)
+    n = _args.integer(n_blades, "n_blades")
+    return _unstack(np.asarray(_r.travelling_wave_coefficients(_args.complex_array(L, "L"), n)), n)
 
 
 def circulant_deviation(L: ArrayLike, n_blades: int) -> float:
@@ -480,7 +437,7 @@ def circulant_deviation(L: ArrayLike, n_blades: int) -> float:
         ``||L - C(L)||_F / ||L||_F`` with ``C(L)`` the block-circulant projection; 0 (to rounding)
         for a tuned rotor's influence matrix.
     """
-    return float(_r.circulant_deviation(_complex_array("L", L), _int("n_blades", n_blades)))
+    return float(_r.circulant_deviation(_args.complex_array(L, "L"), _args.integer(n_blades, "n_blades")))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -529,25 +486,25 @@ class FrozenEigensystem:
 
 
 def _rotor_system(mass, stiffness, aero_stiffness, damping, n_blades):
-    M, nm = _rotor_matrix("mass", mass)
-    K, nk = _rotor_matrix("stiffness", stiffness)
+    M, nm = _rotor_matrix(mass, "mass")
+    K, nk = _rotor_matrix(stiffness, "stiffness")
     n = M.shape[0]
     if K.shape != M.shape:
         raise ValueError(f"stiffness must describe the same {n} DOFs as mass, got a {K.shape[0]} x {K.shape[1]} system")
     if damping is None:
         C, nc = np.zeros((0, 0)), None
     else:
-        C, nc = _rotor_matrix("damping", damping)
+        C, nc = _rotor_matrix(damping, "damping")
         if C.shape != M.shape:
             raise ValueError(
                 f"damping must describe the same {n} DOFs as mass, got a {C.shape[0]} x {C.shape[1]} system"
             )
-    A = _complex_array("aero_stiffness", aero_stiffness)
+    A = _args.complex_array(aero_stiffness, "aero_stiffness")
     if A.shape != (n, n):
         raise ValueError(f"aero_stiffness must be a complex ({n}, {n}) matrix like mass, got shape {A.shape}")
     blades = {x for x in (nm, nk, nc) if x is not None}
     if n_blades is not None:
-        blades.add(_int("n_blades", n_blades))
+        blades.add(_args.integer(n_blades, "n_blades"))
     if len(blades) > 1:
         raise ValueError(f"mass, stiffness, damping and n_blades imply different numbers of blades: {sorted(blades)}")
     nb = blades.pop() if blades else None
@@ -657,10 +614,10 @@ class WaveRoots:
 
 
 def _tuned(fn, mass, stiffness, aero_coefficients, damping) -> WaveRoots:
-    Mb = _blade_matrix("mass", mass)
-    Kb = _blade_matrix("stiffness", stiffness)
-    Cb = np.zeros((0, 0)) if damping is None else _blade_matrix("damping", damping)
-    blocks, _, g = _stacked("aero_coefficients", aero_coefficients)
+    Mb = _blade_matrix(mass, "mass")
+    Kb = _blade_matrix(stiffness, "stiffness")
+    Cb = np.zeros((0, 0)) if damping is None else _blade_matrix(damping, "damping")
+    blocks, _, g = _stacked(aero_coefficients, "aero_coefficients")
     if g != Mb.shape[0]:
         raise ValueError(f"aero_coefficients must have G x G blocks with G = {Mb.shape[0]} (from mass), got G = {g}")
     r = fn(Mb, Kb, blocks, Cb)
@@ -727,7 +684,7 @@ def block_diagonal(blocks: ArrayLike) -> np.ndarray:
     """
     if np.ndim(blocks) not in (1, 3):
         raise ValueError(f"blocks must have shape (N,) or (N, G, G), got shape {np.shape(blocks)}")
-    return _rotor_matrix("blocks", blocks)[0]
+    return _rotor_matrix(blocks, "blocks")[0]
 
 
 # ---------------------------------------------------------------------------------------------
@@ -753,7 +710,7 @@ def alternate_mistuning(n_blades: int, amplitude: float, zero_mean: bool = False
     numpy.ndarray
         ``(N,)``: blade ``m``'s property is ``(1 + eps[m])`` times the tuned one.
     """
-    return np.asarray(_r.alternate_mistuning(_int("n_blades", n_blades), _float("amplitude", amplitude), bool(zero_mean)))
+    return np.asarray(_r.alternate_mistuning(_args.integer(n_blades, "n_blades"), _args.real(amplitude, "amplitude"), _args.flag(zero_mean, "zero_mean")))
 
 
 def random_mistuning(n_blades: int, std_dev: float, seed: int = 0, distribution: str = "normal") -> np.ndarray:
@@ -775,11 +732,9 @@ def random_mistuning(n_blades: int, std_dev: float, seed: int = 0, distribution:
     numpy.ndarray
         ``(N,)`` independent ``eps[m]`` (clipped at ``-0.999``).
     """
-    seed = _int("seed", seed, 0)
-    if seed >= 2**64:
-        raise ValueError(f"seed must be < 2**64, got {seed}")
+    seed = _args.seed(seed)
     return np.asarray(
-        _r.random_mistuning(_int("n_blades", n_blades), _float("std_dev", std_dev), seed, _distribution(distribution))
+        _r.random_mistuning(_args.integer(n_blades, "n_blades"), _args.real(std_dev, "std_dev"), seed, _distribution(distribution))
     )
 
 
@@ -799,8 +754,8 @@ def mistune(blade: ArrayLike, eps: ArrayLike) -> np.ndarray:
         ``(N,)`` for a scalar blade, else ``(N, G, G)``: ``(1 + eps[m]) * blade``; pass it as
         ``mass`` / ``stiffness`` / ``damping`` of :func:`frozen_eigenvalues`.
     """
-    b = _blade_matrix("blade", blade)
-    e = _real_array("eps", eps)
+    b = _blade_matrix(blade, "blade")
+    e = _args.real_array(eps, "eps")
     if e.ndim != 1 or e.size == 0:
         raise ValueError(f"eps must have shape (N,) with N >= 1, got shape {e.shape}")
     return _unstack(np.asarray(_r.mistune(b, e)), e.size)
@@ -823,10 +778,10 @@ def eigenvalue_centroid(s: ArrayLike, n_blades: int) -> np.ndarray:
         ``k`` near the blade's ``k``-th natural frequency; the families must not overlap), the mean
         of each group.
     """
-    v = _complex_array("s", s)
+    v = _args.complex_array(s, "s")
     if v.ndim != 1:
         raise ValueError(f"s must have shape (N*G,), got shape {v.shape}")
-    return np.asarray(_r.eigenvalue_centroid(v, _int("n_blades", n_blades)))
+    return np.asarray(_r.eigenvalue_centroid(v, _args.integer(n_blades, "n_blades")))
 
 
 @dataclass(frozen=True)
@@ -880,11 +835,11 @@ def predict_centroid(
     For one DOF this is eq. 2.85-2.86; for ``G > 1`` each mode gets its own ``a_k`` where the
     theory shares ``trace(M^-1 A_0)`` equally (the sum over ``k`` is eq. 2.83 either way).
     """
-    Mb = _blade_matrix("mass", mass)
-    Kb = _blade_matrix("stiffness", stiffness)
-    a = _complex_array("aero_self", aero_self)
+    Mb = _blade_matrix(mass, "mass")
+    Kb = _blade_matrix(stiffness, "stiffness")
+    a = _args.complex_array(aero_self, "aero_self")
     a = a.reshape(1, 1) if a.ndim == 0 else a
-    r = _r.predict_centroid(Mb, Kb, a, _float("mean_mistuning", mean_mistuning), _kind(kind))
+    r = _r.predict_centroid(Mb, Kb, a, _args.real(mean_mistuning, "mean_mistuning"), _kind(kind))
     return CentroidPrediction(
         np.asarray(r.tuned_frequency), np.asarray(r.self_term), np.asarray(r.shift), np.asarray(r.centroid)
     )
@@ -964,23 +919,21 @@ def monte_carlo(
     MonteCarloResult
     """
     p = _r.MonteCarloParams()
-    p.mass_blade = _blade_matrix("mass", mass)
-    p.stiffness_blade = _blade_matrix("stiffness", stiffness)
+    p.mass_blade = _blade_matrix(mass, "mass")
+    p.stiffness_blade = _blade_matrix(stiffness, "stiffness")
     if damping is not None:
-        p.damping_blade = _blade_matrix("damping", damping)
-    A = _complex_array("aero_stiffness", aero_stiffness)
+        p.damping_blade = _blade_matrix(damping, "damping")
+    A = _args.complex_array(aero_stiffness, "aero_stiffness")
     g = p.mass_blade.shape[0]
     if A.ndim != 2 or A.shape[0] != A.shape[1] or A.shape[0] % g != 0 or A.shape[0] == 0:
         raise ValueError(f"aero_stiffness must be a square (N*G, N*G) matrix with G = {g}, got shape {A.shape}")
     p.aero_stiffness = A
     p.n_blades = A.shape[0] // g
-    p.std_dev = _float("std_dev", std_dev)
-    p.n_samples = _int("n_samples", n_samples)
-    seed = _int("seed", seed, 0)
-    if seed >= 2**64:
-        raise ValueError(f"seed must be < 2**64, got {seed}")
+    p.std_dev = _args.real(std_dev, "std_dev")
+    p.n_samples = _args.integer(n_samples, "n_samples")
+    seed = _args.seed(seed)
     p.seed = seed
-    p.threads = _int("threads", threads)
+    p.threads = _args.integer(threads, "threads")
     p.kind = _kind(kind)
     p.distribution = _distribution(distribution)
     r = _r.monte_carlo(p)

@@ -26,13 +26,12 @@ Examples
 
 from __future__ import annotations
 
-from dataclasses import dataclass
 from typing import List, Optional, Sequence
 
 import numpy as np
 
-from . import _core
-from .flutter import AeroSpec, BladeModel, _aero_arg
+from . import _args, _core
+from .flutter import AeroSpec, BladeModel
 
 _c = _core.statespace
 
@@ -44,8 +43,18 @@ __all__ = ["RogerFit", "StateSpaceModel", "StateSpaceRoots", "roger_fit", "fit_s
 
 
 def _samples(samples) -> List[np.ndarray]:
-    arr = [np.atleast_2d(np.asarray(h, dtype=complex)) for h in samples]
-    return arr
+    if samples is None or isinstance(samples, (str, bytes)) or not hasattr(samples, "__iter__"):
+        raise _args.ArgumentTypeError(f"samples must be a sequence of (nh, nh) complex matrices, "
+                                      f"got {type(samples).__name__}")
+    return [np.atleast_2d(_args.complex_array(h, f"samples[{k}]", ndim=(0, 1, 2))) for k, h in enumerate(samples)]
+
+
+def _lags(lags) -> List[float]:
+    return [] if lags is None else list(_args.real_array(lags, "lags", ndim=(0, 1)).reshape(-1))
+
+
+def _frequencies(reduced_frequency) -> np.ndarray:
+    return _args.real_array(reduced_frequency, "reduced_frequency", ndim=(0, 1)).reshape(-1)
 
 
 def roger_fit(reduced_frequency, samples, n_lags: int = 2, lags: Optional[Sequence[float]] = None,
@@ -84,19 +93,21 @@ def roger_fit(reduced_frequency, samples, n_lags: int = 2, lags: Optional[Sequen
     ValueError
         For invalid input (the message names the parameter and the allowed range).
     """
-    return _c.roger_fit(np.asarray(reduced_frequency, dtype=float).ravel(), _samples(samples), n_lags=int(n_lags),
-                        lags=[] if lags is None else [float(x) for x in lags], fit_lags=bool(fit_lags),
-                        zero_weight=float(zero_weight), tol=float(tol), max_iter=int(max_iter))
+    return _c.roger_fit(_frequencies(reduced_frequency), _samples(samples), n_lags=_args.integer(n_lags, "n_lags"),
+                        lags=_lags(lags), fit_lags=_args.flag(fit_lags, "fit_lags"),
+                        zero_weight=_args.real(zero_weight, "zero_weight"), tol=_args.real(tol, "tol"),
+                        max_iter=_args.integer(max_iter, "max_iter"))
 
 
 def strip_transfer(linsub_block, reduced_frequency: float) -> np.ndarray:
     """``H = [[i lambda C00, C01], [i lambda C10, C11]]`` from a LINSUB 2 x 2 block."""
-    return np.asarray(_c.strip_transfer(np.asarray(linsub_block, dtype=complex), float(reduced_frequency)))
+    return np.asarray(_c.strip_transfer(_args.complex_array(linsub_block, "linsub_block", shape=(2, 2)),
+                                        _args.real(reduced_frequency, "reduced_frequency")))
 
 
 def fit_strips(model: BladeModel, ibpa_deg: float, reduced_frequency, n_lags: int = 2,
                lags: Optional[Sequence[float]] = None, fit_lags: bool = True, zero_weight: float = 10.0,
-               tol: float = 1e-10, max_iter: int = 200, aero: AeroSpec = None, n_points: int = 0,
+               tol: float = 1e-10, max_iter: int = 200, aero: AeroSpec = None, n_points: Optional[int] = None,
                kernel: str = "auto") -> List[RogerFit]:
     """Roger fits of every strip's ``H_m`` at one IBPA.
 
@@ -118,12 +129,12 @@ def fit_strips(model: BladeModel, ibpa_deg: float, reduced_frequency, n_lags: in
     list of RogerFit
         One per strip, in the model's order.
     """
-    if not isinstance(model, BladeModel):
-        raise ValueError("model must be a turboflutter.flutter.BladeModel")
-    return list(_c.fit_strips(model._c, float(np.deg2rad(ibpa_deg)), np.asarray(reduced_frequency, dtype=float).ravel(),
-                              n_lags=int(n_lags), lags=[] if lags is None else [float(x) for x in lags],
-                              fit_lags=bool(fit_lags), zero_weight=float(zero_weight), tol=float(tol),
-                              max_iter=int(max_iter), aero=_aero_arg(aero), n_points=int(n_points), kernel=kernel))
+    _args.instance(model, "model", BladeModel)
+    return list(_c.fit_strips(model._c, _args.angle(ibpa_deg, "ibpa_deg"), _frequencies(reduced_frequency),
+                              n_lags=_args.integer(n_lags, "n_lags"), lags=_lags(lags),
+                              fit_lags=_args.flag(fit_lags, "fit_lags"), zero_weight=_args.real(zero_weight, "zero_weight"),
+                              tol=_args.real(tol, "tol"), max_iter=_args.integer(max_iter, "max_iter"),
+                              aero=_args.aero(aero), n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel")))
 
 
 def state_space(model: BladeModel, fits: Sequence[RogerFit]) -> StateSpaceModel:
@@ -140,32 +151,19 @@ def state_space(model: BladeModel, fits: Sequence[RogerFit]) -> StateSpaceModel:
     StateSpaceModel
         ``A``, ``M_ae``, ``C_ae``, ``K_ae``, ``n_modes``, ``n_aero_states``, ``n_states``.
     """
-    if not isinstance(model, BladeModel):
-        raise ValueError("model must be a turboflutter.flutter.BladeModel")
-    return _c.state_space(model._c, list(fits))
+    _args.instance(model, "model", BladeModel)
+    return _c.state_space(model._c, _args.instances(fits, "fits", RogerFit))
 
 
-@dataclass
-class StateSpaceRoots:
-    """Eigenvalues of a state-space model; the aeroelastic roots are matched to the structural modes."""
-
-    eigenvalues: np.ndarray    # all, 1/s
-    aeroelastic: np.ndarray    # (P,) oscillatory roots, Im > 0, increasing frequency
-    damping_ratio: np.ndarray  # (P,)
-    frequency_hz: np.ndarray   # (P,)
-    modal_vectors: np.ndarray  # (P, P)
-    complete: bool
-    message: str
+#: Eigenvalues of a state-space model (bound C++ class, read-only).
+StateSpaceRoots = _c.StateSpaceRoots
+StateSpaceRoots.__module__ = __name__
 
 
 def eigenvalues(model: StateSpaceModel) -> StateSpaceRoots:
     """Eigenvalues of the state matrix; the ``P`` aeroelastic roots assigned one-to-one to the
     structural modes (MAC of the modal part weighted by closeness to the structural root)."""
-    d = _c.state_space_roots(model)
-    return StateSpaceRoots(eigenvalues=np.asarray(d["eigenvalues"]), aeroelastic=np.asarray(d["aeroelastic"]),
-                           damping_ratio=np.asarray(d["damping_ratio"]), frequency_hz=np.asarray(d["frequency_hz"]),
-                           modal_vectors=np.asarray(d["modal_vectors"]), complete=bool(d["complete"]),
-                           message=str(d["message"]))
+    return _c.state_space_roots(_args.instance(model, "model", StateSpaceModel))
 
 
 def free_response(model: StateSpaceModel, z0, times) -> np.ndarray:
@@ -179,5 +177,6 @@ def free_response(model: StateSpaceModel, z0, times) -> np.ndarray:
     times : array_like
         Times [s], finite and >= 0.
     """
-    return np.asarray(_c.free_response(model, np.asarray(z0, dtype=float).ravel(),
-                                       np.asarray(times, dtype=float).ravel()))
+    return np.asarray(_c.free_response(_args.instance(model, "model", StateSpaceModel),
+                                       _args.real_array(z0, "z0", ndim=(0, 1)).reshape(-1),
+                                       _args.real_array(times, "times", ndim=(0, 1)).reshape(-1)))

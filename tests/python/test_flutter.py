@@ -197,7 +197,7 @@ def test_start_frequencies_at_the_roots_converge_at_once():
     np.testing.assert_array_equal(r2.eigenvalues, ref.eigenvalues)
     with pytest.raises(ValueError, match=r"start_frequency_hz must have shape \(n_ibpa, P\) = \(4, 2\)"):
         fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=np.ones((3, 2)))
-    with pytest.raises(ValueError, match=r"start_frequency_hz\[1, 0\] must be > 0 .*got -1.0"):
+    with pytest.raises(ValueError, match=r"start_frequency_hz\[1, 0\] must be > 0 .*got -1$"):
         fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=[[np.nan] * 2, [-1.0, np.nan], [np.nan] * 2, [np.nan] * 2])
     with pytest.raises(ValueError, match="must have shape"):
         fl.pk(m, ibpa_deg=ib, aero=synthetic, start_frequency_hz=np.ones(8))
@@ -444,13 +444,13 @@ def test_invalid_python_arguments_raise_value_error_naming_the_field():
     m = two_mode_model()
     for kwargs, match in [(dict(tol=np.array(1e-6 + 1j)), "tol must be a real number"),
                           (dict(tol="1e-6"), "tol must be a real number"),
-                          (dict(max_iter=np.True_), "max_iter must be a real number"),
+                          (dict(max_iter=np.True_), "max_iter must be an integer"),
                           (dict(ibpa_deg=np.array([0.0 + 5j])), "ibpa_deg must be real"),
                           (dict(ibpa_deg="30"), "ibpa_deg must be real numbers"),
                           (dict(max_iter=2.7), "max_iter must be an integer"),
-                          (dict(max_iter=2**40), r"max_iter must be in \[1, "),
+                          (dict(max_iter=2**40), r"max_iter must be an integer in \[-2\*\*31, 2\*\*31 - 1\]"),
                           (dict(threads=0), r"threads must be in \[1, 1024\]"),
-                          (dict(ibpa_deg=[0.0, np.nan]), r"ibpa_deg\[1\] must be finite \[deg\]"),
+                          (dict(ibpa_deg=[0.0, np.nan]), r"ibpa_deg\[1\] must be finite, got nan"),
                           (dict(ibpa_deg=None), "ibpa_deg must be given")]:
         args = dict(dict(ibpa_deg=[0.0], aero=synthetic), **kwargs)
         with pytest.raises(ValueError, match=match):
