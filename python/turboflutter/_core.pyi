@@ -3,7 +3,7 @@ in the pure-Python modules turboflutter.cascade, .energy, .rotor, .flutter, .sta
 
 from enum import Enum
 from types import ModuleType
-from typing import Any, List, Tuple, overload
+from typing import Any, List, Optional, Tuple, overload
 
 import numpy as np
 import numpy.typing as npt
@@ -12,6 +12,14 @@ __version__: str
 __modules__: List[str]
 
 def have_suitesparse() -> bool: ...
+
+class InvalidArgument(ValueError):
+    """turboflutter::InvalidArgument: the parameter (in the Python API's name and units: an angle
+    as ``<name>_deg`` in degrees, an angular frequency as ``<name>_hz`` in Hz), the requirement
+    and the offending value (None for a free-text message)."""
+    parameter: str
+    requirement: str
+    value: Any
 
 class _CascadeModule(ModuleType):
     """turboflutter._core.cascade (bound from include/turboflutter/cascade/linsub.hpp)."""
@@ -50,7 +58,9 @@ class _CascadeModule(ModuleType):
         @property
         def series_terms(self) -> int: ...
         @property
-        def truncation_error(self) -> float: ...
+        def resonance_ibpa_deg(self) -> Tuple[float, float]: ...
+        @property
+        def kernel(self) -> str: ...
 
     @staticmethod
     def parse_kernel(name: str) -> "_CascadeModule.Kernel": ...
@@ -216,6 +226,128 @@ class _FlutterModule(ModuleType):
         def __init__(self, strips: '_FlutterModule.RotorStripsParams', structure: '_FlutterModule.StructuralTable') -> None: ...
         def model(self) -> '_FlutterModule.BladeModel': ...
 
+    class PkResult:
+        """p-k roots over n_ibpa IBPAs and P modes (read-only; arrays are new copies)."""
+        @property
+        def ibpa(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def ibpa_deg(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def n_ibpa(self) -> int: ...
+        @property
+        def n_modes(self) -> int: ...
+        @property
+        def n_strips(self) -> int: ...
+        @property
+        def eigenvalues(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def frequency_hz(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def reduced_frequency(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def eigenvectors(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def converged(self) -> npt.NDArray[np.bool_]: ...
+        @property
+        def iterations(self) -> npt.NDArray[np.int32]: ...
+        @property
+        def residual(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def start_mode(self) -> npt.NDArray[np.int32]: ...
+        @property
+        def messages(self) -> List[List[str]]: ...
+        @property
+        def all_converged(self) -> bool: ...
+        @property
+        def message(self) -> str: ...
+        @property
+        def mass_factor(self) -> Optional[npt.NDArray[np.float64]]: ...
+
+    class Crossing:
+        """A zero crossing of Re s (read-only)."""
+        @property
+        def parameter(self) -> float: ...
+        @property
+        def ibpa(self) -> float: ...
+        @property
+        def ibpa_deg(self) -> float: ...
+        @property
+        def ibpa_index(self) -> int: ...
+        @property
+        def mode(self) -> int: ...
+        @property
+        def eigenvalue(self) -> complex: ...
+        @property
+        def frequency_hz(self) -> float: ...
+        @property
+        def direction(self) -> int: ...
+        @property
+        def bracket(self) -> Tuple[float, float]: ...
+        @property
+        def iterations(self) -> int: ...
+        @property
+        def converged(self) -> bool: ...
+        @property
+        def message(self) -> str: ...
+
+    class BoundaryResult:
+        """Sweep result of flutter_boundary (read-only)."""
+        @property
+        def parameter(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def sweep(self) -> List['_FlutterModule.PkResult']: ...
+        @property
+        def crossings(self) -> List['_FlutterModule.Crossing']: ...
+        @property
+        def critical_parameter(self) -> float: ...
+        @property
+        def critical_converged(self) -> bool: ...
+        @property
+        def converged(self) -> bool: ...
+        @property
+        def message(self) -> str: ...
+        @property
+        def point_failed(self) -> npt.NDArray[np.bool_]: ...
+        @property
+        def point_messages(self) -> List[str]: ...
+        def real_part(self) -> npt.NDArray[np.float64]: ...
+
+    class MistunedPkResult:
+        """Mistuned p-k roots, N*P by frequency (read-only)."""
+        @property
+        def n_blades(self) -> int: ...
+        @property
+        def n_modes(self) -> int: ...
+        @property
+        def n_strips(self) -> int: ...
+        @property
+        def eigenvalues(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def frequency_hz(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def reduced_frequency(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def eigenvectors(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def converged(self) -> npt.NDArray[np.bool_]: ...
+        @property
+        def iterations(self) -> npt.NDArray[np.int32]: ...
+        @property
+        def residual(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def messages(self) -> List[str]: ...
+        @property
+        def all_converged(self) -> bool: ...
+        @property
+        def message(self) -> str: ...
+
+    @staticmethod
+    def track_sweep(results: List['_FlutterModule.PkResult']) -> List['_FlutterModule.PkResult']: ...
+
     @staticmethod
     def assign_max(score: npt.NDArray[np.float64]) -> List[int]: ...
 
@@ -229,7 +361,7 @@ class _FlutterModule(ModuleType):
     def flat_plate_section(material_density: float, thickness: float, chord: float, pitch_axis: float) -> '_FlutterModule.SectionInertia': ...
 
     @staticmethod
-    def flutter_boundary(model: Any, parameter: str, values: List[float], ibpa: List[float], tol: float = 1e-08, max_iter: int = 50, secant: bool = True, selection: str = 'frequency', xtol: float = 1e-06, max_refine: int = 60, threads: int = 1, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> dict: ...
+    def flutter_boundary(model: Any, parameter: str, values: List[float], ibpa: List[float], tol: float = 1e-08, max_iter: int = 50, secant: bool = True, selection: str = 'frequency', xtol: float = 1e-06, max_refine: int = 60, threads: int = 1, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> '_FlutterModule.BoundaryResult': ...
 
     @staticmethod
     def gap_chord_from_radius(radius: float, n_blades: int, chord: float) -> float: ...
@@ -244,7 +376,7 @@ class _FlutterModule(ModuleType):
     def mac_matrix(reference: npt.NDArray[np.complex128], candidates: npt.NDArray[np.complex128]) -> npt.NDArray[np.float64]: ...
 
     @staticmethod
-    def mistuned_pk(blades: List['_FlutterModule.StructuralModel'], strips: List['_FlutterModule.Strip'], tol: float = 1e-08, max_iter: int = 50, threads: int = 1, secant: bool = True, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> dict: ...
+    def mistuned_pk(blades: List['_FlutterModule.StructuralModel'], strips: List['_FlutterModule.Strip'], tol: float = 1e-08, max_iter: int = 50, threads: int = 1, secant: bool = True, aero: Any = None, n_points: int = 0, kernel: str = 'auto') -> '_FlutterModule.MistunedPkResult': ...
 
     @staticmethod
     def modal_mass(strips: List['_FlutterModule.Strip'], sections: List['_FlutterModule.SectionInertia']) -> npt.NDArray[np.float64]: ...
@@ -253,7 +385,7 @@ class _FlutterModule(ModuleType):
     def modal_structure(modal_mass: npt.NDArray[np.float64], frequency_hz: npt.NDArray[np.float64], damping_ratio: npt.NDArray[np.float64] = ...) -> '_FlutterModule.StructuralModel': ...
 
     @staticmethod
-    def pk(model: '_FlutterModule.BladeModel', ibpa: List[float], tol: float = 1e-08, max_iter: int = 50, threads: int = 1, secant: bool = True, track: bool = True, selection: str = 'frequency', aero: Any = None, n_points: int = 0, kernel: str = 'auto', start_frequency: Any = None) -> dict: ...
+    def pk(model: '_FlutterModule.BladeModel', ibpa: List[float], tol: float = 1e-08, max_iter: int = 50, threads: int = 1, secant: bool = True, track: bool = True, selection: str = 'frequency', aero: Any = None, n_points: int = 0, kernel: str = 'auto', start_frequency: Any = None) -> '_FlutterModule.PkResult': ...
 
     @staticmethod
     def rotor_strips(params: '_FlutterModule.RotorStripsParams') -> List['_FlutterModule.Strip']: ...
@@ -485,6 +617,23 @@ class _StatespaceModule(ModuleType):
         n_states: int
         structural_eigenvalues: npt.NDArray[np.complex128]
 
+    class StateSpaceRoots:
+        """Eigenvalues of a state-space model (read-only)."""
+        @property
+        def eigenvalues(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def aeroelastic(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def damping_ratio(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def frequency_hz(self) -> npt.NDArray[np.float64]: ...
+        @property
+        def modal_vectors(self) -> npt.NDArray[np.complex128]: ...
+        @property
+        def complete(self) -> bool: ...
+        @property
+        def message(self) -> str: ...
+
     @staticmethod
     def roger_fit(reduced_frequency: npt.ArrayLike, samples: List[npt.ArrayLike], n_lags: int = 2,
                   lags: List[float] = ..., fit_lags: bool = True, zero_weight: float = 10.0, tol: float = 1e-10,
@@ -499,7 +648,7 @@ class _StatespaceModule(ModuleType):
     @staticmethod
     def state_space(model: object, fits: List["_StatespaceModule.RogerFit"]) -> "_StatespaceModule.StateSpaceModel": ...
     @staticmethod
-    def state_space_roots(model: "_StatespaceModule.StateSpaceModel") -> dict: ...
+    def state_space_roots(model: "_StatespaceModule.StateSpaceModel") -> "_StatespaceModule.StateSpaceRoots": ...
     @staticmethod
     def free_response(model: "_StatespaceModule.StateSpaceModel", z0: npt.ArrayLike,
                       times: npt.ArrayLike) -> npt.NDArray[np.float64]: ...
@@ -533,3 +682,106 @@ class _IdentificationModule(ModuleType):
 
 
 identification: _IdentificationModule
+
+
+class _ForcedModule(ModuleType):
+    """turboflutter._core.forced (see turboflutter.forced for the public API; radians)."""
+
+    class ForcedResult:
+        frequency_hz: List[float]
+        n_blades: int
+        n_modes: int
+        n_strips: int
+        ibpa: float
+        mistuned: bool
+        modal_amplitude: npt.NDArray[np.complex128]
+        force: npt.NDArray[np.complex128]
+        peak_amplitude: npt.NDArray[np.float64]
+        peak_frequency_hz: npt.NDArray[np.float64]
+        peak_value: npt.NDArray[np.complex128]
+        solver_used: str
+        coupling_neighbours: int
+        coupling_dropped: float
+        residual: float
+        aero_samples: int
+        aero_interpolation_error: float
+        cascade_solves: int
+        tuned_eigenvalues: npt.NDArray[np.complex128]
+        tuned_damping_ratio: npt.NDArray[np.float64]
+        message: str
+
+    class MonteCarloResult:
+        std_dev: List[float]
+        n_samples: int
+        n_blades: int
+        amplification: npt.NDArray[np.float64]
+        mistuning: npt.NDArray[np.float64]
+        mean: npt.NDArray[np.float64]
+        std: npt.NDArray[np.float64]
+        max: npt.NDArray[np.float64]
+        whitehead_bound: float
+        tuned: "_ForcedModule.ForcedResult"
+        solver_used: str
+        residual: float
+
+    class Crossing:
+        mode: int
+        engine_order: int
+        nodal_diameter: int
+        ibpa: float
+        rpm: float
+        frequency_hz: float
+        converged: bool
+        eigenvalue: complex
+        damping_ratio: float
+        has_response: bool
+        peak_amplitude: float
+        peak_frequency_hz: float
+        message: str
+
+    class CampbellResult:
+        rpm: List[float]
+        frequency_hz: npt.NDArray[np.float64]
+        engine_orders: List[int]
+        n_blades: int
+        rotation: int
+        crossings: List["_ForcedModule.Crossing"]
+
+    @staticmethod
+    def response(model: Any, frequency_hz: List[float], n_blades: int, ibpa: float, vorticity: List[complex],
+                 pressure_upstream: List[complex], pressure_downstream: List[complex], blades: List[Any],
+                 coupling_neighbours: int = -1, solver: str = "auto", threads: int = 1, check_stability: bool = True,
+                 n_points: int = 0, kernel: str = "auto", aero_samples: int = -1,
+                 interpolation_tol: float = 1e-9) -> "_ForcedModule.ForcedResult": ...
+    @staticmethod
+    def engine_order_ibpa(engine_order: int, n_blades: int, rotation: int) -> float: ...
+    @staticmethod
+    def rotation_direction(model: Any) -> int: ...
+    @staticmethod
+    def sparse_available() -> bool: ...
+    @staticmethod
+    def whitehead_bound(n_blades: int) -> float: ...
+    @staticmethod
+    def amplification_factor(mistuned: "_ForcedModule.ForcedResult", tuned: "_ForcedModule.ForcedResult") -> float: ...
+    @staticmethod
+    def amplification_factor_per_mode(mistuned: "_ForcedModule.ForcedResult",
+                                      tuned: "_ForcedModule.ForcedResult") -> npt.NDArray[np.float64]: ...
+    @staticmethod
+    def mistuned_blades(tuned: Any, n_blades: int, stiffness_eps: List[float], mass_eps: List[float] = ...,
+                        damping_eps: List[float] = ...) -> List[Any]: ...
+    @staticmethod
+    def amplification_monte_carlo(model: Any, frequency_hz: List[float], n_blades: int, ibpa: float,
+                                  vorticity: List[complex], pressure_upstream: List[complex],
+                                  pressure_downstream: List[complex], std_dev: List[float], n_samples: int = 100,
+                                  seed: int = 0, distribution: str = "normal", threads: int = 1,
+                                  coupling_neighbours: int = -1, solver: str = "auto", check_stability: bool = True,
+                                  n_points: int = 0, kernel: str = "auto", aero_samples: int = -1,
+                                  interpolation_tol: float = 1e-9) -> "_ForcedModule.MonteCarloResult": ...
+    @staticmethod
+    def resonance_crossings(blade: Any, rpm: List[float], engine_orders: List[int], vorticity: List[complex],
+                            pressure_upstream: List[complex], pressure_downstream: List[complex], rotation: int = 0,
+                            response_points: int = 201, min_band: float = 0.005, threads: int = 1,
+                            n_points: int = 0, kernel: str = "auto") -> "_ForcedModule.CampbellResult": ...
+
+
+forced: _ForcedModule

@@ -35,7 +35,7 @@ constexpr size_t kSeedStride = 4;
 void PkOptions::validate() const {
     require(std::isfinite(tol) && tol > 0 && tol < 1, "tol", "in (0, 1)", tol);
     require(max_iter >= 1, "max_iter", ">= 1", max_iter);
-    require(threads >= 1, "threads", ">= 1", threads);
+    require(threads >= 1 && threads <= 1024, "threads", "in [1, 1024]", threads);
 }
 
 Eigen::MatrixXcd PkResult::eigenvalues() const {
@@ -124,11 +124,10 @@ void check_branch(const BladeModel& model, int branch, const Eigen::VectorXcd& s
         throw InvalidArgument("pk_root: branch must be in [0, P) and the structural roots must have P entries");
 }
 
-// The p-k iteration of branch `branch` from the frequency `start_omega`, at most `max_iter`
-// eigen-solves; *omega_out receives the frequency of the last solve when it converged (else NAN).
-PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
-                    const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
-                    double* omega_out, const AeroProvider* start_aero = nullptr) {
+// iterate_root without the last step: an unconverged root still holds its last iterate
+PkRoot iterate_root_last(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
+                         const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
+                         double* omega_out, const AeroProvider* start_aero) {
     const int p = model.n_modes();
     if (omega_out) *omega_out = NAN;
     PkRoot root;
@@ -225,6 +224,25 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     return root;
 }
 
+// The p-k iteration of branch `branch` from the frequency `start_omega`, at most `max_iter`
+// eigen-solves; *omega_out receives the frequency of the last solve when it converged (else NAN).
+// A root that does not converge has NaN values and no vectors (PkRoot); its message keeps the
+// last iterate.
+PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
+                    const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
+                    double* omega_out, const AeroProvider* start_aero = nullptr) {
+    PkRoot root = iterate_root_last(model, ibpa, branch, v0, options, aero, start_omega, max_iter, omega_out,
+                                    start_aero);
+    if (root.converged || std::isnan(root.eigenvalue.real())) return root;
+    root.message += " (last iterate s = " + to_string_prec(root.eigenvalue.real()) + " + " +
+                    to_string_prec(root.eigenvalue.imag()) + "i 1/s, not returned)";
+    root.eigenvalue = {NAN, NAN};
+    root.damping_ratio = root.frequency_hz = NAN;
+    root.reduced_frequency.resize(0);
+    root.eigenvector.resize(0);
+    return root;
+}
+
 // Branch `branch` from `start_omega` (the structural frequency when NAN); a seeded start that does
 // not converge within its budget falls back to the structural start with the eigen-solves left.
 PkRoot solve_root(const BladeModel& model, double ibpa, int branch, const Eigen::VectorXcd& s0,
@@ -276,7 +294,8 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
     options.validate();
     require(!ibpa.empty(), "ibpa.size", ">= 1", 0.0);
     for (size_t i = 0; i < ibpa.size(); ++i)
-        require(std::isfinite(ibpa[i]), "ibpa[" + std::to_string(i) + "]", "finite (radians)", ibpa[i]);
+        turboflutter::detail::require_angle(std::isfinite(ibpa[i]), "ibpa[" + std::to_string(i) + "]", "finite",
+                                            ibpa[i]);
     if (start != nullptr) {
         if (start->rows() != static_cast<Eigen::Index>(ibpa.size()) || start->cols() != model.n_modes())
             throw InvalidArgument("start_frequency must have shape (n_ibpa, P) = (" + std::to_string(ibpa.size()) +
@@ -286,9 +305,9 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
             for (Eigen::Index k = 0; k < start->cols(); ++k) {
                 const double w = (*start)(i, k);
                 if (!std::isnan(w))
-                    require(std::isfinite(w) && w > 0,
-                            "start_frequency(" + std::to_string(i) + ", " + std::to_string(k) + ")",
-                            "> 0 and finite [rad/s], or NaN for the default start", w);
+                    turboflutter::detail::require_angular_frequency(
+                        std::isfinite(w) && w > 0, "start_frequency[" + std::to_string(i) + ", " + std::to_string(k) + "]",
+                        "> 0 and finite, or NaN for the default start", w);
             }
     }
     const AeroProvider aero = aero_in ? aero_in : linsub_aero();

@@ -136,27 +136,48 @@ Eigen::LLT<Eigen::MatrixXd> checked_cholesky(const Eigen::Ref<const Eigen::Matri
     return llt;
 }
 
-// Throws InvalidArgument unless every entry of the scaled system matrix `a` (M^-1 F, or the
-// companion form) is finite and max |entry| is 0 or within [kMinScaled, kMaxScaled]: beyond, the
-// balancing and the eigensolver (LAPACK's xerbla exits the process on a NaN) would overflow or
-// lose every digit to underflow.
-void check_scaled(const Eigen::MatrixXcd& a, const std::string& what, const std::string& inputs) {
+// max |entry| over the real and imaginary parts, and whether every entry is finite
+double max_entry(const Eigen::Ref<const Eigen::MatrixXcd>& a, bool& finite) {
     double amax = 0.0;
-    bool finite = true;
+    finite = true;
     for (Eigen::Index j = 0; j < a.cols(); ++j)
         for (Eigen::Index i = 0; i < a.rows(); ++i) {
             const cdouble v = a(i, j);
-            if (!std::isfinite(v.real()) || !std::isfinite(v.imag())) {
+            if (!std::isfinite(v.real()) || !std::isfinite(v.imag()))
                 finite = false;
-            } else {
+            else
                 amax = std::max(amax, std::max(std::abs(v.real()), std::abs(v.imag())));
-            }
         }
-    if (finite && amax <= kMaxScaled && (amax == 0.0 || amax >= kMinScaled)) return;
+    return amax;
+}
+
+bool in_range(double amax, bool finite) { return finite && amax <= kMaxScaled && (amax == 0.0 || amax >= kMinScaled); }
+
+// Throws InvalidArgument unless every entry of the scaled matrix `scaled` (M^-1 X) is finite and
+// max |entry| is 0 or within [kMinScaled, kMaxScaled]: beyond, the balancing and the eigensolver
+// (LAPACK's xerbla exits the process on a NaN) would overflow or lose every digit to underflow.
+// The message leads with the inputs to blame: those of X (`x_names`, e.g. "stiffness_blade,
+// aero_coefficients") when X itself is out of range, else the mass; `what` names the product.
+void check_scaled(const Eigen::MatrixXcd& scaled, const Eigen::MatrixXcd& x, const std::string& what,
+                  const std::string& mass_name, const std::string& x_names) {
+    bool finite = true;
+    const double amax = max_entry(scaled, finite);
+    if (in_range(amax, finite)) return;
+    bool x_finite = true;
+    const double xmax = max_entry(x, x_finite);
+    const std::string lead = in_range(xmax, x_finite) ? mass_name + " and " + x_names : x_names + " and " + mass_name;
     const std::string got = finite ? "an entry of magnitude " + turboflutter::detail::to_string_prec(amax)
                                    : "a non-finite entry (overflow)";
-    throw InvalidArgument(what + " has " + got + ", outside the range [1e-290, 1e300] (or 0) that the eigensolver "
-                          "handles: rescale " + inputs + " (other units)");
+    throw InvalidArgument(lead + " must be rescaled (other units): " + what + " has " + got +
+                          ", outside the range [1e-290, 1e300] (or 0) that the eigensolver handles");
+}
+
+// "stiffness_blade - aero_coefficients" -> "stiffness_blade, aero_coefficients"
+std::string name_list(std::string names) {
+    const std::string minus = " - ";
+    for (std::size_t at = names.find(minus); at != std::string::npos; at = names.find(minus, at))
+        names.replace(at, minus.size(), ", ");
+    return names;
 }
 
 }  // namespace
@@ -178,7 +199,7 @@ QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const
         B.imag() = im;
     }
     const bool damped = C.size() > 0 && !C.isZero(0.0);
-    check_scaled(B, mass_name + "^-1 (" + force_name + ")", mass_name + " and " + force_name);
+    check_scaled(B, F, mass_name + "^-1 (" + force_name + ")", mass_name, name_list(force_name));
     QuadraticRoots out;
     Eigen::VectorXcd values;
     Eigen::MatrixXcd vecs;
@@ -197,7 +218,8 @@ QuadraticRoots quadratic_roots(const Eigen::Ref<const Eigen::MatrixXd>& M, const
         Z.topRightCorner(n, n).setIdentity();
         Z.bottomLeftCorner(n, n) = -B;
         Z.bottomRightCorner(n, n) = -llt.solve(Eigen::MatrixXd(C)).cast<cdouble>();
-        check_scaled(Z.bottomRightCorner(n, n), mass_name + "^-1 " + damping_name, mass_name + " and " + damping_name);
+        check_scaled(Z.bottomRightCorner(n, n), C.cast<cdouble>(), mass_name + "^-1 " + damping_name, mass_name,
+                     damping_name);
         out.converged = complex_eig(Z, compute_vectors, values, vecs);
         std::vector<Eigen::Index> idx(static_cast<std::size_t>(2 * n));
         std::iota(idx.begin(), idx.end(), Eigen::Index(0));

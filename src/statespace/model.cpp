@@ -1,6 +1,7 @@
 #include "turboflutter/statespace/model.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/interrupt.hpp"
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 #include "core/constants.hpp"
@@ -16,6 +17,7 @@ namespace turboflutter::statespace {
 
 using turboflutter::detail::require;
 using turboflutter::detail::require_finite;
+using turboflutter::detail::to_string_prec;
 using cdouble = std::complex<double>;
 
 namespace {
@@ -35,7 +37,7 @@ std::vector<RogerFit> fit_strips(const flutter::BladeModel& model, double ibpa,
                                  const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
                                  const RogerOptions& options, const flutter::AeroProvider& aero_in) {
     model.validate();
-    require_finite(ibpa, "ibpa");
+    turboflutter::detail::require_angle(std::isfinite(ibpa), "ibpa", "finite", ibpa);
     for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k)
         require(std::isfinite(reduced_frequency(k)) && reduced_frequency(k) >= 0.0,
                 "reduced_frequency[" + std::to_string(k) + "]", ">= 0 and finite", reduced_frequency(k));
@@ -44,8 +46,10 @@ std::vector<RogerFit> fit_strips(const flutter::BladeModel& model, double ibpa,
     for (int m = 0; m < model.n_strips(); ++m) {
         const flutter::Strip& s = model.strips[static_cast<std::size_t>(m)];
         std::vector<Eigen::MatrixXcd> h;
-        for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k)
+        for (Eigen::Index k = 0; k < reduced_frequency.size(); ++k) {
+            check_interrupt();  // one cascade solve per sample
             h.push_back(strip_transfer(aero(s, m, reduced_frequency(k), ibpa), reduced_frequency(k)));
+        }
         fits.push_back(roger_fit(reduced_frequency, h, options));
     }
     return fits;
@@ -166,9 +170,15 @@ Eigen::MatrixXd free_response(const StateSpaceModel& model, const Eigen::Ref<con
     for (Eigen::Index i = 0; i < times.size(); ++i) {
         const double t = times(i);
         require(std::isfinite(t) && t >= 0.0, "times[" + std::to_string(i) + "]", ">= 0 and finite", t);
+        check_interrupt();  // one matrix exponential per time
         const Eigen::MatrixXd At = model.A * t;
         const Eigen::MatrixXd E = At.exp();
         q.col(i) = (E * z0).head(model.n_modes);
+        // an unstable model's response overflows at late times: refused, never returned as inf/NaN
+        if (!q.col(i).allFinite())
+            throw InvalidArgument("times[" + std::to_string(i) + "] must be below the time at which the response "
+                                  "overflows (a growing root of the model), got " + to_string_prec(t) +
+                                  " s: shorten the times or scale z0");
     }
     return q;
 }

@@ -165,12 +165,21 @@ def test_boundary_unrefined_crossing_is_not_reported_at_a_bracket_end():
     assert b.critical_parameter != 10.0
 
 
-def test_unconverged_pk_roots_are_flagged_with_a_message():
-    # PkResult documents the last iterate for an unconverged root, flagged by `converged` and a
-    # message; max_iter = 1 cannot converge
+def test_unconverged_pk_roots_are_nan_and_flagged():
+    # PkResult documents NaN for an unconverged root (not its last iterate), with a message that
+    # keeps the last iterate; max_iter = 1 cannot converge (the first solve only measures the
+    # distance from the structural start)
     r = fl.pk(blade(), [0.0, 90.0], max_iter=1, aero="theodorsen")
     assert not r.all_converged and not np.any(r.converged)
-    assert all(m for m in np.ravel(r.messages))
+    assert np.all(np.isnan(r.eigenvalues)) and np.all(np.isnan(r.frequency_hz))
+    assert np.all(np.isnan(r.damping_ratio)) and np.all(np.isnan(r.eigenvectors))
+    assert np.all(np.isnan(r.reduced_frequency))
+    assert np.all(np.isfinite(r.residual)) and np.all(r.iterations == 1)
+    msgs = [str(m) for m in np.ravel(np.array(r.messages, dtype=object))]
+    assert all("max_iter = 1" in m and "last iterate" in m for m in msgs), msgs
+    # the same model with the default budget converges: NaN marks the budget, not the model
+    ok = fl.pk(blade(), [0.0, 90.0], aero="theodorsen")
+    assert ok.all_converged and np.all(np.isfinite(ok.eigenvalues))
 
 
 # ---- issue 15: a boundary sweep keeps going -------------------------------------------------------
@@ -236,7 +245,7 @@ INTERRUPT_BODY = {
 @pytest.mark.parametrize("work", sorted(INTERRUPT_BODY))
 @pytest.mark.parametrize("threads", [1, 2])
 def test_sigint_interrupts_long_work_promptly(work, threads):
-    body = INTERRUPT_BODY[work].format(threads=threads) + textwrap.dedent("""
+    body = textwrap.dedent(INTERRUPT_BODY[work].format(threads=threads)) + textwrap.dedent("""
         import sys, time
         print("START", flush=True)
         t0 = time.monotonic()
@@ -269,3 +278,40 @@ def test_sigint_interrupts_long_work_promptly(work, threads):
     assert "AFTER True" in out, out + err
     # promptly: well under the work's own duration (minutes); generous for a loaded 2-vCPU machine
     assert elapsed < 10.0, elapsed
+
+
+# ---- state space: no inf returned as a response ------------------------------------------------
+
+def test_free_response_of_a_growing_model_names_the_time_where_it_overflows():
+    # one mode m q'' + c q' + k q = 0 with c < 0 (structural damping of any sign is accepted):
+    # q(t) = exp(g t) cos(w t) - (g / w) exp(g t) sin(w t) from q(0) = 1, q'(0) = 0, with
+    # g = -c / (2 m), w = sqrt(k / m - g^2)
+    m, c, k = 1.0, -2.0, 400.0
+    s = fl.Strip(chord=0.1, span=0.05, stagger_deg=40.0, mach=0.5, velocity=170.0, density=1.2,
+                 mode_shape=np.eye(2)[:, :1], gap_chord=0.9, pitch_axis=0.5)
+    model = fl.BladeModel(mass=[[m]], stiffness=[[k]], damping=[[c]], strips=[s])
+    fits = ss.fit_strips(model, 0.0, np.linspace(0.05, 1.0, 5), n_lags=0, aero="none")
+    sm = ss.state_space(model, fits)
+    g, w = -c / (2 * m), np.sqrt(k / m - (c / (2 * m)) ** 2)
+    t = np.linspace(0.0, 2.0, 9)
+    q = ss.free_response(sm, [1.0, 0.0], t)
+    exact = np.exp(g * t) * (np.cos(w * t) - g / w * np.sin(w * t))
+    np.testing.assert_allclose(q[0], exact, rtol=1e-9, atol=1e-9 * np.exp(g * t).max())
+    # exp(g t) overflows near t = 710: refused, the time named
+    with pytest.raises(ValueError, match=r"times\[2\].*overflow"):
+        ss.free_response(sm, [1.0, 0.0], [0.0, 1.0, 1000.0])
+
+
+def test_boundary_eight_ibpas_two_strips_is_honest():
+    # the third reproducer of item 1 (two strips, density scale 10..30, eight IBPAs)
+    b = fl.flutter_boundary(blade(n=2), [10.0, 30.0], np.arange(-180.0, 180.0, 45.0), parameter="density_scale")
+    for s in b.sweep:
+        assert np.all(np.isfinite(s.eigenvalues[s.converged]))
+        assert np.all(np.isnan(s.eigenvalues[~s.converged]))
+    for c in b.crossings:
+        assert c.bracket[0] <= c.parameter <= c.bracket[1]
+        if c.converged:
+            assert abs(c.eigenvalue.real) <= 1e-6 * abs(c.eigenvalue)
+        else:
+            assert c.bracket[0] < c.parameter < c.bracket[1] and np.isnan(c.frequency_hz)
+    assert b.critical_parameter > 10.0 and not b.converged

@@ -91,10 +91,10 @@ struct PkOptions {
     void validate() const;
 };
 
-/// One converged (or not) p-k root.  A root that did not converge keeps its last iterate: the
-/// eigenvalue, damping ratio, frequency, reduced frequencies and eigenvector of the last
-/// eigen-solve of its branch (residual: how far that solve was from the fixed point), or NaN (and
-/// empty vectors) when no eigen-solve gave the branch a root; check `converged` before use.
+/// One converged (or not) p-k root.  A root that did not converge (converged = false) has a NaN
+/// eigenvalue, damping ratio and frequency and empty reduced_frequency and eigenvector; its
+/// iterations, residual (of the last eigen-solve, NaN when none gave the branch a root) and
+/// message (why, and the last iterate when there was one) are kept.
 struct PkRoot {
     std::complex<double> eigenvalue{NAN, NAN};  ///< s [1/s], Im s > 0
     double damping_ratio = NAN;    ///< -Re s / |s|

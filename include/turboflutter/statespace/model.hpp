@@ -31,7 +31,8 @@ namespace turboflutter::statespace {
 Eigen::Matrix2cd strip_transfer(const Eigen::Matrix2cd& linsub_block, double reduced_frequency);
 
 /// Roger fits of every strip's H_m at IBPA sigma [rad], sampled at the given reduced frequencies
-/// with the aerodynamic provider (default: the cascade solver, flutter::linsub_aero()).
+/// with the aerodynamic provider (default: the cascade solver, flutter::linsub_aero()); checks for
+/// an interruption before each sample (core/interrupt.hpp).
 std::vector<RogerFit> fit_strips(const flutter::BladeModel& model, double ibpa,
                                  const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
                                  const RogerOptions& options = {}, const flutter::AeroProvider& aero = {});
@@ -67,7 +68,9 @@ struct StateSpaceRoots {
 StateSpaceRoots state_space_roots(const StateSpaceModel& model);
 
 /// Free response from the initial state z0 (n_states) at the given times [s] (finite, >= 0):
-/// returns the P x n_times modal coordinates q(t) = [I 0 0] exp(A t) z0.
+/// returns the P x n_times modal coordinates q(t) = [I 0 0] exp(A t) z0.  Cost: one matrix
+/// exponential per time (checks for an interruption before each, core/interrupt.hpp).  Throws
+/// InvalidArgument naming the first time at which the response overflows (an unstable model).
 Eigen::MatrixXd free_response(const StateSpaceModel& model, const Eigen::Ref<const Eigen::VectorXd>& z0,
                               const Eigen::Ref<const Eigen::VectorXd>& times);
 
