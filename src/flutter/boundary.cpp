@@ -465,8 +465,9 @@ BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<d
     }
     for (const auto& c : res.crossings)
         if (!c.converged)
-            open_crossings.add("crossing ibpa " + to_string_prec(c.ibpa) + " mode " + std::to_string(c.mode) + ": " +
-                               c.message);
+            open_crossings.add("crossing at ibpa = " + to_string_prec(c.ibpa) + " rad (" +
+                               to_string_prec(c.ibpa * 57.29577951308232) + " deg), mode " + std::to_string(c.mode) +
+                               ": " + c.message);
     res.converged = failed.count() + unconverged.count() + open_crossings.count() == 0;
     std::ostringstream msg;
     failed.write(msg);
