@@ -43,12 +43,14 @@ def run_script(body, timeout=120):
                           timeout=timeout, env=env)
 
 
-def expect_value_error(call, *names):
-    """The subprocess must print 'VALUE_ERROR: <message>' (a ValueError, not an exit from LAPACK)."""
+def expect_value_error(call, *names, parameter=None):
+    """The subprocess must print 'VALUE_ERROR: <message>' (a ValueError, not an exit from LAPACK);
+    every name must be in the message, and `parameter` (when given) the error's .parameter."""
     r = run_script(f"""
         try:
             {call}
         except ValueError as e:
+            print("PARAMETER:", getattr(e, "parameter", None))
             print("VALUE_ERROR:", str(e).replace(chr(10), " "))
         else:
             print("NO_ERROR")
@@ -59,6 +61,8 @@ def expect_value_error(call, *names):
     msg = r.stdout.split("VALUE_ERROR:", 1)[1]
     for name in names:
         assert name in msg, msg
+    if parameter is not None:
+        assert f"PARAMETER: {parameter}\n" in r.stdout, r.stdout
     return msg
 
 
@@ -88,16 +92,20 @@ def test_boundary_where_a_root_goes_non_oscillatory_does_not_crash(call):
 # ---- item 2: derived quantities checked before LAPACK / Eigen ----------------------------------
 
 def test_standing_wave_tiny_mass_is_a_value_error():
-    expect_value_error("rot.standing_wave_eigenvalues(1e-306, 1e4, np.arange(8)*(1+1j))", "mass_blade")
+    # the mass is to blame (1e4 is in range; 1e4 / 1e-306 is not)
+    expect_value_error("rot.standing_wave_eigenvalues(1e-306, 1e4, np.arange(8)*(1+1j))", "mass_blade",
+                       "stiffness_blade", parameter="mass_blade")
 
 
 def test_monte_carlo_overflowing_stiffness_is_a_value_error():
-    expect_value_error("rot.monte_carlo(1.0, 1.7e308, np.zeros((8, 8)), 0.5, 3)", "stiffness_blade")
+    # the stiffness is to blame (beyond 1e300 before any scaling by the mass)
+    expect_value_error("rot.monte_carlo(1.0, 1.7e308, np.zeros((8, 8)), 0.5, 3)", "stiffness_blade", "mass_blade",
+                       parameter="stiffness_blade")
 
 
 def test_frozen_eigenvalues_denormal_mass_is_a_value_error():
     expect_value_error("rot.frozen_eigenvalues(np.full(8, 5e-324), np.full(8, 1e4), "
-                       "rot.influence_coefficients(np.linspace(1, 8, 8)*(1+0.5j)))", "mass")
+                       "rot.influence_coefficients(np.linspace(1, 8, 8)*(1+0.5j)))", "mass", parameter="mass")
 
 
 def test_frozen_eigenvalues_huge_aero_does_not_hang():
