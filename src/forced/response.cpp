@@ -81,65 +81,138 @@ Coeff25 barycentric(const std::vector<double>& x, const std::vector<double>& w, 
 
 struct BandCoefficients {
     std::vector<Coeff25> c;  // per frequency
-    int samples = 0;         // 0 = exact
-    double error = 0.0;
+    int samples = 0;         // largest node count of an interpolated piece; 0 = exact everywhere
+    double error = 0.0;      // largest checked relative interpolation error
     long solves = 0;
+    bool exact = false;      // some piece solved exactly at every frequency
 };
 
-// LINSUB rows 0-1 of one strip at one IBPA over the sweep's angular frequencies (sorted copy
-// `omega`), exactly or interpolated (ForcedOptions::aero_samples)
+// Angular frequency [rad/s] at which strip s's r = 0 acoustic waves cut on at IBPA sigma: the
+// root lambda_c > 0 of LINSUB's E0 = beta0^2 - M^2 (lambda^2 + 2 lambda beta0 sin(theta) + beta0^2)
+// (beta0 = sigma / (s/c), eq. 3.36); waves propagate for lambda > lambda_c.  +inf for M = 0, 0 for
+// sigma = 0 (they propagate at every lambda > 0).
+double cut_on_omega(const flutter::Strip& s, double sigma) {
+    const double M = s.mach;
+    if (!(M > 0.0)) return HUGE_VAL;
+    const double b0 = cascade::wrap_ibpa(sigma) / s.gap_chord;
+    if (b0 == 0.0) return 0.0;
+    const double st = std::sin(s.stagger);
+    const double lam = -b0 * st + std::abs(b0) * std::sqrt(st * st + (1.0 - M * M) / (M * M));
+    return lam * s.velocity / s.chord;
+}
+
+// Chebyshev points of the first kind on [a, b] (no endpoints), barycentric weights
+void cheb_nodes_first(double a, double b, int n, std::vector<double>& x, std::vector<double>& w) {
+    x.resize(static_cast<std::size_t>(n));
+    w.resize(static_cast<std::size_t>(n));
+    for (int j = 0; j < n; ++j) {
+        const double th = kPi * (2 * j + 1) / (2.0 * n);
+        x[static_cast<std::size_t>(j)] = 0.5 * (a + b) - 0.5 * (b - a) * std::cos(th);
+        w[static_cast<std::size_t>(j)] = ((j % 2) ? -1.0 : 1.0) * std::sin(th);
+    }
+}
+
+// One piece of a band: the sweep frequencies `idx` (indices into omega) interpolated in a variable
+// t(w) on [t0, t1] from n Chebyshev nodes, checked against exact solves at three points; a piece
+// that fails the check is halved (in t) and each half done the same way, down to pieces with no
+// more frequencies than n + 3, which are solved exactly; so is a piece whose nodes do not all
+// have the same waves_propagate.
+//   split = false: t = w, second-kind nodes (no cut-on in the band);
+//   split = true:  t = sqrt(|w - wc|) on one side of the cut-on wc (side -1 below, +1 above),
+//                  first-kind nodes (the coefficients' square-root branch point at wc becomes
+//                  smooth in t).
+struct PieceMap {
+    bool split = false;
+    double wc = 0.0, side = 1.0;
+    double t(double w) const { return split ? std::sqrt(std::abs(w - wc)) : w; }
+    double w(double t) const { return split ? wc + side * t * t : t; }
+};
+
+void interpolate_piece(const flutter::Strip& s, double sigma, const std::vector<double>& omega,
+                       const std::vector<int>& idx, const PieceMap& map, double t0, double t1, int n,
+                       const ForcedOptions& o, BandCoefficients& out) {
+    const int nf = static_cast<int>(idx.size());
+    if (nf == 0) return;
+    auto exact = [&]() {
+        for (int i : idx) out.c[static_cast<std::size_t>(i)] = strip_coefficients(s, omega[static_cast<std::size_t>(i)], sigma, o, nullptr);
+        out.solves += nf;
+        out.exact = true;
+    };
+    if (nf <= n + 3 || !(t1 > t0)) return exact();
+    std::vector<double> x, w;
+    if (map.split)
+        cheb_nodes_first(t0, t1, n, x, w);
+    else
+        cheb_nodes(t0, t1, n, x, w);
+    std::vector<Coeff25> f(x.size());
+    bool p0 = false, same = true;
+    for (int j = 0; j < n; ++j) {
+        bool p = false;
+        f[static_cast<std::size_t>(j)] = strip_coefficients(s, map.w(x[static_cast<std::size_t>(j)]), sigma, o, &p);
+        if (j == 0) p0 = p;
+        same = same && p == p0;
+    }
+    out.solves += n;
+    if (!same) return exact();  // an acoustic cut-on inside the piece: not smooth
+    // check between the outermost nodes (largest Chebyshev error) and in the middle
+    double err = 0.0;
+    const double checks[3] = {0.5 * (x[0] + x[1]), 0.5 * (x[static_cast<std::size_t>(n / 2)] + x[static_cast<std::size_t>(n / 2 - 1)]),
+                              0.5 * (x[static_cast<std::size_t>(n - 1)] + x[static_cast<std::size_t>(n - 2)])};
+    bool flag_ok = true;
+    for (double t : checks) {
+        bool p = false;
+        const Coeff25 e = strip_coefficients(s, map.w(t), sigma, o, &p);
+        out.solves += 1;
+        flag_ok = flag_ok && p == p0;
+        const double scale = std::max(e.cwiseAbs().maxCoeff(), 1e-300);
+        err = std::max(err, (barycentric(x, w, f, t) - e).cwiseAbs().maxCoeff() / scale);
+    }
+    if (!flag_ok) return exact();
+    if (err <= o.interpolation_tol) {
+        for (int i : idx) out.c[static_cast<std::size_t>(i)] = barycentric(x, w, f, map.t(omega[static_cast<std::size_t>(i)]));
+        out.samples = std::max(out.samples, n);
+        out.error = std::max(out.error, err);
+        return;
+    }
+    const double tm = 0.5 * (t0 + t1);
+    std::vector<int> lo, hi;
+    for (int i : idx) (map.t(omega[static_cast<std::size_t>(i)]) <= tm ? lo : hi).push_back(i);
+    interpolate_piece(s, sigma, omega, lo, map, t0, tm, n, o, out);
+    interpolate_piece(s, sigma, omega, hi, map, tm, t1, n, o, out);
+}
+
+// LINSUB rows 0-1 of one strip at one IBPA over the sweep's angular frequencies `omega`, exactly
+// or interpolated (ForcedOptions::aero_samples).  A band containing the r = 0 acoustic cut-on is
+// split there and each side interpolated in sqrt(|w - w_c|).
 BandCoefficients band_coefficients(const flutter::Strip& s, double sigma, const std::vector<double>& omega,
                                    const ForcedOptions& o) {
     BandCoefficients out;
     const int nf = static_cast<int>(omega.size());
+    out.c.resize(omega.size());
     int n = o.aero_samples < 0 ? (nf <= 32 ? 0 : 16) : o.aero_samples;
     const double a = *std::min_element(omega.begin(), omega.end());
     const double b = *std::max_element(omega.begin(), omega.end());
-    auto exact = [&]() {
-        out.c.resize(omega.size());
+    std::vector<int> all(static_cast<std::size_t>(nf));
+    for (int i = 0; i < nf; ++i) all[static_cast<std::size_t>(i)] = i;
+    if (n == 0) {
         for (int i = 0; i < nf; ++i) out.c[static_cast<std::size_t>(i)] = strip_coefficients(s, omega[static_cast<std::size_t>(i)], sigma, o, nullptr);
-        out.samples = 0;
-        out.error = 0.0;
-        out.solves += nf;
-        return out;
-    };
-    if (n == 0 || n >= nf || !(b > a)) return exact();
-    n = std::max(n, 4);
-    for (;;) {
-        std::vector<double> x, w;
-        cheb_nodes(a, b, n, x, w);
-        std::vector<Coeff25> f(x.size());
-        bool p0 = false, same = true;
-        for (int j = 0; j < n; ++j) {
-            bool p = false;
-            f[static_cast<std::size_t>(j)] = strip_coefficients(s, x[static_cast<std::size_t>(j)], sigma, o, &p);
-            if (j == 0) p0 = p;
-            same = same && p == p0;
+        out.solves = nf;
+        out.exact = true;
+    } else {
+        n = std::max(n, 4);
+        const double wc = cut_on_omega(s, sigma);
+        if (!(wc > a && wc < b)) {
+            interpolate_piece(s, sigma, omega, all, PieceMap{}, a, b, n, o, out);
+        } else {
+            std::vector<int> below, above;
+            for (int i = 0; i < nf; ++i) (omega[static_cast<std::size_t>(i)] < wc ? below : above).push_back(i);
+            const PieceMap lo{true, wc, -1.0}, hi{true, wc, 1.0};
+            interpolate_piece(s, sigma, omega, below, lo, 0.0, lo.t(a), n, o, out);
+            interpolate_piece(s, sigma, omega, above, hi, 0.0, hi.t(b), n, o, out);
         }
-        out.solves += n;
-        if (!same) return exact();  // an acoustic cut-on inside the band: not smooth
-        // check between the outermost nodes (largest Chebyshev error) and in the middle
-        double err = 0.0;
-        const double checks[3] = {0.5 * (x[0] + x[1]), 0.5 * (x[static_cast<std::size_t>(n / 2)] + x[static_cast<std::size_t>(n / 2 - 1)]),
-                                  0.5 * (x[static_cast<std::size_t>(n - 1)] + x[static_cast<std::size_t>(n - 2)])};
-        for (double t : checks) {
-            bool p = false;
-            const Coeff25 e = strip_coefficients(s, t, sigma, o, &p);
-            if (p != p0) return exact();
-            const double scale = std::max(e.cwiseAbs().maxCoeff(), 1e-300);
-            err = std::max(err, (barycentric(x, w, f, t) - e).cwiseAbs().maxCoeff() / scale);
-        }
-        out.solves += 3;
-        if (err <= o.interpolation_tol) {
-            out.c.resize(omega.size());
-            for (int i = 0; i < nf; ++i) out.c[static_cast<std::size_t>(i)] = barycentric(x, w, f, omega[static_cast<std::size_t>(i)]);
-            out.samples = n;
-            out.error = err;
-            return out;
-        }
-        if (2 * n >= nf) return exact();
-        n *= 2;
     }
+    if (out.exact && out.samples == 0) out.error = 0.0;
+    return out;
 }
 
 double wrap(double s) { return cascade::wrap_ibpa(s); }

@@ -87,10 +87,12 @@ struct ForcedOptions {
     int n_points = 0;
     std::string kernel = "auto";
     double series_tol = 1e-13;
-    /// Frequency samples of the aerodynamic coefficients per strip: 0 = every frequency of the
-    /// sweep exactly; otherwise (at most the sweep size) Chebyshev nodes over the band and
-    /// barycentric interpolation, checked at the band's quarter points against exact solves (the
-    /// node count doubles, up to the sweep size, until the relative error <= interpolation_tol).
+    /// Frequency samples of the aerodynamic coefficients per strip and IBPA: 0 = every frequency
+    /// of the sweep exactly; otherwise Chebyshev nodes per piece of the band and barycentric
+    /// interpolation, checked against exact solves at three points; a piece that fails the check
+    /// (relative error > interpolation_tol) is halved, down to pieces of at most n + 3
+    /// frequencies, solved exactly.  A band containing the r = 0 acoustic cut-on is split there
+    /// and interpolated in sqrt(|w - w_cut-on|) on either side (docs/forced.md).
     /// -1 (default): 0 for sweeps of up to 32 frequencies, 16 otherwise.
     int aero_samples = -1;
     double interpolation_tol = 1e-9;
@@ -148,7 +150,7 @@ struct ForcedResult {
     int coupling_neighbours = -1;         ///< as used (-1 = all)
     double coupling_dropped = 0.0;        ///< max over the sweep of ||L - L_k||_F / ||L||_F
     double residual = 0.0;                ///< max over the sweep of ||Z q - F|| / ||F||
-    int aero_samples = 0;
+    int aero_samples = 0;                 ///< largest node count of an interpolated piece (0: all exact)
     double aero_interpolation_error = 0.0;
     long cascade_solves = 0;
     /// Tuned p-k at the forcing IBPA (check_stability): per mode eigenvalue s [1/s] and damping ratio.

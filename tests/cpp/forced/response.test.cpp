@@ -205,6 +205,40 @@ TEST_CASE("interpolated aerodynamics stay within the checked tolerance", "[force
     CHECK(max_rel(a.modal_amplitude, e.modal_amplitude) < 1e-7);
 }
 
+TEST_CASE("a band across an acoustic cut-on is interpolated on either side of it", "[forced][interpolation]") {
+    const flutter::BladeModel b = blade(0.9, 0.4, 0.3, bending_torsion_shape(), {150.0, 320.0}, 0.002);
+    // sigma = 45 deg: the r = 0 waves cut on where LINSUB's E0 changes sign, lambda_c from its
+    // quadratic; the band 200-600 Hz contains it (about 391 Hz)
+    const double sigma = kPi / 4, b0 = sigma / 0.9, st = std::sin(0.4), M = 0.3;
+    const double lam_c = -b0 * st + b0 * std::sqrt(st * st + (1 - M * M) / (M * M));
+    const double f_c = lam_c * 100.0 / 0.1 / (2 * kPi);
+    REQUIRE(f_c > 200.0);
+    REQUIRE(f_c < 600.0);
+    cascade::CascadeParams cp;
+    cp.gap_chord = 0.9;
+    cp.stagger = 0.4;
+    cp.mach = M;
+    cp.ibpa = sigma;
+    cp.reduced_frequency = 0.999 * lam_c;
+    CHECK_FALSE(cascade::linsub(cp).waves_propagate);
+    cp.reduced_frequency = 1.001 * lam_c;
+    CHECK(cascade::linsub(cp).waves_propagate);
+    ForcedProblem p = problem(b, 8, sigma);
+    p.excitation.pressure_downstream = {cd(-20.0, 5.0)};
+    const std::vector<double> f = linspace(200.0, 600.0, 480);
+    ForcedOptions exact;
+    exact.aero_samples = 0;
+    const ForcedResult e = response(p, f, exact);
+    const ForcedResult a = response(p, f, ForcedOptions{});
+    INFO("samples " << a.aero_samples << ", error " << a.aero_interpolation_error << ", solves " << a.cascade_solves
+                    << " vs " << e.cascade_solves);
+    CHECK(a.aero_samples > 0);
+    CHECK(a.aero_interpolation_error <= 1e-9);
+    CHECK(a.cascade_solves < e.cascade_solves / 2);
+    CHECK(max_rel(a.modal_amplitude, e.modal_amplitude) < 1e-7);
+    CHECK(max_rel(a.force, e.force) < 1e-7);
+}
+
 TEST_CASE("amplification factors of random mistuning lie within [1, Whitehead's bound]", "[forced][montecarlo]") {
     const int N = 8;
     const flutter::BladeModel b = blade(1.0, 0.5, 0.3, plunge_shape(), {150.0}, 0.001);
