@@ -24,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include <time.h>
 #include <unistd.h>
 
 namespace fo = turboflutter::forced;
@@ -47,6 +48,13 @@ std::string machine() {
 }
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+// CPU time of the calling thread [s] (on a loaded shared VM the wall time includes waiting for a core)
+double thread_cpu() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::vector<double> linspace(double a, double b, int n) {
     std::vector<double> v;
@@ -95,12 +103,14 @@ int main(int argc, char** argv) {
     t.ibpa = fo::engine_order_ibpa(7, t.n_blades, fo::rotation_direction(t.blade));
     for (const auto& s : t.blade.strips) t.excitation.vorticity.emplace_back(8.0 * std::sin(s.stagger), 0.0);
     const std::vector<double> f1 = linspace(600.0, 2200.0, 500);
-    std::vector<double> full, nocheck;
+    std::vector<double> full, nocheck, cpu;
     fo::ForcedResult rt;
     for (int r = 0; r < repeats; ++r) {
+        const double c0 = thread_cpu();
         auto a = Clock::now();
         rt = fo::response(t, f1);
         auto b = Clock::now();
+        cpu.push_back(thread_cpu() - c0);
         fo::ForcedOptions o;
         o.check_stability = false;
         const fo::ForcedResult r2 = fo::response(t, f1, o);
@@ -110,11 +120,13 @@ int main(int argc, char** argv) {
     }
     std::sort(full.begin(), full.end());
     std::sort(nocheck.begin(), nocheck.end());
+    std::sort(cpu.begin(), cpu.end());
     std::printf("1. tuned Table 6.1 rotor, 500 frequencies 600-2200 Hz, 10 strips, 1 thread (%d runs):\n", repeats);
-    std::printf("   whole call: min %.1f ms, median %.1f ms (target <= 50 ms); without the p-k stability check: "
-                "min %.1f ms; %ld cascade solves (%d Chebyshev samples per strip, checked error %.1e)\n",
-                1e3 * full.front(), 1e3 * full[full.size() / 2], 1e3 * nocheck.front(), rt.cascade_solves,
-                rt.aero_samples, rt.aero_interpolation_error);
+    std::printf("   whole call: wall min %.1f ms, median %.1f ms, thread CPU min %.1f ms (target <= 50 ms); without the "
+                "p-k stability check: wall min %.1f ms; %ld cascade solves (%d Chebyshev samples per piece, checked "
+                "error %.1e)\n",
+                1e3 * full.front(), 1e3 * full[full.size() / 2], 1e3 * cpu.front(), 1e3 * nocheck.front(),
+                rt.cascade_solves, rt.aero_samples, rt.aero_interpolation_error);
 
     // 2. 120 blades x 4 modes, mistuned, k = 3
     if (!fo::sparse_available()) {
