@@ -222,6 +222,11 @@ class ForcedResponse:
     tuned_eigenvalues : ndarray of complex, shape (P,)
         p-k roots [1/s] of the tuned rotor at the forcing IBPA (the stability check; NaN if skipped).
     tuned_damping_ratio : ndarray, shape (P,)
+    aero_samples : int
+        Largest Chebyshev node count of an interpolated piece of the aerodynamics (0: exact solves).
+    aero_interpolation_error : float
+        Largest checked relative interpolation error.
+    cascade_solves : int
     message : str
     """
 
@@ -246,6 +251,9 @@ class ForcedResponse:
         self.residual = float(core.residual)
         self.tuned_eigenvalues = np.asarray(core.tuned_eigenvalues)
         self.tuned_damping_ratio = np.asarray(core.tuned_damping_ratio)
+        self.aero_samples = int(core.aero_samples)
+        self.aero_interpolation_error = float(core.aero_interpolation_error)
+        self.cascade_solves = int(core.cascade_solves)
         self.message = core.message
 
     def __repr__(self) -> str:

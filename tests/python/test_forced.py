@@ -371,3 +371,17 @@ def test_case_file_forced_analysis_equals_the_library_call(tmp_path):
     assert np.all(np.isnan(bad.amplitude.values))
     files = write_all(bad, tmp_path / "bad")
     assert "FAILED POINTS" in (tmp_path / "bad" / "flutter_summary.txt").read_text()
+
+
+def test_interpolated_sweep_aerodynamics_agree_with_exact_solves():
+    # 45 deg on this cascade: the r = 0 acoustic waves cut on inside 200-600 Hz (about 391 Hz)
+    b = blade(stagger_deg=np.rad2deg(0.4))
+    f = np.linspace(200.0, 600.0, 300)
+    kw = dict(ibpa_deg=45.0, vorticity=0.5 + 0.2j, pressure_downstream=-20.0 + 5.0j)
+    e = tf.forced.response(b, f, 8, aero_samples=0, **kw)
+    a = tf.forced.response(b, f, 8, **kw)
+    assert e.aero_samples == 0 and e.cascade_solves == f.size
+    assert a.aero_samples == 16 and a.aero_interpolation_error <= 1e-9
+    assert a.cascade_solves < e.cascade_solves
+    scale = np.abs(e.modal_amplitude).max()
+    assert np.abs(a.modal_amplitude - e.modal_amplitude).max() <= 1e-7 * scale
