@@ -25,7 +25,7 @@ option(TURBOFLUTTER_BUILD_TESTS "Build the C++ tests (Catch2 v2) and register th
 option(TURBOFLUTTER_BUILD_PYTHON "Build the Python extension turboflutter._core (pybind11)" OFF)
 option(TURBOFLUTTER_BUILD_EXAMPLES "Build examples/cpp/*.cpp (and run them as ctest smoke tests)" OFF)
 option(TURBOFLUTTER_BUILD_BENCHMARKS "Build benchmarks/*.cpp" OFF)
-option(TURBOFLUTTER_WITH_SUITESPARSE "Use SuiteSparse (UMFPACK: the forced module's sparse solves) when it is found" ON)
+option(TURBOFLUTTER_WITH_SUITESPARSE "Use SuiteSparse (UMFPACK: the forced module's sparse solves) when it is found; without it the forced module solves dense and refuses solver = sparse" ON)
 option(TURBOFLUTTER_WARNINGS_AS_ERRORS "Treat compiler warnings as errors in turboflutter's own targets" OFF)
 # Developer aid: build only some modules (src/<module>/, tests/cpp/<module>/, python/src/bind_<module>.cpp),
 # e.g. -DTURBOFLUTTER_MODULES="core;cascade".  Empty (the default): every module.  core is always built.
@@ -67,6 +67,10 @@ if(TURBOFLUTTER_WITH_SUITESPARSE)
     endif()
 endif()
 message(STATUS "turboflutter ${PROJECT_VERSION}: SuiteSparse ${TURBOFLUTTER_HAVE_SUITESPARSE}")
+if(NOT TURBOFLUTTER_HAVE_SUITESPARSE)
+    message(STATUS "turboflutter: forced response without SuiteSparse: mistuned systems are solved dense "
+                   "(solver 'auto'); solver 'sparse' is refused with an error")
+endif()
 
 # LAPACK (zgeev) for the dense complex eigenproblems of mistuned rotors; Eigen's solver otherwise.
 option(TURBOFLUTTER_WITH_LAPACK "Use LAPACK for dense complex eigenproblems when it is found" ON)

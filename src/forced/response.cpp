@@ -284,7 +284,8 @@ void ForcedOptions::validate() const {
             n_points);
     (void)cascade::parse_kernel(kernel);
     require(series_tol >= 1e-13 && series_tol <= 1e-6, "series_tol", "in [1e-13, 1e-6]", series_tol);
-    require(aero_samples >= -1, "aero_samples", "-1 (auto), 0 (exact) or >= 4", aero_samples);
+    require(aero_samples == -1 || aero_samples == 0 || (aero_samples >= 4 && aero_samples <= 256), "aero_samples",
+            "-1 (auto), 0 (exact) or in [4, 256]", aero_samples);
     require(std::isfinite(interpolation_tol) && interpolation_tol > 0 && interpolation_tol < 1, "interpolation_tol",
             "in (0, 1)", interpolation_tol);
     if (solver == Solver::Sparse && !sparse_available())

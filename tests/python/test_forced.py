@@ -135,6 +135,16 @@ def test_mistuned_solution_satisfies_the_assembled_equations():
         np.testing.assert_allclose(q, np.linalg.solve(z, rhs), rtol=1e-9, atol=1e-12 * np.abs(q).max())
 
 
+@pytest.mark.skipif(tf.forced.sparse_available(), reason="built with SuiteSparse")
+def test_without_suitesparse_sparse_is_refused_and_auto_is_dense():
+    n = 10
+    b = blade(gap_chord=0.8, stagger_deg=17.0, mach=0.4, zeta=0.001)
+    kw = dict(ibpa_deg=108.0, stiffness_mistuning=0.02 * np.sin(np.arange(n)), coupling_neighbours=1, **EXC)
+    with pytest.raises(ValueError, match="solver='sparse'.*SuiteSparse"):
+        tf.forced.response(b, [150.0], n, solver="sparse", **kw)
+    assert tf.forced.response(b, [150.0], n, **kw).solver_used == "dense"
+
+
 @pytest.mark.skipif(not tf.forced.sparse_available(), reason="built without SuiteSparse")
 def test_dense_and_sparse_agree_and_the_dropped_coupling_is_reported():
     n = 10
@@ -232,6 +242,10 @@ def test_invalid_input_names_the_parameter():
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, coupling_neighbours=-2)
     with pytest.raises(ValueError, match="threads"):
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, threads=0)
+    with pytest.raises(ValueError, match=r"aero_samples.*\[4, 256\]"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, aero_samples=3)
+    with pytest.raises(ValueError, match="kernel"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, kernel=3)
     with pytest.raises(ValueError, match="engine_order"):
         tf.forced.response(b, f, 6, engine_order=0, vorticity=1.0)
     with pytest.raises(ValueError, match="model"):
@@ -275,10 +289,21 @@ def test_plots_write_pngs_and_reject_bad_arguments(tmp_path):
         plot.amplification_histogram([[1.0, 1.1]], n, labels=["a", "b"])
     with pytest.raises(ValueError, match="n_blades"):
         plot.amplification_histogram([1.0, 1.1], 0)
+    # the mode line f = 80 + (rpm - 1000) / 400 meets the EO 2 line f = rpm / 30 at rpm = 77.5 / (1/30 - 1/400)
+    rpm_x = 77.5 / (1.0 / 30.0 - 1.0 / 400.0)
+    x = tf.forced.Crossing(mode=0, engine_order=2, nodal_diameter=2, ibpa_deg=120.0, rpm=rpm_x,
+                           frequency_hz=2 * rpm_x / 60, converged=True, eigenvalue=complex(-3.0, 2 * np.pi * 80.6),
+                           damping_ratio=0.006, has_response=False, peak_amplitude=np.nan,
+                           peak_frequency_hz=np.nan, message="")
     camp = tf.forced.CampbellResult(rpm=np.array([1000.0, 5000.0]), frequency_hz=np.array([[80.0], [90.0]]),
-                                    engine_orders=[2], n_blades=n, rotation=1, crossings=[])
+                                    engine_orders=[2], n_blades=n, rotation=1, crossings=[x])
     fig = plot.campbell_diagram(camp, path=tmp_path / "c.png")
-    np.testing.assert_allclose(fig.axes[0].lines[1].get_ydata(), 2 * camp.rpm / 60)  # the EO 2 line
+    lines = fig.axes[0].lines
+    np.testing.assert_allclose(lines[1].get_ydata(), 2 * camp.rpm / 60)  # the EO 2 line
+    (marker,) = [ln for ln in lines if ln.get_label() == "crossing"]
+    np.testing.assert_allclose([marker.get_xdata()[0], marker.get_ydata()[0]],
+                               [rpm_x, 80.0 + (rpm_x - 1000.0) / 400.0])
+    assert any("0.60%" in t.get_text() for t in fig.axes[0].texts)  # its damping ratio
 
 
 # --- case files: [analysis] type = "forced" -------------------------------------------------------

@@ -93,7 +93,7 @@ struct ForcedOptions {
     /// (relative error > interpolation_tol) is halved, down to pieces of at most n + 3
     /// frequencies, solved exactly.  A band containing the r = 0 acoustic cut-on is split there
     /// and interpolated in sqrt(|w - w_cut-on|) on either side (docs/forced.md).
-    /// -1 (default): 0 for sweeps of up to 32 frequencies, 16 otherwise.
+    /// -1 (default): 0 for sweeps of up to 32 frequencies, 16 otherwise; explicit counts in [4, 256].
     int aero_samples = -1;
     double interpolation_tol = 1e-9;
     void validate() const;

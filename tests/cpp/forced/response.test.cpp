@@ -154,7 +154,6 @@ TEST_CASE("mistuned response satisfies the independently assembled equations", "
 }
 
 TEST_CASE("dense and sparse solves agree; truncated coupling reports the dropped part", "[forced][sparse]") {
-    REQUIRE(sparse_available());
     const int N = 10;
     const flutter::BladeModel b = blade(0.8, 0.3, 0.4, bending_torsion_shape(), {150.0, 320.0}, 0.001);
     ForcedProblem p = problem(b, N, 2 * kPi * 3 / N);
@@ -163,6 +162,16 @@ TEST_CASE("dense and sparse solves agree; truncated coupling reports the dropped
     p.blades = mistuned_blades(b.structure, N, eps);
     const std::vector<double> f = linspace(130.0, 330.0, 40);
     ForcedOptions o;
+    if (!sparse_available()) {
+        // built without SuiteSparse: 'sparse' is refused naming the option, 'auto' solves dense
+        o.coupling_neighbours = 1;
+        o.solver = Solver::Sparse;
+        CHECK_THROWS_WITH(response(p, f, o), Catch::Matchers::Contains("solver") &&
+                                                 Catch::Matchers::Contains("SuiteSparse"));
+        o.solver = Solver::Auto;
+        CHECK(response(p, f, o).solver_used == "dense");
+        return;
+    }
     o.coupling_neighbours = N / 2;
     o.solver = Solver::Dense;
     const ForcedResult d = response(p, f, o);
@@ -296,6 +305,9 @@ TEST_CASE("invalid forced-response input is rejected naming the parameter", "[fo
     ForcedOptions bad;
     bad.threads = 0;
     CHECK_THAT(msg(p, bad), Contains("threads"));
+    ForcedOptions few;
+    few.aero_samples = 2;  // too few nodes to interpolate: refused, not silently raised to 4
+    CHECK_THAT(msg(p, few), Contains("aero_samples") && Contains("[4, 256]"));
     // negative structural damping: the tuned system flutters at the forcing IBPA
     ForcedProblem unstable = p;
     unstable.blade.structure.damping = -0.05 * unstable.blade.structure.stiffness.cwiseSqrt().cwiseProduct(
