@@ -849,6 +849,7 @@ def amplification_histogram(amplification, n_blades: int, ax=None, path: Optiona
     n_blades : int
         Blade count N (for the bound).
     bins : int
+        Bins (>= 1) over the range of the samples; the axis extends to the bound.
     labels : sequence of str, optional
         One label per row (e.g. the standard deviations).
 
@@ -861,6 +862,8 @@ def amplification_histogram(amplification, n_blades: int, ax=None, path: Optiona
         raise ValueError(f"amplification must have shape (n_samples,) or (n_std, n_samples), got {np.shape(amplification)}")
     if isinstance(n_blades, (bool, np.bool_)) or not isinstance(n_blades, (int, np.integer)) or n_blades < 1:
         raise ValueError(f"n_blades must be an integer >= 1, got {n_blades!r}")
+    if isinstance(bins, (bool, np.bool_)) or not isinstance(bins, (int, np.integer)) or bins < 1:
+        raise ValueError(f"bins must be an integer >= 1, got {bins!r}")
     if labels is None:
         labels = [None] * a.shape[0] if a.shape[0] == 1 else [f"set {i}" for i in range(a.shape[0])]
     labels = list(labels)
@@ -869,12 +872,15 @@ def amplification_histogram(amplification, n_blades: int, ax=None, path: Optiona
     bound = (1.0 + np.sqrt(n_blades)) / 2.0
     fig, ax = _figure(ax, figsize)
     finite = a[np.isfinite(a)]
-    hi = max(bound, float(finite.max()) if finite.size else bound)
-    edges = np.linspace(min(1.0, float(finite.min()) if finite.size else 1.0), hi * 1.02, int(bins) + 1)
+    # bins over the samples' range (not out to the bound, which would lump small spreads into one bin)
+    lo = min(1.0, float(finite.min())) if finite.size else 1.0
+    top = float(finite.max()) if finite.size else bound
+    edges = np.linspace(lo, max(top, lo + 1e-3), int(bins) + 1)
     for i, row in enumerate(a):
         ax.hist(row[np.isfinite(row)], bins=edges, alpha=0.55, color=_COLORS[i % len(_COLORS)], label=labels[i])
     ax.axvline(bound, color=_UNSTABLE, lw=1.5, ls="--", label=f"Whitehead bound {bound:.3f}")
     ax.axvline(1.0, color="k", lw=0.8)
+    ax.set_xlim(lo - 0.02 * (max(bound, top) - lo), max(bound, top) + 0.02 * (max(bound, top) - lo))
     return _finish(fig, ax, path, f"amplification factor, N = {n_blades}", "amplification factor", "samples", 120)
 
 

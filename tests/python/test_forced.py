@@ -285,6 +285,12 @@ def test_plots_write_pngs_and_reject_bad_arguments(tmp_path):
                                        path=tmp_path / "h.png")
     bound = [ln.get_xdata()[0] for ln in fig.axes[0].lines if "Whitehead" in ln.get_label()]
     assert bound == [pytest.approx((1 + np.sqrt(n)) / 2)]
+    assert fig.axes[0].get_xlim()[1] > bound[0]
+    bars = fig.axes[0].patches  # every sample counted once per row
+    assert sum(b.get_height() for b in bars) == 6
+    assert max(b.get_width() for b in bars) == pytest.approx(0.9 / 20)  # bins over the samples' range 1.0-1.9
+    with pytest.raises(ValueError, match="bins"):
+        plot.amplification_histogram([1.0, 1.1], n, bins=0)
     with pytest.raises(ValueError, match="labels"):
         plot.amplification_histogram([[1.0, 1.1]], n, labels=["a", "b"])
     with pytest.raises(ValueError, match="n_blades"):
