@@ -378,8 +378,8 @@ def response(model, frequency_hz, n_blades, ibpa_deg=None, engine_order=None, vo
     samples = -1 if aero_samples is None else _int(aero_samples, "aero_samples", 0)
     core = _c.response(model._c, f, n, ibpa, *waves, blades, coupling_neighbours=k, solver=solver, threads=threads,
                        check_stability=_args.flag(check_stability, "check_stability"), n_points=_npts(n_points),
-                       kernel=_args.text(kernel, "kernel"), aero_samples=samples, interpolation_tol=_real(interpolation_tol,
-                                                                                    "interpolation_tol"))
+                       kernel=_args.text(kernel, "kernel"), aero_samples=samples,
+                       interpolation_tol=_real(interpolation_tol, "interpolation_tol"))
     return ForcedResponse(core, model, eo)
 
 

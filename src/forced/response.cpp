@@ -11,6 +11,8 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
 namespace turboflutter::forced {
@@ -580,7 +582,12 @@ ForcedResult response(const ForcedProblem& problem, const SweepAero& aero, const
                         }
                     detail::SparseMatrix z(n, n);
                     z.setFromTriplets(trip.begin(), trip.end());
-                    const Eigen::VectorXcd q = lu.solve(z, f);
+                    Eigen::VectorXcd q;
+                    try {
+                        q = lu.solve(z, f);
+                    } catch (const std::runtime_error&) {  // singular: reported by frequency below
+                        q = Eigen::VectorXcd::Constant(n, cdouble(std::numeric_limits<double>::quiet_NaN()));
+                    }
                     const double fn = f.norm();
                     residual[i] = fn > 0 ? (z * q - f).norm() / fn : 0.0;
                     r.modal_amplitude.row(static_cast<Eigen::Index>(i)) = q.transpose();
@@ -592,8 +599,19 @@ ForcedResult response(const ForcedProblem& problem, const SweepAero& aero, const
         r.residual = std::max(r.residual, residual[i]);
         r.coupling_dropped = std::max(r.coupling_dropped, dropped[i]);
     }
-    if (!r.modal_amplitude.allFinite())
-        throw std::runtime_error("forced response: non-finite amplitudes (a singular system at a sweep frequency)");
+    for (std::size_t i = 0; i < nf; ++i) {
+        if (r.modal_amplitude.row(static_cast<Eigen::Index>(i)).allFinite()) continue;
+        std::ostringstream at;
+        at.precision(10);
+        at << "frequency_hz[" << i << "] = " << aero.frequency_hz[i] << " Hz";
+        const double fn = aero.force[i].allFinite() ? aero.force[i].norm() : std::numeric_limits<double>::infinity();
+        if (!(fn <= 1e250))
+            throw InvalidArgument("excitation: the amplitudes (vorticity, pressure_upstream, pressure_downstream) are "
+                                  "too large for double precision at " + at.str() +
+                                  " (the response overflows); the response is linear in them, scale them down");
+        throw InvalidArgument(at.str() + ": the system is singular there (an undamped resonance; the response is "
+                              "unbounded); add damping or leave that frequency out");
+    }
     fill_peaks(r);
     return r;
 }

@@ -242,6 +242,11 @@ def test_invalid_input_names_the_parameter():
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, coupling_neighbours=-2)
     with pytest.raises(ValueError, match="threads"):
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, threads=0)
+    with pytest.raises(ValueError, match="excitation.*too large"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1e308)
+    with pytest.raises(ValueError, match="excitation.*too large"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1e308, stiffness_mistuning=np.zeros(6),
+                           coupling_neighbours=1)
     with pytest.raises(ValueError, match=r"aero_samples.*\[4, 256\]"):
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, aero_samples=3)
     with pytest.raises(ValueError, match="kernel"):
@@ -416,3 +421,40 @@ def test_interpolated_sweep_aerodynamics_agree_with_exact_solves():
     assert a.cascade_solves < e.cascade_solves
     scale = np.abs(e.modal_amplitude).max()
     assert np.abs(a.modal_amplitude - e.modal_amplitude).max() <= 1e-7 * scale
+
+
+HOSTILE = [None, True, "1", 1 + 2j, np.nan, np.inf, -np.inf, 1e308, 5e-324, 2**40, 2**70, 2.5, -3, 0, [],
+           np.zeros((2, 2)), object(), [np.nan] * 6, np.full(6, 1e308)]
+
+
+def test_hostile_arguments_raise_value_or_type_errors_or_give_finite_results():
+    """Each argument of response / amplification_monte_carlo replaced by a hostile value: a
+    TypeError or ValueError with a message, or a result with finite amplitudes; never another
+    exception (RuntimeError, SystemError), NaN or inf."""
+    b = blade()
+    cases = [
+        (tf.forced.response, dict(model=b, frequency_hz=[140.0, 150.0], n_blades=6, ibpa_deg=60.0, vorticity=1.0,
+                                  pressure_upstream=None, pressure_downstream=None, stiffness_mistuning=None,
+                                  coupling_neighbours=None, solver="auto", threads=1, mass_mistuning=None,
+                                  damping_mistuning=None, rotation=None, check_stability=True, n_points=None,
+                                  kernel="auto", aero_samples=None, interpolation_tol=1e-9),
+         lambda r: r.modal_amplitude),
+        (tf.forced.amplification_monte_carlo, dict(model=b, frequency_hz=[140.0, 150.0], n_blades=6, std_dev=[0.01],
+                                                   ibpa_deg=60.0, vorticity=1.0, n_samples=2, seed=1,
+                                                   distribution="normal", threads=1, coupling_neighbours=None,
+                                                   solver="auto"),
+         lambda r: r.amplification),
+    ]
+    for fn, valid, values in cases:
+        for name in list(valid) + ["engine_order"]:
+            for h in HOSTILE:
+                kw = dict(valid)
+                kw[name] = h
+                if name == "engine_order" and h is not None:
+                    kw.pop("ibpa_deg")
+                try:
+                    out = fn(**kw)
+                except (TypeError, ValueError) as e:
+                    assert str(e), (fn.__name__, name, h)
+                    continue
+                assert np.all(np.isfinite(values(out))), (fn.__name__, name, repr(h))

@@ -305,6 +305,10 @@ TEST_CASE("invalid forced-response input is rejected naming the parameter", "[fo
     ForcedOptions bad;
     bad.threads = 0;
     CHECK_THAT(msg(p, bad), Contains("threads"));
+    ForcedProblem huge = p;  // finite, but the response overflows double precision
+    huge.excitation.vorticity = {cd(1e307, 0.0)};
+    huge.excitation.pressure_upstream.clear();
+    CHECK_THAT(msg(huge), Contains("excitation") && Contains("scale them down"));
     ForcedOptions few;
     few.aero_samples = 2;  // too few nodes to interpolate: refused, not silently raised to 4
     CHECK_THAT(msg(p, few), Contains("aero_samples") && Contains("[4, 256]"));
