@@ -163,8 +163,10 @@ struct ForcedResult {
 };
 
 /// Forced response over `frequency_hz` (> 0, finite, at least one): tuned when problem.blades is
-/// empty, mistuned otherwise.  Throws InvalidArgument naming the parameter for bad input, and
-/// (options.check_stability) when the tuned system is unstable at the forcing IBPA.
+/// empty, mistuned otherwise.  Throws InvalidArgument naming the parameter for bad input,
+/// (options.check_stability) when the tuned system is unstable at the forcing IBPA, naming
+/// `excitation` when the response overflows double precision, and naming frequency_hz[i] when
+/// the system is singular there (an undamped resonance).
 ForcedResult response(const ForcedProblem& problem, const std::vector<double>& frequency_hz,
                       const ForcedOptions& options = {});
 
