@@ -55,18 +55,14 @@ Kernel parse_kernel(const std::string& name);
 std::string kernel_name(Kernel k);
 
 /// Number of collocation points for an open cascade (neighbouring blades far from the chord):
-/// ceil(9 + 1.25 lambda / (1 - M^2)), at least 8, at most 1024 — the chordwise acoustic
-/// wavenumber scale lambda / (1 - M^2) sets the resolution; calibrated for <= 1e-11 relative
-/// error of the coefficient matrix (the requirement is 1e-8 for lambda <= 2, 1e-6 up to 5).
+/// ceil(9 + 1.25 lambda / (1 - M^2)), in [8, 1024] (calibration: docs/cascade.md).
 int default_n_points(double reduced_frequency, double mach = 0.0);
 
 struct CascadeParams;
 /// Number of collocation points used when `n_points` = 0: default_n_points(lambda, M), raised
-/// for tight cascades, where the neighbouring blades' vortices (at z = +-s sin(theta) +-
-/// i B s cos(theta), B = sqrt(1 - M^2)) come close to the chord [0, 1] at a distance d and the
-/// error falls like exp(-4.3 d n): at least 2.5 + 6.5 / d.  Aims at <= 1e-11 relative error
-/// (measured).  Throws InvalidArgument (naming n_points) when either rule asks for more than 1024
-/// points.
+/// to at least 2.5 + 6.5 / d for tight cascades whose neighbouring blades' vortices come within d
+/// chords of the chord line (docs/cascade.md).  Throws InvalidArgument (naming n_points) when
+/// either rule asks for more than 1024 points.
 int default_n_points_for(const CascadeParams& params);
 
 /// Inputs of one cascade solve.  Angles in radians.
@@ -79,14 +75,10 @@ struct CascadeParams {
     int n_points = 0;                ///< collocation points in [2, 1024]; 0 selects default_n_points_for()
     double pitch_axis = 0.0;         ///< pitch and moment axis, chord fraction from the LE, in [-1e4, 1e4]
     Kernel kernel = Kernel::Auto;
-    /// Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default 1e-13
-    /// sums the collocation entries to about 1e-12; a looser value shortens the series tails
-    /// (asymptotic order, Hurwitz terms, direct-tail cut-off) and takes fewer Chebyshev nodes for
-    /// the interpolated entries, for speed; the coefficients stay within about series_tol of the
-    /// default (measured over 2000 random cascades, tested over 60).  E.g. 1e-7 for the p-k
-    /// iteration (flutter::LinsubAeroOptions).  Not used by the Whitehead kernel, nor by the
-    /// IBPA sweeps that share tail tables (linsub_ibpa_sweep, linsub_grid per reduced frequency,
-    /// from kSweepTableMin IBPAs on): they sum at the default.
+    /// Relative summation target of Smith's kernel series, in [1e-13, 1e-6]: the coefficients stay
+    /// within about series_tol of the default's (docs/cascade.md).  Not used by the Whitehead
+    /// kernel, nor by the IBPA sweeps that share tail tables (linsub_ibpa_sweep, linsub_grid from
+    /// kSweepTableMin IBPAs on): they sum at the default.
     double series_tol = kDefaultSeriesTol;
 
     /// Throws InvalidArgument naming the parameter and the allowed range.
@@ -115,13 +107,13 @@ double wrap_ibpa(double sigma);
 std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
                                          double reduced_frequency);
 
-/// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix.  With n_points = 0 and
-/// the inputs outside the default's calibrated range (M <= 0.95, lambda <= 25 with lambda M <= 15,
-/// neighbouring-blade images >= 0.034 chords from the chord line; measured there to <= 1e-12) the
-/// default is verified by a second solve with 1.25 times the points (0.8 times when that would
-/// exceed 1024): the finer result is returned when the two agree to 1e-8, otherwise
-/// InvalidArgument (naming n_points) is thrown.  Outside the calibrated range a sweep thus costs
-/// two solves per point.  An explicit n_points is used as given.
+/// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix (n_points^2 kernel entries,
+/// one dense n_points x n_points solve).  With
+/// n_points = 0 and the inputs outside the default's calibrated range (M <= 0.95, lambda <= 25
+/// with lambda M <= 15, neighbouring-blade images >= 0.034 chords from the chord line) the default
+/// is verified by a second solve with 1.25 times the points (0.8 times above 1024): the finer
+/// result when the two agree to 1e-8, otherwise InvalidArgument naming n_points.  An explicit
+/// n_points is used as given.
 CascadeResult linsub(const CascadeParams& params);
 
 /// Conventional aerodynamic matrix H_am of eq. 4.14 about `params.pitch_axis`:
@@ -130,15 +122,14 @@ CascadeResult linsub(const CascadeParams& params);
 Eigen::Matrix2cd aero_matrix(const CascadeParams& params);
 
 /// Solve at many IBPAs for one geometry, Mach number and reduced frequency (`base.ibpa` is
-/// ignored), with `threads` worker threads.  From `kSweepTableMin` IBPAs on (Smith kernel), the
-/// IBPA-independent part of the kernel - each lattice's tail beyond the window of exact
-/// harmonics, which depends on the IBPA only through its offset, tabulated as a Chebyshev series
-/// in that offset - is computed once for the sweep; the results then agree with `linsub` to about
-/// 1e-13 relative (the table's error is in `truncation_error`) and do not depend on the thread count.
+/// ignored), with `threads` worker threads.  From `kSweepTableMin` IBPAs on (Smith kernel) the
+/// IBPA-independent kernel tails are tabulated once for the sweep (docs/cascade.md); the results
+/// agree with `linsub` to about 1e-13 relative (the table's error is in `truncation_error`) and do
+/// not depend on the thread count.
 std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const std::vector<double>& ibpa,
                                              int threads = 1);
 /// Smallest number of IBPAs for which linsub_ibpa_sweep (and linsub_grid, per reduced frequency)
-/// tabulates the kernel tails (a table costs about as much as 40-50 table-backed solves).
+/// tabulates the kernel tails.
 constexpr std::size_t kSweepTableMin = 48;
 
 /// Solve over an IBPA x reduced-frequency grid with `threads` worker threads (per reduced

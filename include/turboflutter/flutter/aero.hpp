@@ -38,12 +38,9 @@ struct LinsubAeroOptions {
     int n_points = 0;         ///< collocation points, 0 = cascade::default_n_points_for (the converged default)
     std::string kernel = "auto";  ///< "auto" | "smith" | "whitehead"
     /// Summation target of the kernel series (cascade::CascadeParams::series_tol), in [1e-13, 1e-6].
-    /// The p-k default 1e-7 keeps the coefficients within about 1e-7 of the full summation, so
-    /// that their effect on a root's frequency (its aerodynamic part, a few % of Im s) stays below
-    /// pk's default frequency tolerance 1e-8: the Table 6.1 rotor's p-k eigenvalues move by
-    /// 2.6e-10 of Re s against 1e-13 (the tolerance itself leaves them ~1e-7 of Re s apart
-    /// between iteration paths), and a solve takes a third fewer instructions.  1e-13 gives
-    /// the cascade solver's full accuracy.
+    /// The p-k default 1e-7 keeps the coefficients within about 1e-7 of the full summation, below
+    /// pk's default frequency tolerance in effect (docs/flutter.md); 1e-13 gives the cascade
+    /// solver's full accuracy.
     double series_tol = 1e-7;
     void validate() const;
 };
@@ -53,8 +50,8 @@ AeroProvider linsub_aero(const LinsubAeroOptions& options = {});
 
 /// The coarse companion of linsub_aero(options) for the first eigen-solve of a p-k root
 /// (PkOptions::start_aero): half the collocation points (of options.n_points, or of the default,
-/// at least 8) and series_tol 1e-6.  On the Table 6.1 rotor its coefficients are within 4e-7 of
-/// linsub_aero's (24 IBPAs, the strips' reduced frequencies) at about two thirds of the cost.
+/// at least 8) and series_tol 1e-6, at about two thirds of a solve's cost (its accuracy on the
+/// Table 6.1 rotor: docs/flutter.md).
 AeroProvider linsub_start_aero(const LinsubAeroOptions& options = {});
 
 /// Isolated incompressible flat plate (Theodorsen; Sears is not needed for motion), converted

@@ -10,8 +10,8 @@
 /// later one starts each branch from the polynomial extrapolation in p of the same branch's
 /// converged frequencies at up to three earlier points of its chain (pk() with start frequencies;
 /// the convergence test is unchanged; a point where a root did not converge is solved again with
-/// pk()'s own starts, keeping the result with more converged roots). Table 6.1 rotor over 50 rpm
-/// values (chains of 6): 3.3 eigen-solves per root instead of 3.8.  Modes are tracked along the
+/// pk()'s own starts, keeping the result with more converged roots; measurements in
+/// docs/flutter.md).  Modes are tracked along the
 /// sweep by MAC (tracking.hpp); every sign change of Re s between two neighbouring sweep points
 /// (both converged) is bracketed and refined by the Illinois variant of regula falsi (bisection
 /// whenever it stalls), the mode at each trial point being identified by MAC against the bracket.

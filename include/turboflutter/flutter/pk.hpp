@@ -2,58 +2,17 @@
 /// \file pk.hpp
 /// p-k flutter eigenvalues of a tuned blade row in travelling-wave coordinates (eq. 6.7-6.12).
 ///
-/// For every requested IBPA sigma and every mode k the solver iterates the frequency w_k:
-///   1. each strip's reduced frequency lambda_m = w_k c_m / V_m;
-///   2. A(w) = sum_m Delta r_m U_m^T Q_m(lambda_m, sigma) U_m (aero.hpp);
-///   3. eigenvalues s of the 2P state matrix
-///        [[0, I], [-M^-1 (K - Re A), -M^-1 (C - Im A / w)]]   (eq. 6.10);
-///   4. branch k takes one of the P oscillatory roots (Im s > 0) of that matrix by a rule that
-///      depends on the matrix only, so two branches cannot settle on the same root:
-///      RootSelection::Frequency (default, as NASTRAN's PK method): the k-th by increasing
-///      frequency; RootSelection::Mac: the root given to structural mode k by the one-to-one
-///      mass-weighted MAC assignment of the P roots to the P structural modes (tracking.hpp).
-///      When fewer than P roots are oscillatory (a pair went real, e.g. beyond a flutter point)
-///      both rules use the MAC assignment of the oscillatory roots: the branches left without
-///      one fail with a message, the others go on;
-///   5. w_k <- Im s (eq. 6.12), accelerated by a secant step on r(w) = Im s(w) - w after the
-///      second solve and, once two solves bracket the root of r (opposite signs), by the inverse
-///      quadratic interpolation of the last three solves when it falls inside the bracket; a step
-///      that leaves the bracket or does not halve |r| is replaced by the Illinois regula falsi step (near an
-///      acoustic resonance the coefficients vary like a square root of lambda and the plain
-///      steps can cycle); stop when |Im s - w| <= tol * w.
-/// Starting frequency (pk()): the distinct requested IBPAs are sorted by their value wrapped to
-/// [-pi, pi] and taken as a circle (the last one is a neighbour of the first).  Pass 1 solves every
-/// 4th of them (positions 0, 4, 8, ...; every 2nd for 2 or 3 IBPAs) with branch k
-/// started from the k-th structural root (aero off, sorted by frequency); each later pass halves
-/// the spacing (positions 2, 6, ..., then the odd ones) and starts branch k at each of its IBPAs
-/// from the converged frequencies of branch k at the nearest IBPAs of the earlier passes on either
-/// side, linearly interpolated in the wrapped IBPA (only one side converged: its frequency;
-/// neither: the structural root).  A branch started so that fails before max_iter (a root went real,
-/// an aerodynamic error) is run again from the structural root with the eigen-solves left of
-/// max_iter (PkRoot::iterations counts both runs).
-/// The passes depend on the IBPA values only, so the roots do not depend on the order of the
-/// requested IBPAs or on the thread count (the threads work over the (IBPA, mode) pairs of one
-/// pass at a time), and a repeated IBPA is solved once and gets identical roots.  The start only
-/// changes where the iteration begins: a root is converged only when a solve at the returned w
-/// gave |Im s - w| <= tol * w.  pk_root() starts from the structural root, or from a given
-/// frequency.
-/// First solve: a root started from the structural root or from its neighbours is typically
-/// 1e-4..5e-2 off, and its first eigen-solve only measures how far: it uses
-/// PkOptions::start_aero (by default, for pk's own LINSUB provider, linsub_start_aero: half the
-/// collocation points, series_tol 1e-6, about two thirds of a solve's cost), whose solve never passes
-/// the convergence test and serves the secant step but not the bracket (a start provider that is
-/// wrong only costs eigen-solves, tested with the isolated plate).  Given starts use the main
-/// provider throughout.
-/// When fewer than P roots of the state matrix are oscillatory (a root went real, e.g. a heavily
-/// damped plunge branch far above the flutter speed) the branch stops with converged = false and a
-/// message.
-/// With PkOptions::track the result's column k is the MAC-tracked mode k (walking the sorted IBPAs
-/// from the structural modes); PkRoot::start_mode tells which branch produced it.
-/// Cost: one aerodynamic evaluation per strip and eigen-solve: about 4.3 eigen-solves per root from
-/// the structural root, about 3 from the neighbours' frequencies (Table 6.1 rotor, 24 IBPAs: 3.8 on
-/// average over the sweep, against 4.3 with every root from the structural root), the first of
-/// each root with the start provider.
-/// Sign convention: time factor exp(s t), stable when Re s < 0; damping ratio zeta = -Re s / |s|.
+/// For every requested IBPA sigma [rad] and mode k the frequency w_k [rad/s] is iterated: every
+/// strip at lambda_m = w_k c_m / V_m, A(w) = sum_m Delta r_m U_m^T Q_m U_m (aero.hpp), the roots s
+/// of the 2P state matrix [[0, I], [-M^-1 (K - Re A), -M^-1 (C - Im A / w)]] (eq. 6.10), and
+/// w_k <- Im s (eq. 6.12, secant-accelerated with a bracket safeguard) until |Im s - w| <= tol * w.
+/// Branch k picks its root by a rule of the matrix alone (RootSelection), so two branches never
+/// share a root.  The roots do not depend on the order of the IBPAs nor on the thread count; a root
+/// that does not converge is reported (converged = false and a message), never silently.
+/// Time factor exp(s t), stable when Re s < 0; damping ratio zeta = -Re s / |s|.
+/// Cost: one aerodynamic evaluation per strip and one O(P^3) eigen-solve per iteration, a few
+/// iterations per root.  The algorithm (root selection, starting frequencies, the coarse first
+/// solve) and its measurements: docs/flutter.md.
 
 #include "turboflutter/flutter/aero.hpp"
 #include "turboflutter/flutter/strip.hpp"
@@ -79,14 +38,12 @@ struct PkOptions {
     int threads = 1;       ///< worker threads over (IBPA, mode) pairs, >= 1
     bool secant = true;    ///< secant acceleration with the bracket safeguard (false: plain fixed-point iteration of eq. 6.12)
     bool track = true;     ///< relabel modes along the sorted IBPAs by MAC (tracking.hpp)
-    RootSelection selection = RootSelection::Frequency;  ///< branch rule (file comment, step 4)
-    /// Provider of the first eigen-solve of a root started from the structural root or from the
-    /// neighbouring IBPAs (not of a given start_frequency, which may already be converged).  That
-    /// start is typically 1e-4..5e-2 off the root and its solve only steers the iteration: a
-    /// cheaper, coarser model serves, and its solve never passes the convergence test (the next
-    /// solve, with the main provider, decides; a start solve that fails, by an error or without a
-    /// root for the branch, is redone with the main provider).  Empty: the main provider, except for pk's own
-    /// default (an empty `aero`), which starts with linsub_start_aero().
+    RootSelection selection = RootSelection::Frequency;  ///< branch rule (docs/flutter.md, "Root selection")
+    /// Provider of the first eigen-solve of a root started by pk()'s rule (not of a given
+    /// start_frequency).  That solve only steers the iteration and never passes the convergence
+    /// test; a start solve that fails is redone with the main provider (docs/flutter.md, "Coarse
+    /// first solve").  Empty: the main provider, except for pk's own default (an empty `aero`),
+    /// which starts with linsub_start_aero().
     AeroProvider start_aero;
     void validate() const;
 };
@@ -133,8 +90,9 @@ struct PkResult {
 void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenvalues,
                       Eigen::MatrixXcd& eigenvectors);
 
-/// p-k over all requested IBPAs (radians), started as in the file comment ("Starting
-/// frequency").  `aero` defaults to linsub_aero().
+/// p-k over all requested IBPAs (radians), each branch started from the structural root or from
+/// the converged roots at neighbouring IBPAs (docs/flutter.md, "Starting frequencies").  `aero`
+/// defaults to linsub_aero().
 /// Throws InvalidArgument for invalid input (model, options, non-finite IBPA); a root that does
 /// not converge is reported with converged = false and a message, never silently.
 PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOptions& options = {},
@@ -142,7 +100,7 @@ PkResult pk(const BladeModel& model, const std::vector<double>& ibpa, const PkOp
 
 /// The same with given starting frequencies: branch k at ibpa[i] starts from
 /// start_frequency(i, k) [rad/s] (n_ibpa x P; for a repeated IBPA its first occurrence counts)
-/// instead of the rule of the file comment, e.g. the converged roots at a neighbouring operating
+/// instead of the rule of pk() above, e.g. the converged roots at a neighbouring operating
 /// point (flutter_boundary).  A NaN entry keeps the rule for that root; a start that fails before
 /// max_iter is run again from the structural root, as a start from the neighbouring IBPAs.  The
 /// convergence test is unchanged.  Throws InvalidArgument for a wrong shape or an entry that is

@@ -8,14 +8,10 @@
 /// c / (p_j V).  The coefficient matrices are real (H(-lambda) = conj H(lambda): a real
 /// time-domain model).
 ///
-/// Fit: for given lags the coefficients solve one linear least-squares problem for every entry at
-/// once (real and imaginary parts of every sample; the lambda = 0 sample's real part weighted by
-/// `zero_weight`, as the theory recommends, to force the static value); the lags are optimised by
-/// Levenberg-Marquardt on the remaining residual (variable projection; every entry's residual
-/// relative to the entry's largest sample, so that small entries count) in log p, which keeps them
-/// positive, within [0.01, 2] times the largest sampled lambda (a lag far outside the sampled band
-/// is indistinguishable there from D0 or D1 and gives nearly cancelling coefficients) and at least
-/// a factor 1.5 apart (two coalescing lags would build a derivative from a huge difference).
+/// Fit: linear least squares for the coefficients at given lags (the lambda = 0 sample's real part
+/// weighted by `zero_weight`), the lags optimised by Levenberg-Marquardt (variable projection) in
+/// log p within [0.01, 2] times the largest sampled lambda and at least a factor 1.5 apart; the
+/// algorithm and why: docs/statespace.md.
 
 #include <Eigen/Core>
 #include <complex>
