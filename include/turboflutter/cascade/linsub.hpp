@@ -95,25 +95,23 @@ struct CascadeResult {
     int n_points = 0;                      ///< collocation points used
     Kernel kernel_used = Kernel::Smith;    ///< kernel actually used
     long series_terms = 0;                 ///< kernel series terms evaluated (all matrix entries)
-    double truncation_error = 0.0;         ///< estimated relative truncation error of the kernel entries
-                                           ///< (Smith: from the series tails; Whitehead: its accuracy bound)
 };
 
 /// Wrap an angle to (-pi, pi].
 double wrap_ibpa(double sigma);
 
 /// The two r = 0 acoustic-resonance IBPAs (eq. 3.36), lower first [rad].  At lambda = 0 or
-/// M = 0 both are 0.
+/// M = 0 both are 0.  InvalidArgument for s/c not > 0, |stagger| >= pi/2, M outside [0, 1) or
+/// lambda < 0 (or any of them non-finite).
 std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
                                          double reduced_frequency);
 
 /// Solve the cascade problem: the full 5x5 LINSUB coefficient matrix (n_points^2 kernel entries,
-/// one dense n_points x n_points solve).  With
-/// n_points = 0 and the inputs outside the default's calibrated range (M <= 0.95, lambda <= 25
-/// with lambda M <= 15, neighbouring-blade images >= 0.034 chords from the chord line) the default
-/// is verified by a second solve with 1.25 times the points (0.8 times above 1024): the finer
-/// result when the two agree to 1e-8, otherwise InvalidArgument naming n_points.  An explicit
-/// n_points is used as given.
+/// one dense n_points x n_points solve).  With n_points = 0 and the inputs outside the default's
+/// calibrated range (M <= 0.95, lambda <= 25 with lambda M <= 15, neighbouring-blade images >=
+/// 0.034 chords from the chord line) the default is verified by a second solve with 1.25 times
+/// the points (0.8 times above 1024): the finer result when the two agree to 1e-8, otherwise
+/// InvalidArgument naming n_points.  An explicit n_points is used as given.
 CascadeResult linsub(const CascadeParams& params);
 
 /// Conventional aerodynamic matrix H_am of eq. 4.14 about `params.pitch_axis`:
@@ -124,8 +122,7 @@ Eigen::Matrix2cd aero_matrix(const CascadeParams& params);
 /// Solve at many IBPAs for one geometry, Mach number and reduced frequency (`base.ibpa` is
 /// ignored), with `threads` worker threads.  From `kSweepTableMin` IBPAs on (Smith kernel) the
 /// IBPA-independent kernel tails are tabulated once for the sweep (docs/cascade.md); the results
-/// agree with `linsub` to about 1e-13 relative (the table's error is in `truncation_error`) and do
-/// not depend on the thread count.
+/// agree with `linsub` to about 1e-12 relative and do not depend on the thread count.
 std::vector<CascadeResult> linsub_ibpa_sweep(const CascadeParams& base, const std::vector<double>& ibpa,
                                              int threads = 1);
 /// Smallest number of IBPAs for which linsub_ibpa_sweep (and linsub_grid, per reduced frequency)
