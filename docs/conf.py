@@ -1,9 +1,11 @@
 """Sphinx configuration of the turboflutter documentation (built by scripts/docs.sh)."""
 
 import importlib.util
+import sys
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT / "docs" / "_ext"))
 
 project = "turboflutter"
 author = "turboflutter developers"
@@ -17,6 +19,7 @@ extensions = [
     "sphinx.ext.viewcode",
     "numpydoc",
     "myst_parser",
+    "case_schema",  # docs/_ext: the case-file key reference from the JSON Schema
 ]
 source_suffix = {".rst": "restructuredtext", ".md": "markdown"}
 master_doc = "index"
@@ -26,7 +29,8 @@ exclude_patterns = ["_build", "build", "Thumbs.db", ".DS_Store",
 # API pages (docs/api/<module>.rst, listed by a glob) of modules this checkout does not have yet
 # are left out; a module that exists but fails to import still fails the build.
 for _page in sorted((ROOT / "docs" / "api").glob("*.rst")):
-    if _page.stem != "index" and importlib.util.find_spec(f"turboflutter.{_page.stem}") is None:
+    _module = "turboflutter" if _page.stem == "turboflutter" else f"turboflutter.{_page.stem}"
+    if _page.stem != "index" and importlib.util.find_spec(_module) is None:
         exclude_patterns.append(f"api/{_page.name}")
 myst_enable_extensions = ["dollarmath", "amsmath"]
 myst_heading_anchors = 3

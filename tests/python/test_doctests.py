@@ -7,6 +7,7 @@ whose optional dependency is missing are skipped (reported as such).
 import doctest
 import importlib
 import pkgutil
+import warnings
 
 import pytest
 
@@ -29,7 +30,9 @@ def _collect():
     finder = doctest.DocTestFinder(exclude_empty=True)
     for name in _public_modules():
         try:
-            module = importlib.import_module(name)
+            with warnings.catch_warnings():  # a deprecated alias module warns on import
+                warnings.simplefilter("ignore", DeprecationWarning)
+                module = importlib.import_module(name)
         except ImportError as exc:  # an optional dependency (e.g. dask) that is not installed
             cases.append(pytest.param(name, None, marks=pytest.mark.skip(reason=str(exc)), id=name))
             continue

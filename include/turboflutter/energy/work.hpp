@@ -29,11 +29,7 @@
 /// - damping Xi = -C_w / (pi a^2) with a the amplitude of the reference motion (|plunge| in
 ///   chords or |pitch| in radians); Xi > 0 is stable.
 ///
-/// Closed forms (derived in the .cpp): with hh = plunge + d pitch, aa = -pitch, d =
-/// pitch_axis - coefficient_axis,
-///   C_w = 2 pi Im[ i lambda C00 |hh|^2 + C01 aa conj(hh) + i lambda C10 hh conj(aa) + C11 |aa|^2 ],
-/// hence for the pure modes Xi_plunge = -2 lambda Re C00 and, when coefficient_axis ==
-/// pitch_axis, Xi_pitch = -2 Im C11.
+/// The closed form of C_w used (a Hermitian form in the motion) and its derivation: docs/energy.md.
 
 #include <Eigen/Core>
 #include <complex>

@@ -1,20 +1,13 @@
 #pragma once
 /// \file boundary.hpp
-/// Flutter boundary: zero crossings of Re s over a swept operating parameter.
+/// Flutter boundary: zero crossings of Re s over a swept operating parameter (docs/flutter.md).
 ///
-/// The model is rebuilt at every parameter value p by a builder (a user callback, or one of the
-/// built-in sweeps below); p-k is solved for every requested IBPA, with continuation along the
-/// sweep: the n points form chains of min(8, n / 8) consecutive values (at least 1: a layout fixed
-/// by the number of points, so the results do not depend on the thread count, and at least 8
-/// chains for the threads when n >= 8); the first point of a chain starts as pk() does and every
-/// later one starts each branch from the polynomial extrapolation in p of the same branch's
-/// converged frequencies at up to three earlier points of its chain (pk() with start frequencies;
-/// the convergence test is unchanged; a point where a root did not converge is solved again with
-/// pk()'s own starts, keeping the result with more converged roots; measurements in
-/// docs/flutter.md).  Modes are tracked along the
-/// sweep by MAC (tracking.hpp); every sign change of Re s between two neighbouring sweep points
-/// (both converged) is bracketed and refined by the Illinois variant of regula falsi (bisection
-/// whenever it stalls), the mode at each trial point being identified by MAC against the bracket.
+/// The blade model is rebuilt at every parameter value p by a builder (a user callback, or one of
+/// the built-in sweeps below); p-k is solved for every requested IBPA at every value, continued
+/// along the sweep from the neighbouring converged frequencies, with the modes tracked by MAC
+/// (tracking.hpp); every sign change of Re s between two neighbouring converged points is refined
+/// to a Crossing (regula falsi to `xtol`, at most `max_refine` p-k solves).  The results do not
+/// depend on `threads`.  Cost: one p-k solve per value and IBPA, plus the refinement per crossing.
 
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/strip.hpp"
