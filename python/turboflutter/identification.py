@@ -60,8 +60,29 @@ def harmonic_fit(t, y, omega: float, periods: int = 0, n_harmonics: int = 3) -> 
 
 
 def coefficient(t, motion, load, omega: float, periods: int = 0, n_harmonics: int = 3) -> complex:
-    """Complex ratio of the load to the motion at the fundamental (e.g. a lift coefficient per unit
-    plunge from a CFD record), ``Y_load / Y_motion``."""
+    """Complex ratio of the load to the motion at the fundamental, ``Y_load / Y_motion``.
+
+    E.g. a lift coefficient per unit plunge from a CFD record.
+
+    Parameters
+    ----------
+    t, motion, load : array_like
+        Strictly increasing sample times [s], the motion and the load.
+    omega : float
+        Angular frequency of the motion [rad/s], > 0.
+    periods, n_harmonics : int
+        As in :func:`harmonic_fit` (the same for both signals).
+
+    Returns
+    -------
+    complex
+        The fundamental of the load divided by that of the motion.
+
+    Raises
+    ------
+    ValueError
+        When the motion has no component at ``omega``.
+    """
     m = harmonic_fit(t, motion, omega, periods, n_harmonics)
     if m.amplitude == 0:
         raise ValueError("motion has no component at omega")
@@ -69,9 +90,23 @@ def coefficient(t, motion, load, omega: float, periods: int = 0, n_harmonics: in
 
 
 def work_per_cycle(t, q, y, omega: float, periods: int = 0) -> float:
-    """Work of the load ``y`` on the motion ``q`` per period, ``(1/periods) * integral y dq`` over the
-    last whole periods (positive: energy fed into the motion; ``pi |Q|^2 Im C`` for harmonic
-    signals ``y = Re(C Q exp(i w t))``)."""
+    """Work of the load ``y`` on the motion ``q`` per period, ``(1/periods) * integral y dq``.
+
+    Parameters
+    ----------
+    t, q, y : array_like
+        Strictly increasing sample times [s], the motion and the load.
+    omega : float
+        Angular frequency of the motion [rad/s], > 0.
+    periods : int
+        Whole periods integrated, ending at the last sample (0: every whole period of the record).
+
+    Returns
+    -------
+    float
+        The work per period (positive: energy fed into the motion; ``pi |Q|^2 Im C`` for harmonic
+        signals ``q = Re(Q exp(i w t))``, ``y = Re(C Q exp(i w t))``).
+    """
     return float(_c.work_per_cycle(_vec(t, "t"), _vec(q, "q"), _vec(y, "y"), _args.real(omega, "omega"),
                                    _args.integer(periods, "periods")))
 
@@ -96,6 +131,20 @@ def frequency_response(t, q, y, omega) -> np.ndarray:
 
 
 def step_motion(t, amplitude: float, t0: float, tau: float) -> np.ndarray:
-    """The step of eq. 8.6 with a cosine ramp of duration ``tau`` starting at ``t0``, at times ``t``."""
+    """The step of eq. 8.6: a cosine ramp from 0 to ``amplitude`` over ``[t0, t0 + tau]``.
+
+    Parameters
+    ----------
+    t : array_like
+        Times [s].
+    amplitude : float
+        Final value of the step.
+    t0, tau : float
+        Start [s] and duration [s], > 0, of the ramp.
+
+    Returns
+    -------
+    ndarray of float, shape (len(t),)
+    """
     a, t0, tau = _args.real(amplitude, "amplitude"), _args.real(t0, "t0"), _args.real(tau, "tau")
     return np.array([_c.step_motion(x, a, t0, tau) for x in _vec(t, "t").tolist()])

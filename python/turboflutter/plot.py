@@ -55,7 +55,20 @@ IBPA_RANGES = ("symmetric", "positive")
 
 
 def wrap_ibpa_deg(ibpa_deg: ArrayLike, ibpa_range: str = "symmetric") -> np.ndarray:
-    """Wrap IBPAs [deg] to (-180, 180] (``"symmetric"``) or [0, 360) (``"positive"``)."""
+    """Wrap IBPAs [deg] to (-180, 180] (``"symmetric"``) or [0, 360) (``"positive"``).
+
+    Parameters
+    ----------
+    ibpa_deg : array_like
+        Inter-blade phase angles [deg].
+    ibpa_range : {"symmetric", "positive"}, optional
+        The range wrapped to.
+
+    Returns
+    -------
+    ndarray of float
+        The angles wrapped, same shape.
+    """
     x = np.asarray(ibpa_deg, dtype=np.float64)
     if ibpa_range == "symmetric":
         return 180.0 - np.mod(180.0 - x, 360.0)
@@ -390,7 +403,9 @@ def damping_curve(
     threads : int, optional
         Worker threads of the solver.
     title, label, ax, path
-        As in :func:`damping_vs_ibpa`; ``**kwargs`` are passed on to it.
+        As in :func:`damping_vs_ibpa`.
+    **kwargs
+        Passed on to :func:`damping_vs_ibpa`.
 
     Returns
     -------
@@ -437,7 +452,9 @@ def frequency_curve(
     reduced_frequency : array_like, optional
         Reduced frequencies; default 60 points from 0.05 to 1.5.
     title, label, ax, path
-        As in :func:`damping_vs_frequency`; ``**kwargs`` are passed on to it.
+        As in :func:`damping_vs_frequency`.
+    **kwargs
+        Passed on to :func:`damping_vs_frequency`.
 
     Returns
     -------
@@ -538,28 +555,34 @@ def damping_ratio_vs_ibpa(result, ax=None, path: Optional[str] = None, mode_labe
     result : turboflutter.flutter.PkResult
         Or any object with ``ibpa_deg`` (n,), ``damping_ratio`` (n, P) and optionally
         ``converged``, ``eigenvalues``, ``reduced_frequency`` (n, P, M).
-    ax : matplotlib axes, optional
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (default: a new figure).
     path : str, optional
-        Write a PNG there.
+        Also write the figure there as a PNG.
     mode_labels : sequence of str, optional
+        One legend label per mode (default ``"mode k"``).
     reference : dict, optional
         ``{"ibpa_deg": (n,), "eigenvalues": (n, P') complex}`` drawn as open squares.
     reference_label : str
+        Legend label of ``reference``.
     spline : bool
         Add a periodic cubic spline through the converged points (as Fig. 6.3), if scipy is
         present, the IBPAs distinct and at least 4.
     figsize : tuple of float
+        Size of a new figure [in].
     ibpa_range : {"symmetric", "positive"}, optional
         Axis (-180, 180] or [0, 360); the IBPAs are wrapped to it.
     xaxis : {"ibpa", "nodal_diameter"}, optional
         Against the IBPA, or the signed nodal diameter ``IBPA N / 360`` (needs ``n_blades``).
     n_blades : int, optional
+        Blade count N (for ``xaxis="nodal_diameter"``).
     strips : BladeModel or sequence of Strip, optional
         Mark each strip's two acoustic-resonance IBPAs at each mode's reduced frequency (thin
         dashed lines in the mode's colour).
     resonance_ibpa_deg : sequence of float, optional
         Further resonance IBPAs to mark (grey dashed lines).
     title : str, optional
+        Axes title.
 
     Returns
     -------
@@ -641,12 +664,23 @@ def root_locus(result, ax=None, path: Optional[str] = None, mode_labels: Optiona
     Parameters
     ----------
     result : turboflutter.flutter.PkResult
+        Or any object with ``ibpa_deg`` (n,), ``eigenvalues`` (n, P) and optionally ``converged``.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (default: a new figure).
+    path : str, optional
+        Also write the figure there as a PNG.
+    mode_labels : sequence of str, optional
+        One legend label per mode (default ``"mode k"``).
     reference : dict, optional
         ``{"ibpa_deg": (n,), "eigenvalues": (n, P') complex}`` drawn as open markers.
+    reference_label : str
+        Legend label of ``reference``.
     annotate_every : int
         Label every n-th computed point with its (wrapped) IBPA (0 = none).
     separate_modes : bool
         One panel per mode (as Figs. 6.5-6.6); ignored when ``ax`` is given.
+    figsize : tuple of float, optional
+        Size of a new figure [in].
     ibpa_range : {"symmetric", "positive"}, optional
 
     Returns
@@ -718,14 +752,23 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
         Swept values (e.g. ``BoundaryResult.parameter``).
     results : sequence of PkResult, length n
         p-k results at each value (e.g. ``BoundaryResult.sweep``), all at the same IBPAs.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (default: a new figure).
+    path : str, optional
+        Also write the figure there as a PNG.
     mode : int, optional
         Plot this mode only (default: the least damped mode at each point).
+    parameter_label : str
+        Axis label of the parameter.
     crossings : sequence of Crossing, optional
         Marked as crosses (e.g. ``BoundaryResult.crossings``).
+    figsize : tuple of float, optional
+        Size of a new figure [in].
     ibpa_range : {"symmetric", "positive"}, optional
     yaxis : {"ibpa", "nodal_diameter"}, optional
         Against the IBPA, or the signed nodal diameter ``IBPA N / 360`` (needs ``n_blades``).
     n_blades : int, optional
+        Blade count N (for ``yaxis="nodal_diameter"``).
 
     Returns
     -------
@@ -796,12 +839,18 @@ def forced_response(result, ax=None, path: Optional[str] = None, mode: int = 0, 
     ----------
     result : turboflutter.forced.ForcedResponse
         A tuned or mistuned sweep.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (default: a new figure).
+    path : str, optional
+        Also write the figure there as a PNG.
     mode : int
         The mode drawn.
     blades : sequence of int, optional
         Blades drawn (default: every blade; a tuned rotor's blades coincide).
     tuned : turboflutter.forced.ForcedResponse, optional
         The tuned rotor's response, drawn dashed for reference.
+    figsize : tuple of float, optional
+        Size of a new figure [in].
 
     Returns
     -------
@@ -848,9 +897,16 @@ def amplification_histogram(amplification, n_blades: int, ax=None, path: Optiona
         Amplification factors (e.g. ``MonteCarloResult.amplification``), one histogram per row.
     n_blades : int
         Blade count N (for the bound).
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (default: a new figure).
+    path : str, optional
+        Also write the figure there as a PNG.
     bins : int
+        Number of bins.
     labels : sequence of str, optional
         One label per row (e.g. the standard deviations).
+    figsize : tuple of float, optional
+        Size of a new figure [in].
 
     Returns
     -------
@@ -887,7 +943,14 @@ def campbell_diagram(campbell, ax=None, path: Optional[str] = None, mode_labels:
     campbell : turboflutter.forced.CampbellResult
         From :func:`turboflutter.forced.resonance_crossings`; crossings are marked (filled when
         the p-k root there converged) and labelled with their damping ratio.
+    ax : matplotlib.axes.Axes, optional
+        Draw into these axes (default: a new figure).
+    path : str, optional
+        Also write the figure there as a PNG.
     mode_labels : sequence of str, optional
+        One legend label per mode (default ``"mode k"``).
+    figsize : tuple of float, optional
+        Size of a new figure [in].
 
     Returns
     -------
