@@ -47,3 +47,24 @@ html_static_path = []
 html_title = f"turboflutter {release}"
 nitpicky = False
 suppress_warnings = ["myst.header"]
+
+
+# pybind11 signatures name the private module: "(self: turboflutter._core.statespace.RogerFit, x)"
+# is shown as "(x)", and a type turboflutter._core.<module>.X as turboflutter.<module>.X (where the
+# public module re-exports it).
+import re as _re  # noqa: E402
+
+_SELF = _re.compile(r"self: turboflutter\._core\.[\w.]+(, )?")
+_CORE = _re.compile(r"turboflutter\._core\.")
+
+
+def _public_signature(app, what, name, obj, options, signature, return_annotation):
+    if signature:
+        signature = _CORE.sub("turboflutter.", _SELF.sub("", signature))
+    if return_annotation:
+        return_annotation = _CORE.sub("turboflutter.", return_annotation)
+    return signature, return_annotation
+
+
+def setup(app):
+    app.connect("autodoc-process-signature", _public_signature)
