@@ -3,6 +3,7 @@ killed while tasks are in flight; the CLI's --dask local:2 writes the same files
 
 import os
 import signal
+import sys
 import threading
 import time
 
@@ -80,3 +81,126 @@ def test_cli_dask_local_2_writes_the_same_files(tmp_path):
     assert (tmp_path / "local" / "summary.csv").read_text() == (tmp_path / "dask" / "summary.csv").read_text()
     assert (tmp_path / "local" / "flutter_summary.txt").read_text() == \
         (tmp_path / "dask" / "flutter_summary.txt").read_text()
+
+
+def _descendants(root):
+    """Every process below ``root`` (from /proc)."""
+    parent = {}
+    for d in os.listdir("/proc"):
+        if d.isdigit():
+            try:
+                with open(f"/proc/{d}/stat") as f:
+                    parent[int(d)] = int(f.read().rsplit(")", 1)[1].split()[1])
+            except (OSError, ValueError, IndexError):
+                pass
+    out, front = set(), {root}
+    while front:
+        front = {p for p, pp in parent.items() if pp in front} - out
+        out |= front
+    return out
+
+
+def _alive(pid):
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except OSError:
+        return False
+
+
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="needs /proc to find the worker processes")
+def test_ctrl_c_cancels_and_closes_the_cluster_the_command_started(tmp_path):
+    import pty
+    import re
+    import select
+
+    from test_cli import _env
+
+    f = tmp_path / "mc.toml"
+    f.write_text(edit(MC, "samples = 24", "samples = 400"))
+    args = [sys.executable, "-m", "turboflutter", "run", str(f), "-o", str(tmp_path / "out"), "--dask", "local:2"]
+    pid, fd = pty.fork()
+    if pid == 0:  # child: a terminal, as when a user presses Ctrl-C
+        os.execve(sys.executable, args, _env())
+    out, seen, t0 = b"", set(), time.monotonic()
+    while time.monotonic() - t0 < 120 and not re.search(rb"\(dask\).*\d+/400", out):
+        if select.select([fd], [], [], 0.2)[0]:
+            try:
+                out += os.read(fd, 4096)
+            except OSError:
+                break
+        seen |= _descendants(pid)
+    assert re.search(rb"\(dask\).*\d+/400", out), out  # the cluster's progress, counted in tasks
+    assert len(seen) >= 2, seen  # the worker processes
+    os.killpg(pid, signal.SIGINT)  # Ctrl-C: SIGINT to the terminal's foreground process group
+    while select.select([fd], [], [], 60)[0]:
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:
+            break
+        if not chunk:
+            break
+        out += chunk
+    _, status = os.waitpid(pid, 0)
+    text = out.decode(errors="replace")
+    assert os.waitstatus_to_exitcode(status) == 1, text
+    assert "turboflutter: interrupted" in text and "Traceback" not in text, text
+    assert not (tmp_path / "out" / "results.nc").exists()
+    deadline = time.monotonic() + 20
+    while time.monotonic() < deadline and any(_alive(p) for p in seen):
+        time.sleep(0.2)
+    assert not [p for p in seen if _alive(p)], "worker processes left running"
+
+
+def test_the_case_is_scattered_once_and_every_task_gets_it(client, monkeypatch):
+    case = tf.case.loads(MC)
+    scattered, submitted = [], []
+    scatter, submit = client.scatter, client.submit
+
+    def counting_scatter(data, *a, **k):
+        scattered.append(data)
+        return scatter(data, *a, **k)
+
+    def counting_submit(fn, *args, **k):
+        submitted.append(args[0])
+        return submit(fn, *args, **k)
+
+    monkeypatch.setattr(client, "scatter", counting_scatter)
+    monkeypatch.setattr(client, "submit", counting_submit)
+    case.run(client=client, progress=False)
+    assert len(scattered) == 1 and scattered[0] is case
+    assert len(submitted) == len(tf.case.chunks(case)) > 1
+    assert all(s is submitted[0] for s in submitted)  # one future of the case, not the case itself
+    assert not isinstance(submitted[0], tf.case.Case)
+
+
+def test_results_do_not_depend_on_the_order_tasks_finish_in():
+    from turboflutter.case import _run
+
+    for text in (MC, BOUNDARY):
+        case = tf.case.loads(text)
+        tasks = tf.case.chunks(case)
+        order = np.random.default_rng(3).permutation(len(tasks))
+        slices = [None] * len(tasks)
+        for i in order:  # computed in a shuffled order, assembled by position
+            slices[i] = tf.case.run_chunk(case, tasks[i])
+        _equal(_run.assemble(case, tasks, slices, dict(threads=1)), case.run(progress=False))
+
+
+def test_without_dask_the_command_says_how_to_get_it(tmp_path):
+    from test_cli import _env
+
+    block = tmp_path / "no_dask"
+    (block / "dask").mkdir(parents=True)
+    (block / "dask" / "__init__.py").write_text("raise ImportError(\"No module named 'dask'\")\n")
+    f = tmp_path / "mc.toml"
+    f.write_text(edit(MC, "samples = 24", "samples = 2"))
+    env = _env()
+    env["PYTHONPATH"] = os.pathsep.join([str(block), env["PYTHONPATH"]])
+    import subprocess
+
+    r = subprocess.run([sys.executable, "-m", "turboflutter", "run", str(f), "-o", str(tmp_path / "out"), "--dask",
+                        "local:2"], capture_output=True, text=True, env=env)
+    assert r.returncode == 1, r.stderr
+    assert "pip install 'turboflutter[dask]'" in r.stderr and "Traceback" not in r.stderr, r.stderr
+    assert not (tmp_path / "out").exists()

@@ -56,6 +56,36 @@ def _result(fut, chunk):
         return dict(error=_run._one_line(f"{type(e).__name__}: {e}"))
 
 
+def _local_cluster(dd, n: int):
+    """A LocalCluster of n single-threaded worker processes that ignore SIGINT: Ctrl-C on a
+    terminal reaches the whole process group, and only this process should act on it (cancel the
+    tasks, close the cluster); the workers inherit the ignored signal from the process that spawns
+    them."""
+    import logging
+    import signal
+
+    def start():  # Dask's own log lines: errors only (its warnings are about its internals)
+        return dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                               silence_logs=logging.ERROR)
+
+    try:
+        previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+    except ValueError:  # not the main thread: leave the signals as they are
+        return start()
+    try:
+        return start()
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def _quiet_teardown():
+    """After Ctrl-C the scheduler and client report the comms closed under them: not news."""
+    import logging
+
+    for name in ("distributed", "tornado", "asyncio"):
+        logging.getLogger(name).setLevel(logging.CRITICAL + 1)
+
+
 def run_cli(case, address: str, threads: int = 1, progress=None):
     """``--dask ADDRESS`` (a scheduler) or ``--dask local:N`` (N single-threaded worker processes
     started and stopped here)."""
@@ -68,12 +98,15 @@ def run_cli(case, address: str, threads: int = 1, progress=None):
                 raise ValueError
         except ValueError:
             raise ValueError(f"--dask local:N needs N >= 1 worker processes, got {address!r}") from None
-        cluster = dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None)
+        cluster = _local_cluster(dd, n)
         client = dd.Client(cluster)
     else:
         client = dd.Client(address, timeout=30)
     try:
         return run(case, client, threads=threads, progress=progress)
+    except KeyboardInterrupt:
+        _quiet_teardown()
+        raise
     finally:
         client.close()
         if cluster is not None:
