@@ -284,6 +284,67 @@ def test_boundary_point_outside_the_structural_table_is_flagged_and_the_others_c
     np.testing.assert_array_equal(ds.growth_rate.sel(rpm=[4000.0, 6000.0, 8000.0]).values, b.real_part())
 
 
+# torsion below bending with the pitch axis at quarter chord: two onsets and a crossing whose
+# refinement stops at max_refine (a non-converged crossing)
+CROSSING = edit(edit(edit(edit(BOUNDARY, "pitch_axis = 0.5", "pitch_axis = 0.25"), "frequency_hz = [300.0, 900.0]",
+                          "frequency_hz = [300.0, 60.0]"), "ibpa_deg = [0.0, 90.0, 180.0]",
+                     "ibpa_deg = [0.0, 54.0, 90.0, 126.0, 180.0]"),
+                "values = [4000.0, 6000.0, 8000.0, 10000.0]", "start = 1000.0\nstop = 12000.0\nnum = 17")
+
+
+def _same(a, b):
+    assert set(a.data_vars) == set(b.data_vars)
+    for k in a.data_vars:
+        va, vb = a[k].values, b[k].values
+        if va.dtype.kind in "fc":
+            np.testing.assert_array_equal(va, vb, err_msg=k)
+        else:
+            assert (va == vb).all(), k
+
+
+def test_boundary_in_independent_tasks_equals_flutter_boundary():
+    # the boundary as it runs on a cluster (continuation chains, tracking, one refinement per
+    # crossing), its tasks computed in a shuffled order, equals flutter_boundary bit for bit
+    from turboflutter.case import _boundary, _run
+
+    rng = np.random.default_rng(5)
+
+    def shuffled(fn, args):
+        out = [None] * len(args)
+        for i in rng.permutation(len(args)):
+            out[i] = fn(case, *args[i])
+        return out
+
+    table = ("[[structure.table]]\nrpm = 3000.0\nfrequency_hz = [300.0, 60.0]\nmodal_mass = [0.05, 2e-5]\n"
+             "[[structure.table]]\nrpm = 11000.0\nfrequency_hz = [330.0, 70.0]\nmodal_mass = [0.05, 2e-5]\n")
+    with_table = edit(CROSSING, "[structure]\nfrequency_hz = [300.0, 60.0]\nmodal_mass = [0.05, 2e-5]\n", table)
+    for text in (CROSSING, with_table, edit(CROSSING, "num = 17", "num = 41")):
+        case = tf.case.loads(text)
+        tasks = _run.chunks(case)
+        ds = _run.assemble(case, tasks, _boundary.run(case, tasks, shuffled), dict(threads=1))
+        _same(ds, case.run(progress=False))
+        ok = ds.status.values[:, 0] == "ok"
+        b = fl.flutter_boundary(_spec_model(case), ds.rpm.values[ok], ds.ibpa_deg.values, parameter="rpm")
+        np.testing.assert_array_equal(ds.growth_rate.values[ok], b.real_part())
+        np.testing.assert_array_equal(ds.crossing_parameter.values, [x.parameter for x in b.crossings])
+        np.testing.assert_array_equal(ds.crossing_frequency_hz.values, [x.frequency_hz for x in b.crossings])
+        assert list(ds.crossing_message.values) == [x.message for x in b.crossings]
+        if text is with_table:  # the points outside the table's 3000..11000 rpm: flagged, the others computed
+            v = np.linspace(1000.0, 12000.0, 17)
+            np.testing.assert_array_equal(ds.rpm.values[~ok], v[(v < 3000.0) | (v > 11000.0)])
+        else:
+            assert ok.all()
+    first = tf.case.loads(CROSSING).run(progress=False)
+    assert (first.crossing_direction.values > 0).sum() >= 2 and not first.crossing_converged.values.all()
+
+
+def _spec_model(case):
+    """What the case gives flutter_boundary: a RotorBlade over its table, else a callable."""
+    from turboflutter.case import _spec
+
+    return _spec.boundary_model(case.spec)[0]
+
+
 def test_boundary_over_density_and_linspace_values():
     text = edit(BOUNDARY, "parameter = \"rpm\"\nvalues = [4000.0, 6000.0, 8000.0, 10000.0]",
                 "parameter = \"density\"\nstart = 0.6\nstop = 1.8\nnum = 3")

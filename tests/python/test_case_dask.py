@@ -12,7 +12,7 @@ import pytest
 
 import turboflutter as tf
 
-from test_case import BOUNDARY, MISTUNED, edit
+from test_case import BOUNDARY, CROSSING, MISTUNED, edit
 
 distributed = pytest.importorskip("dask.distributed")
 
@@ -34,53 +34,73 @@ def client():
     env = {"PYTHONPATH": os.pathsep.join([os.path.dirname(os.path.dirname(tf.__file__))]
                                          + os.environ.get("PYTHONPATH", "").split(os.pathsep))}
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
-                                  env=env) as cluster, distributed.Client(cluster) as c:
+                                  scheduler_kwargs={"dashboard_address": ":0"}, env=env) as cluster, distributed.Client(cluster) as c:
         yield c
 
 
+# a boundary of 6 continuation chains and 3 crossings (one of them not converged)
+LONG_BOUNDARY = edit(CROSSING, "num = 17", "num = 48")
+
+
 def test_monte_carlo_and_boundary_on_dask_equal_local(client):
-    for text in (MC, BOUNDARY):
+    for text in (MC, BOUNDARY, CROSSING):
         case = tf.case.loads(text)
         _equal(case.run(client=client, progress=False), case.run(progress=False))
+    ds = tf.case.loads(CROSSING).run(client=client, progress=False)
+    assert ds.sizes["crossing"] == 3 and not ds.crossing_converged.values.all()
 
 
-def test_a_killed_worker_loses_no_point(client):
-    case = tf.case.loads(MC)
+def _kill_a_busy_worker(client, killed):
+    """SIGKILL the process of the first worker seen running one of the run's tasks."""
+    pids = client.run(os.getpid)
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        busy = [w for w, keys in client.processing().items() if any(str(k).startswith("turboflutter-") for k in keys)]
+        if busy:
+            os.kill(pids[busy[0]], signal.SIGKILL)
+            killed.append(pids[busy[0]])
+            return
+        time.sleep(0.01)
+
+
+@pytest.mark.parametrize("text", [MC, LONG_BOUNDARY], ids=["monte_carlo", "boundary"])
+def test_a_killed_worker_loses_no_point(client, text):
+    case = tf.case.loads(text)
     local = case.run(progress=False)
-    pids = list(client.run(os.getpid).values())
     killed = []
-
-    def kill():
-        time.sleep(0.5)
-        os.kill(pids[0], signal.SIGKILL)
-        killed.append(pids[0])
-
-    t = threading.Thread(target=kill)
+    t = threading.Thread(target=_kill_a_busy_worker, args=(client, killed))
     t.start()
     ds = case.run(client=client, progress=False)
     t.join()
     assert killed
-    assert pids[0] not in client.run(os.getpid).values()  # the worker was replaced
+    assert killed[0] not in client.run(os.getpid).values()  # the worker was replaced
     _equal(ds, local)
     assert (ds.status.values == "ok").all()
+    client.wait_for_workers(2, timeout=60)
 
 
-def test_cli_dask_local_2_writes_the_same_files(tmp_path):
+@pytest.mark.parametrize("text", [edit(MC, "samples = 24", "samples = 4"), CROSSING], ids=["monte_carlo", "boundary"])
+def test_cli_dask_local_2_writes_the_same_files(tmp_path, text):
     import xarray as xr
 
     from test_cli import cli
 
-    f = tmp_path / "mc.toml"
-    f.write_text(edit(MC, "samples = 24", "samples = 4"))
+    f = tmp_path / "case.toml"
+    f.write_text(text)
     r1 = cli("run", f, "-o", tmp_path / "local", "--quiet")
     r2 = cli("run", f, "-o", tmp_path / "dask", "--quiet", "--dask", "local:2")
     assert r1.returncode == 0 and r2.returncode == 0, r2.stderr
+    assert r1.stderr == r2.stderr  # the same warning lines (the crossing that did not converge)
     a = xr.load_dataset(tmp_path / "local" / "results.nc", engine="h5netcdf")
     b = xr.load_dataset(tmp_path / "dask" / "results.nc", engine="h5netcdf")
     _equal(a, b)
+    provenance = {"run_options"}  # threads and the scheduler's address
+    assert {k: v for k, v in a.attrs.items() if k not in provenance} == \
+        {k: v for k, v in b.attrs.items() if k not in provenance}
     assert (tmp_path / "local" / "summary.csv").read_text() == (tmp_path / "dask" / "summary.csv").read_text()
     assert (tmp_path / "local" / "flutter_summary.txt").read_text() == \
         (tmp_path / "dask" / "flutter_summary.txt").read_text()
+    assert sorted(p.name for p in (tmp_path / "local").iterdir()) == sorted(p.name for p in (tmp_path / "dask").iterdir())
 
 
 def _descendants(root):

@@ -23,31 +23,63 @@ def _distributed():
     return dd
 
 
-def run(case, client, threads: int = 1, progress=None, samples_per_chunk: int = 1):
-    """Submit the case's chunks to ``client``; Ctrl-C cancels the submitted tasks."""
+def _mapper(client, remote_case, prefix: str, bar):
+    """``mapper(fn, [args, ...])``: one task ``fn(case, *args)`` per entry, the results in order;
+    Ctrl-C cancels the submitted tasks."""
     dd = _distributed()
+    calls = [0]
+
+    def mapper(fn, args_list):
+        calls[0] += 1
+        futures = [client.submit(fn, remote_case, *a, key=f"{prefix}-{calls[0]}-{i}", pure=False)
+                   for i, a in enumerate(args_list)]
+        index = {f.key: i for i, f in enumerate(futures)}
+        out = [None] * len(futures)
+        if bar is not None and calls[0] > 1:  # a later step: its tasks join the bar
+            bar.total += len(futures)
+            bar.refresh()
+        try:
+            for fut in dd.as_completed(futures):
+                out[index[fut.key]] = _result(fut)
+                if bar is not None:
+                    bar.update(1)
+        except KeyboardInterrupt:
+            client.cancel(futures)
+            raise
+        return out
+    return mapper
+
+
+def run(case, client, threads: int = 1, progress=None, samples_per_chunk: int = 1):
+    """Submit the case's tasks to ``client`` (a boundary: its continuation chains, then its
+    crossings' refinements; see _boundary); Ctrl-C cancels the submitted tasks."""
+    import uuid
+
+    from . import _boundary
+
     tasks = _run.chunks(case, samples_per_chunk=samples_per_chunk)
     remote_case = client.scatter(case, broadcast=True)
-    futures = [client.submit(_run.run_chunk, remote_case, c, threads, key=f"turboflutter-{case.sha256[:16]}-{i}",
-                             pure=False) for i, c in enumerate(tasks)]
-    index = {f.key: i for i, f in enumerate(futures)}
-    slices = [None] * len(tasks)
-    bar = _run.progress_bar(progress, len(tasks), f"{case.spec.analysis['type']} (dask)")
+    prefix = f"turboflutter-{case.sha256[:12]}-{uuid.uuid4().hex[:8]}"
+    kind = case.spec.analysis["type"]
+    if kind == "boundary":
+        n_first = sum(len(_boundary.chain_layout(len(_run.sweep_points(case.spec, c.group)[1])))
+                      for c in tasks)
+    else:
+        n_first = len(tasks)
+    bar = _run.progress_bar(progress, n_first, f"{kind} (dask)", unit="task")
+    mapper = _mapper(client, remote_case, prefix, bar)
     try:
-        for fut in dd.as_completed(futures):
-            slices[index[fut.key]] = _result(fut, tasks[index[fut.key]])
-            if bar is not None:
-                bar.update(1)
-    except KeyboardInterrupt:
-        client.cancel(futures)
-        raise
+        if kind == "boundary":
+            slices = _boundary.run(case, tasks, mapper, threads=threads)
+        else:
+            slices = mapper(_run.run_chunk, [(c, threads) for c in tasks])
     finally:
         if bar is not None:
             bar.close()
     return _run.assemble(case, tasks, slices, dict(threads=threads, dask=str(client.scheduler.address)))
 
 
-def _result(fut, chunk):
+def _result(fut):
     """A task's slice; a task that raised anyway (an unexpected exception type, a worker lost more
     often than the scheduler allows) records its points as failed."""
     try:
@@ -64,9 +96,10 @@ def _local_cluster(dd, n: int):
     import logging
     import signal
 
-    def start():  # Dask's own log lines: errors only (its warnings are about its internals)
+    def start():  # Dask's own log lines: errors only (its warnings are about its internals); no
+        # dashboard, and the scheduler's HTTP endpoint on a free port (8787 may be taken)
         return dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                               silence_logs=logging.ERROR)
+                               scheduler_kwargs={"dashboard_address": ":0"}, silence_logs=logging.ERROR)
 
     try:
         previous = signal.signal(signal.SIGINT, signal.SIG_IGN)

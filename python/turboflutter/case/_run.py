@@ -103,29 +103,42 @@ def _one_line(e) -> str:
     return s if len(s) <= 300 else s[:297] + "..."
 
 
-def _boundary_chunk(spec, chunk, threads, tick) -> dict:
-    """Every sweep point is checked first (its strips and structure built); the invalid ones are
-    recorded with their message and flutter_boundary runs over the others."""
-    from .. import flutter as fl
-
+def sweep_points(spec, group) -> Tuple[List[str], List[int]]:
+    """Every sweep point checked before the work (its strips and structure built): the message of
+    each invalid one ('' when valid) and the indices of the valid ones."""
     par = spec.analysis["parameter"]
     values = spec.values
     errors = [""] * values.size
     for j, v in enumerate(values):
         try:
-            _spec.blade_model(spec, chunk.group, **{par: float(v)})
+            _spec.blade_model(spec, group, **{par: float(v)})
         except ValueError as e:
             errors[j] = f"{par} = {v:g}: {_one_line(e)}"
-    ok = [j for j in range(values.size) if not errors[j]]
-    n_ib, p, m = len(chunk.index), spec.structure_for(chunk.group).n_modes, spec.n_strips
-    out = dict(errors=errors, crossings=[], critical_parameter=float("nan"), error="",
-               eigenvalues=np.full((values.size, n_ib, p), np.nan + 1j * np.nan),
-               damping_ratio=np.full((values.size, n_ib, p), np.nan),
-               frequency_hz=np.full((values.size, n_ib, p), np.nan),
-               reduced_frequency=np.full((values.size, n_ib, p, m), np.nan),
-               converged=np.zeros((values.size, n_ib, p), dtype=bool),
-               iterations=np.zeros((values.size, n_ib, p), dtype=int),
-               messages=[[[""] * p for _ in range(n_ib)] for _ in range(values.size)])
+    return errors, [j for j in range(values.size) if not errors[j]]
+
+
+def empty_boundary_slice(spec, chunk, errors) -> dict:
+    """A boundary slice with every root NaN / not converged and no crossing."""
+    n_v, n_ib, p, m = spec.values.size, len(chunk.index), spec.structure_for(chunk.group).n_modes, spec.n_strips
+    return dict(errors=errors, crossings=[], critical_parameter=float("nan"), error="",
+                eigenvalues=np.full((n_v, n_ib, p), np.nan + 1j * np.nan),
+                damping_ratio=np.full((n_v, n_ib, p), np.nan),
+                frequency_hz=np.full((n_v, n_ib, p), np.nan),
+                reduced_frequency=np.full((n_v, n_ib, p, m), np.nan),
+                converged=np.zeros((n_v, n_ib, p), dtype=bool),
+                iterations=np.zeros((n_v, n_ib, p), dtype=int),
+                messages=[[[""] * p for _ in range(n_ib)] for _ in range(n_v)])
+
+
+def _boundary_chunk(spec, chunk, threads, tick) -> dict:
+    """Every sweep point is checked first; the invalid ones are recorded with their message and
+    flutter_boundary runs over the others."""
+    from .. import flutter as fl
+
+    par = spec.analysis["parameter"]
+    values = spec.values
+    errors, ok = sweep_points(spec, chunk.group)
+    out = empty_boundary_slice(spec, chunk, errors)
     if tick is not None and values.size - len(ok):
         tick(values.size - len(ok))
     if len(ok) < 2:
@@ -218,7 +231,7 @@ def _mistuned_chunk(spec, chunk, threads, tick) -> dict:
 
 # --- local execution ----------------------------------------------------------------------------
 
-def progress_bar(progress, total, desc):
+def progress_bar(progress, total, desc, unit="pt"):
     """A tqdm bar on stderr when ``progress`` is True, or None and stderr is a terminal; else None."""
     show = progress if progress is not None else (hasattr(sys.stderr, "isatty") and sys.stderr.isatty())
     if not show:
@@ -230,7 +243,7 @@ def progress_bar(progress, total, desc):
     # the size from the terminal, else $COLUMNS/$LINES, else 80 x 24 (a pseudo-terminal may report
     # 0 x 0, for which tqdm would print nothing)
     size = shutil.get_terminal_size(fallback=(80, 24))
-    return tqdm(total=total, desc=desc, unit="pt", file=sys.stderr, leave=False, ncols=max(40, size.columns),
+    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False, ncols=max(40, size.columns),
                 nrows=max(2, size.lines))
 
 
