@@ -16,7 +16,7 @@ import pytest
 import turboflutter as tf
 from turboflutter.cli import main
 
-from test_case import BOUNDARY, MALFORMED, SMALL, edit, line_of
+from test_case import BOUNDARY, CROSSING, MALFORMED, SMALL, edit, line_of
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 
@@ -100,6 +100,44 @@ def test_run_writes_results_equal_to_the_library(tmp_path):
     assert len(marked) == 1
     i, k = np.unravel_index(np.argmin(r.damping_ratio), r.damping_ratio.shape)
     assert f"{r.ibpa_deg[i]:9.3f}" in marked[0] and f"{2 * r.damping_ratio[i, k]:13.5E}" in marked[0]
+
+
+def test_boundary_run_writes_results_equal_to_flutter_boundary(tmp_path):
+    import xarray as xr
+
+    from test_case import small_model
+
+    f = tmp_path / "case.toml"
+    f.write_text(CROSSING)
+    out = tmp_path / "out"
+    assert main(["run", str(f), "-o", str(out), "--quiet", "--threads", "2"]) == 0
+    ds = xr.load_dataset(out / "results.nc", engine="h5netcdf")
+    values = np.linspace(1000.0, 12000.0, 17)
+    ibpa = [0.0, 54.0, 90.0, 126.0, 180.0]
+
+    def model(rpm):  # the case built by hand: torsion at 60 Hz, pitch axis at quarter chord
+        shapes = np.zeros((3, 2, 2))
+        shapes[:, 0, 0] = [0.1, 0.5, 1.0]
+        shapes[:, 1, 1] = [0.1, 0.5, 1.0]
+        strips = tf.flutter.rotor_strips(radius=[0.16, 0.20, 0.24], span=[0.04] * 3, chord=[0.06] * 3,
+                                         stagger_deg=[35.0, 45.0, 55.0], n_blades=20, inflow_mach=0.4,
+                                         temperature=288.15, density=1.2, rpm=rpm, mode_shapes=shapes,
+                                         pitch_axis=0.25)
+        m, k, _ = tf.flutter.modal_structure([0.05, 2e-5], [300.0, 60.0])
+        return tf.flutter.BladeModel(mass=m, stiffness=k, strips=strips)
+
+    b = tf.flutter.flutter_boundary(model, values, ibpa)
+    np.testing.assert_array_equal(ds.rpm.values, values)
+    np.testing.assert_array_equal(ds.growth_rate.values, b.real_part())
+    np.testing.assert_array_equal(ds.frequency_hz.values, np.array([r.frequency_hz for r in b.sweep]))
+    np.testing.assert_array_equal(ds.damping_ratio.values, np.array([r.damping_ratio for r in b.sweep]))
+    np.testing.assert_array_equal(ds.crossing_parameter.values, [c.parameter for c in b.crossings])
+    np.testing.assert_array_equal(ds.crossing_ibpa_deg.values, [c.ibpa_deg for c in b.crossings])
+    np.testing.assert_array_equal(ds.crossing_growth_rate.values, [c.eigenvalue.real for c in b.crossings])
+    assert ds.attrs["critical_parameter"] == b.critical_parameter
+    assert len(b.crossings) == 3
+    rows = (out / "summary.csv").read_text().splitlines()
+    assert len(rows) == 1 + 17 * 5 * 2  # one per root
 
 
 def test_boundary_run_with_a_failed_point_exits_0_and_warns(tmp_path):
