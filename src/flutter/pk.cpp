@@ -4,6 +4,7 @@
 #include "flutter/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 #include "core/constants.hpp"
+#include "fixed_points.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
@@ -35,6 +36,7 @@ void PkOptions::validate() const {
     require(std::isfinite(tol) && tol > 0 && tol < 1, "tol", "in (0, 1)", tol);
     require(max_iter >= 1, "max_iter", ">= 1", max_iter);
     require(threads >= 1, "threads", ">= 1", threads);
+    require(std::isfinite(scan_width) && scan_width > 0 && scan_width < 0.5, "scan_width", "in (0, 0.5)", scan_width);
 }
 
 Eigen::MatrixXcd PkResult::eigenvalues() const {
@@ -373,6 +375,8 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
             solved[t] = std::move(r);
         });
     }
+    // several fixed points of a branch (docs/mistuning.md): the least stable one, all listed
+    detail::scan_pk_branches(model, uniq, solved, s0, v0, options, aero);
     for (size_t i = 0; i < ibpa.size(); ++i) {
         const auto it = std::lower_bound(uniq.begin(), uniq.end(), ibpa[i], before);
         const size_t u = static_cast<size_t>(it - uniq.begin());
@@ -405,6 +409,7 @@ PkResult pk_impl(const BladeModel& model, const std::vector<double>& ibpa, const
             const PkRoot& r = res.root(static_cast<int>(i), k);
             res.iterations = std::max(res.iterations, r.iterations);
             if (std::isfinite(r.residual)) res.residual = std::max(res.residual, r.residual);
+            if (r.multiplicity > 1) res.non_unique = true;
             if (!r.converged) {
                 res.converged = false;
                 if (n_bad < 5)

@@ -72,6 +72,13 @@ enum class RootSelection {
     Mac,        ///< root assigned to structural mode k by one-to-one mass-weighted MAC
 };
 
+/// Which converged branches get the fixed-point scan (docs/mistuning.md, "Non-unique roots").
+enum class FixedPointScan {
+    Off,        ///< none
+    Resonance,  ///< those with an acoustic resonance of some strip inside the scan bracket (default)
+    Always,     ///< every converged branch
+};
+
 /// Options of the p-k iteration.
 struct PkOptions {
     double tol = 1e-8;     ///< relative frequency tolerance, 0 < tol < 1
@@ -88,6 +95,14 @@ struct PkOptions {
     /// root for the branch, is redone with the main provider).  Empty: the main provider, except for pk's own
     /// default (an empty `aero`), which starts with linsub_start_aero().
     AeroProvider start_aero;
+    /// Fixed-point scan of converged branches: the residual Im s(w) - w of the branch sampled over
+    /// [w (1 - scan_width), w (1 + scan_width)] around the root (finer around each strip's
+    /// resonance frequencies), each sign change refined to tol.  A branch with several fixed
+    /// points returns the least stable one and lists all (PkRoot::multiplicity, fixed_points).
+    /// Away from resonances the coefficients vary slowly with w and the fixed point is unique,
+    /// hence the default scans only where a resonance lies in the bracket.
+    FixedPointScan scan = FixedPointScan::Resonance;
+    double scan_width = 0.03;  ///< relative half-width of the scan bracket, in (0, 0.5)
     void validate() const;
 };
 
@@ -103,6 +118,11 @@ struct PkRoot {
     double residual = NAN;         ///< |Im s - w| / w at the returned root
     int start_mode = -1;           ///< structural mode the branch started from
     std::string message;           ///< empty when converged (and distinct from the other branches)
+    bool scanned = false;          ///< the fixed-point scan ran on this branch (PkOptions::scan)
+    /// Fixed points of the branch's frequency iteration found by the scan (1: unique, or not
+    /// scanned); when > 1 this root is the least stable of them.
+    int multiplicity = 1;
+    std::vector<std::complex<double>> fixed_points;  ///< their eigenvalues s, by frequency (multiplicity > 1)
 };
 
 /// p-k result over n_ibpa IBPAs and P modes.
@@ -115,6 +135,7 @@ struct PkResult {
     int iterations = 0;            ///< largest per-root iteration count
     double residual = 0.0;         ///< largest per-root residual
     std::string message;           ///< summary of the non-converged roots (empty when all converged)
+    bool non_unique = false;       ///< some branch has more than one fixed point (PkRoot::multiplicity)
     /// Upper Cholesky factor L^T of the modal mass M = L L^T (P x P): mode tracking compares
     /// eigenvectors by the mass-weighted MAC |a^H M b|^2 / (a^H M a b^H M b), the plain MAC of
     /// L^T a and L^T b, which does not depend on how the modal coordinates are scaled.  Empty:
