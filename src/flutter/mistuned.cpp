@@ -1,19 +1,23 @@
 #include "turboflutter/flutter/mistuned.hpp"
 
+#include "turboflutter/cascade/linsub.hpp"
+#include "core/constants.hpp"
 #include "turboflutter/core/error.hpp"
 #include "flutter/common.hpp"
+#include "turboflutter/flutter/tracking.hpp"
 #include "turboflutter/rotor/influence.hpp"
-#include "core/constants.hpp"
+#include "turboflutter/rotor/mistuning.hpp"
+
+#include "fixed_points.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <exception>
-#include <mutex>
+#include <memory>
 #include <sstream>
-#include <thread>
 
 namespace turboflutter::flutter {
 
@@ -23,6 +27,11 @@ using turboflutter::detail::to_string_prec;
 namespace {
 using ::turboflutter::detail::kPi;
 
+// Chebyshev nodes of the second kind per table interval, and the accuracy asked of the interpolant
+// of the 5 even nodes at the 4 odd ones (relative to the block's size): the 9-node interpolant's
+// error is then of the order of its square (docs/mistuning.md)
+constexpr int kTableNodes = 9;
+constexpr double kTableCheck = 1e-5;
 
 struct RotorMatrices {
     Eigen::MatrixXd m, k, c;
@@ -40,31 +49,568 @@ RotorMatrices assemble(const MistunedRotor& r) {
     return a;
 }
 
-// oscillatory roots (Im s > 0) of the complex state matrix, sorted by frequency
-void rotor_roots(const RotorMatrices& s, const Eigen::LLT<Eigen::MatrixXd>& llt, const Eigen::MatrixXcd& lr,
-                 const Eigen::MatrixXcd& li, double omega, std::vector<std::complex<double>>& ev,
-                 std::vector<Eigen::VectorXcd>& vec) {
-    const Eigen::Index n = s.m.rows();
-    Eigen::MatrixXcd kk = s.k.cast<cdouble>(), cc = s.c.cast<cdouble>();
-    if (lr.size()) {
-        kk -= lr;
-        cc -= li / omega;
+std::vector<double> wave_ibpas(int nb) {
+    std::vector<double> s(static_cast<size_t>(nb));
+    for (int n = 0; n < nb; ++n) s[static_cast<size_t>(n)] = 2.0 * kPi * n / nb;
+    return s;
+}
+
+// The travelling-wave generalized forces A_n(w) of N blades sharing `strips`, from Chebyshev
+// tables of the LINSUB blocks per (interval, strip, wave) with exact evaluation where a table is
+// not trusted (resonance inside the interval, failed check) and outside the intervals.
+class RotorAero {
+public:
+    RotorAero(const std::vector<Strip>& strips, int nb, int p, const AeroProvider& aero, bool linsub_default,
+              std::vector<std::pair<double, double>> intervals, int threads)
+        : strips_(strips), nb_(nb), p_(p), aero_(aero), sigma_(wave_ibpas(nb)) {
+        // merge overlapping intervals
+        std::sort(intervals.begin(), intervals.end());
+        for (const auto& iv : intervals) {
+            if (!iv_.empty() && iv.first <= iv_.back().hi) {
+                iv_.back().hi = std::max(iv_.back().hi, iv.second);
+            } else {
+                Interval x;
+                x.lo = iv.first, x.hi = iv.second;
+                iv_.push_back(x);
+            }
+        }
+        const size_t ns = strips.size(), nn = kTableNodes, nw = static_cast<size_t>(nb);
+        for (Interval& x : iv_) {
+            x.nodes.resize(nn);
+            for (size_t j = 0; j < nn; ++j)
+                x.nodes[j] = 0.5 * (x.lo + x.hi) + 0.5 * (x.hi - x.lo) * std::cos(kPi * double(j) / double(nn - 1));
+            x.values.assign(ns * nw * nn, Eigen::Matrix2cd::Zero());
+            x.exact.assign(ns * nw, 0);
+        }
+        // one IBPA sweep per (interval, node, strip)
+        const size_t n_tasks = iv_.size() * nn * ns;
+        std::vector<char> failed(n_tasks, 0);
+        detail::parallel_for(n_tasks, threads, [&](size_t t) {
+            Interval& x = iv_[t / (nn * ns)];
+            const size_t j = (t / ns) % nn, m = t % ns;
+            const Strip& s = strips_[m];
+            const double lambda = x.nodes[j] * s.chord / s.velocity;
+            try {
+                if (linsub_default) {
+                    cascade::CascadeParams cp;
+                    cp.gap_chord = s.gap_chord, cp.stagger = s.stagger, cp.mach = s.mach;
+                    cp.reduced_frequency = lambda, cp.pitch_axis = s.pitch_axis;
+                    cp.series_tol = LinsubAeroOptions().series_tol;
+                    const auto r = cascade::linsub_ibpa_sweep(cp, sigma_, 1);
+                    for (size_t n = 0; n < nw; ++n)
+                        x.values[(m * nw + n) * nn + j] = r[n].coefficients.topLeftCorner<2, 2>();
+                } else {
+                    for (size_t n = 0; n < nw; ++n)
+                        x.values[(m * nw + n) * nn + j] = aero_(s, static_cast<int>(m), lambda, sigma_[n]);
+                }
+            } catch (const std::exception&) {
+                failed[t] = 1;
+            }
+        });
+        for (size_t i = 0; i < iv_.size(); ++i) {
+            Interval& x = iv_[i];
+            for (size_t m = 0; m < ns; ++m)
+                for (size_t n = 0; n < nw; ++n) {
+                    char& ex = x.exact[m * nw + n];
+                    for (size_t j = 0; j < nn; ++j)
+                        if (failed[(i * nn + j) * ns + m] || !x.values[(m * nw + n) * nn + j].allFinite()) ex = 1;
+                    const auto res = detail::resonance_frequencies(strips_[m], sigma_[n], x.lo, x.hi);
+                    if (!res.empty()) {
+                        ex = 1;
+                        resonances_.insert(resonances_.end(), res.begin(), res.end());
+                    }
+                    if (ex) continue;
+                    // the 5-node interpolant (even nodes) checked at the odd nodes
+                    double err = 0.0, size = 0.0;
+                    for (size_t j = 0; j < nn; ++j) size = std::max(size, x.values[(m * nw + n) * nn + j].cwiseAbs().maxCoeff());
+                    for (size_t j = 1; j < nn; j += 2) {
+                        const Eigen::Matrix2cd c = interpolate(x, m * nw + n, x.nodes[j], 2);
+                        err = std::max(err, (c - x.values[(m * nw + n) * nn + j]).cwiseAbs().maxCoeff());
+                    }
+                    if (!(err <= kTableCheck * size)) ex = 1;
+                }
+            for (char e : x.exact) n_exact_ += e;
+        }
+        std::sort(resonances_.begin(), resonances_.end());
     }
-    // balanced first-order form (detail::balanced_state_matrix, as pk's frozen_roots)
-    const Eigen::MatrixXd lower = llt.matrixL();
-    const Eigen::MatrixXcd a = detail::balanced_state_matrix(lower, kk, cc);
-    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(a, true);
+
+    // stacked travelling-wave forces (N P x P): block n = A_n(w); throws on a provider failure
+    Eigen::MatrixXcd forces(double w) const {
+        const Interval* x = nullptr;
+        for (const Interval& i : iv_)
+            if (w >= i.lo && w <= i.hi) x = &i;
+        const size_t nw = static_cast<size_t>(nb_);
+        Eigen::MatrixXcd f = Eigen::MatrixXcd::Zero(nb_ * p_, p_);
+        for (size_t m = 0; m < strips_.size(); ++m) {
+            const Strip& s = strips_[m];
+            const double lambda = w * s.chord / s.velocity;
+            const Eigen::MatrixXcd u = s.mode_shape.cast<cdouble>();
+            for (size_t n = 0; n < nw; ++n) {
+                const Eigen::Matrix2cd cb = (x && !x->exact[m * nw + n])
+                                                ? interpolate(*x, m * nw + n, w, 1)
+                                                : Eigen::Matrix2cd(aero_(s, static_cast<int>(m), lambda, sigma_[n]));
+                if (!cb.allFinite())
+                    throw std::runtime_error("aerodynamic provider returned non-finite coefficients for strip " +
+                                             std::to_string(m) + " at lambda = " + to_string_prec(lambda));
+                const Eigen::Matrix2cd q = strip_force_matrix(s, cb, lambda);
+                f.middleRows(static_cast<Eigen::Index>(n) * p_, p_).noalias() += s.span * (u.transpose() * q * u);
+            }
+        }
+        return f;
+    }
+
+    const std::vector<double>& resonances() const { return resonances_; }
+    int exact_pairs() const { return n_exact_; }
+    const std::vector<double>& ibpa() const { return sigma_; }
+
+private:
+    struct Interval {
+        double lo = 0, hi = 0;
+        std::vector<double> nodes;
+        std::vector<Eigen::Matrix2cd> values;  // ((m * N + n) * nodes + j)
+        std::vector<char> exact;               // (m * N + n)
+    };
+    // barycentric Chebyshev (second kind) interpolation over every `step`-th node
+    static Eigen::Matrix2cd interpolate(const Interval& x, size_t pair, double w, size_t step) {
+        const size_t nn = x.nodes.size();
+        Eigen::Matrix2cd num = Eigen::Matrix2cd::Zero();
+        double den = 0.0;
+        for (size_t j = 0, q = 0; j < nn; j += step, ++q) {
+            const double d = w - x.nodes[j];
+            if (d == 0.0) return x.values[pair * nn + j];
+            double wt = (q % 2 == 0) ? 1.0 : -1.0;
+            if (j == 0 || j == nn - 1) wt *= 0.5;
+            num += (wt / d) * x.values[pair * nn + j];
+            den += wt / d;
+        }
+        return num / den;
+    }
+
+    std::vector<Strip> strips_;
+    int nb_, p_;
+    AeroProvider aero_;
+    std::vector<double> sigma_;
+    std::vector<Interval> iv_;
+    std::vector<double> resonances_;
+    int n_exact_ = 0;
+};
+
+// the tuned reference shared by mistuned_pk and the Monte Carlo: pk of the mean blade at the N
+// IBPAs, each branch's start (w, s, x) and the aerodynamic tables
+struct Reference {
+    PkResult tuned;
+    std::vector<double> w0;            // branch b = n P + k
+    std::vector<cdouble> s0;
+    std::vector<Eigen::VectorXcd> x0;  // N P travelling-wave vectors
+    std::unique_ptr<RotorAero> table;
+    StructuralModel blade;             // the reference blade (start of the mistuning continuation)
+};
+
+std::unique_ptr<Reference> make_reference(const BladeModel& mean, int nb, const PkOptions& options,
+                                          const AeroProvider& aero_in, const AeroProvider& aero,
+                                          double spread_lo, double spread_hi) {
+    auto ref = std::make_unique<Reference>();
+    const int p = mean.n_modes();
+    PkOptions o = options;
+    o.track = false;
+    o.selection = RootSelection::Frequency;
+    const std::vector<double> sig = wave_ibpas(nb);
+    ref->tuned = pk(mean, sig, o, aero_in);
+    ref->blade = mean.structure;
+    Eigen::VectorXcd sv;
+    Eigen::MatrixXcd vv;
+    structural_roots(mean.structure, sv, vv);
+    const Strip& st0 = mean.strips[0];
+    std::vector<std::pair<double, double>> iv(static_cast<size_t>(p), {INFINITY, -INFINITY});
+    for (int n = 0; n < nb; ++n)
+        for (int k = 0; k < p; ++k) {
+            const PkRoot& r = ref->tuned.root(n, k);
+            double w = sv(k).imag();
+            cdouble s(0.0, w);
+            Eigen::VectorXcd q = vv.col(k);
+            if (r.converged) {
+                w = r.reduced_frequency(0) * st0.velocity / st0.chord;
+                s = r.eigenvalue;
+                q = r.eigenvector;
+            }
+            Eigen::VectorXcd x(nb * p);
+            for (int j = 0; j < nb; ++j) x.segment(j * p, p) = q * std::exp(cdouble(0.0, j * sig[static_cast<size_t>(n)])) / std::sqrt(double(nb));
+            ref->w0.push_back(w);
+            ref->s0.push_back(s);
+            ref->x0.push_back(x);
+            auto& I = iv[static_cast<size_t>(k)];
+            I.first = std::min({I.first, w, s.imag(), sv(k).imag()});
+            I.second = std::max({I.second, w, s.imag(), sv(k).imag()});
+        }
+    // intervals: the tuned family's range times the blades' frequency spread, widened by 1% and
+    // by the scan bracket
+    const double widen = 0.01 + options.scan_width;
+    for (auto& I : iv) {
+        I.first *= spread_lo * (1.0 - widen);
+        I.second *= spread_hi * (1.0 + widen);
+    }
+    ref->table = std::make_unique<RotorAero>(mean.strips, nb, p, aero, !aero_in, iv, options.threads);
+    return ref;
+}
+
+// the state followed along a branch: eigenvalue and vector (N P, unit 2-norm)
+struct Pair {
+    cdouble s;
+    Eigen::VectorXcd x;
+};
+
+// Newton's (nonlinear inverse) iteration on T(s) = s^2 M + s C_w + K_w from `e`: at most 30 steps,
+// until |ds| <= 1e-13 |s|
+bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e) {
+    const Eigen::MatrixXcd mc = r.m.cast<cdouble>();
+    Eigen::VectorXcd v = e.x / e.x.norm();
+    Eigen::VectorXcd x = v;
+    cdouble s = e.s;
+    for (int it = 0; it < 30; ++it) {
+        const Eigen::MatrixXcd t = s * s * mc + s * cw + kw;
+        const Eigen::VectorXcd rhs = (2.0 * s * mc + cw) * x;
+        const Eigen::VectorXcd u = t.partialPivLu().solve(rhs);
+        const cdouble den = v.dot(u);
+        if (!(std::abs(den) > 0) || !u.allFinite()) return false;
+        const cdouble ds = v.dot(x) / den;
+        s -= ds;
+        x = u / den;
+        if (!std::isfinite(s.real()) || !std::isfinite(s.imag())) return false;
+        if (std::abs(ds) <= 1e-13 * std::abs(s)) {
+            e.s = s;
+            e.x = detail::normalise(x);
+            return true;
+        }
+    }
+    return false;
+}
+
+// the frozen matrices K_w = K - L[Re A], C_w = C - L[Im A] / w at w
+void frozen_matrices(const RotorMatrices& r, const RotorAero& aero, double w, Eigen::MatrixXcd& kw,
+                     Eigen::MatrixXcd& cw) {
+    const Eigen::MatrixXcd f = aero.forces(w);
+    kw = r.k.cast<cdouble>() - rotor::influence_coefficients(f.real().cast<cdouble>());
+    cw = r.c.cast<cdouble>() - rotor::influence_coefficients(f.imag().cast<cdouble>()) / w;
+}
+
+// all oscillatory roots of the rotor at w (dense, the collision fallback), sorted by frequency
+void dense_roots(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw,
+                 std::vector<Pair>& out) {
+    const Eigen::Index n = r.m.rows();
+    const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(r.m).matrixL();
+    Eigen::ComplexEigenSolver<Eigen::MatrixXcd> es(detail::balanced_state_matrix(lower, kw, cw), true);
     if (es.info() != Eigen::Success) throw std::runtime_error("complex eigenvalue solver failed");
-    std::vector<int> idx;
-    for (Eigen::Index j = 0; j < 2 * n; ++j)
-        if (es.eigenvalues()(j).imag() > 1e-12 * std::abs(es.eigenvalues()(j))) idx.push_back(static_cast<int>(j));
-    std::stable_sort(idx.begin(), idx.end(),
-                     [&](int x, int y) { return es.eigenvalues()(x).imag() < es.eigenvalues()(y).imag(); });
-    ev.clear();
-    vec.clear();
-    for (int j : idx) {
-        ev.push_back(es.eigenvalues()(j));
-        vec.push_back(detail::modal_from_balanced(lower, es.eigenvectors().col(j).head(n)));
+    out.clear();
+    for (Eigen::Index j = 0; j < 2 * n; ++j) {
+        const cdouble s = es.eigenvalues()(j);
+        if (s.imag() > 1e-12 * std::abs(s))
+            out.push_back(Pair{s, detail::modal_from_balanced(lower, es.eigenvectors().col(j).head(n))});
+    }
+    std::sort(out.begin(), out.end(), [](const Pair& a, const Pair& b) { return a.s.imag() < b.s.imag(); });
+}
+
+struct Branch {
+    PkRoot root;
+    double w = NAN;  // frequency of the last solve
+    Pair e;
+};
+
+// the p-k iteration of one branch from (w, e), at most max_iter solves
+Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::vector<Strip>& strips,
+                      const PkOptions& options, double w, Pair e, int max_iter) {
+    Branch b;
+    PkRoot& root = b.root;
+    detail::FrequencyIteration step(options.secant);
+    Eigen::MatrixXcd kw, cw;
+    for (int it = 1; it <= max_iter; ++it) {
+        root.iterations = it;
+        try {
+            frozen_matrices(r, aero, w, kw, cw);
+        } catch (const std::exception& ex) {
+            root.message = std::string("aerodynamics failed at iteration ") + std::to_string(it) + " (w = " +
+                           to_string_prec(w) + " rad/s): " + ex.what();
+            return b;
+        }
+        if (!follow(r, kw, cw, e) || !(e.s.imag() > 0)) {
+            root.message = "inverse iteration lost the branch's eigenvalue at iteration " + std::to_string(it) +
+                           " (w = " + to_string_prec(w) + " rad/s)";
+            return b;
+        }
+        const double g = e.s.imag(), res_w = g - w;
+        root.eigenvalue = e.s;
+        root.damping_ratio = -e.s.real() / std::abs(e.s);
+        root.frequency_hz = g / (2.0 * kPi);
+        root.eigenvector = e.x;
+        root.reduced_frequency.resize(static_cast<Eigen::Index>(strips.size()));
+        for (size_t m = 0; m < strips.size(); ++m)
+            root.reduced_frequency(static_cast<Eigen::Index>(m)) = w * strips[m].chord / strips[m].velocity;
+        root.residual = std::abs(res_w) / w;
+        b.w = w;
+        b.e = e;
+        if (std::abs(res_w) <= options.tol * w) {
+            root.converged = true;
+            root.message.clear();
+            return b;
+        }
+        w = step.next(w, g);
+    }
+    root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +
+                   " eigen-solves (relative frequency residual " + to_string_prec(root.residual) + ")";
+    return b;
+}
+
+bool same_root(const Branch& a, const Branch& b) {
+    return a.root.converged && b.root.converged && std::abs(a.e.s - b.e.s) <= 1e-7 * std::abs(a.e.s) &&
+           mac(a.e.x, b.e.x) > 0.9;
+}
+
+// branches not converged or on an earlier branch's root
+std::vector<size_t> problems(const std::vector<Branch>& br) {
+    std::vector<size_t> out;
+    for (size_t b = 0; b < br.size(); ++b) {
+        bool bad = !br[b].root.converged;
+        for (size_t a = 0; a < b && !bad; ++a) bad = same_root(br[a], br[b]);
+        if (bad) out.push_back(b);
+    }
+    return out;
+}
+int n_problems(const std::vector<Branch>& br) { return static_cast<int>(problems(br).size()); }
+
+// restart of the problem branches (two passes): branch b takes, of the dense roots at its frequency,
+// those not nearest to another converged branch's eigenvalue (assigned greedily by distance), the one
+// with the best MAC with its start vector less its relative distance from its start eigenvalue, and
+// iterates from there.  Returns the number of restarts.
+int restart_collisions(std::vector<Branch>& br, const RotorMatrices& mats, const RotorAero& aero,
+                       const std::vector<Strip>& strips, const PkOptions& options, const Reference& ref, int p) {
+    int count = 0;
+    for (int pass = 0; pass < 2; ++pass) {
+        const std::vector<size_t> bad = problems(br);
+        if (bad.empty()) break;
+        std::vector<char> is_bad(br.size(), 0);
+        for (size_t b : bad) is_bad[b] = 1;
+        for (size_t b : bad) {
+            if (!std::isfinite(br[b].w)) br[b].w = ref.w0[b];
+            std::vector<Pair> dense;
+            Eigen::MatrixXcd kw, cw;
+            try {
+                frozen_matrices(mats, aero, br[b].w, kw, cw);
+                dense_roots(mats, kw, cw, dense);
+            } catch (const std::exception&) {
+                continue;
+            }
+            std::vector<char> used(dense.size(), 0);
+            std::vector<std::pair<double, size_t>> others;  // (distance to nearest dense root, branch)
+            for (size_t a = 0; a < br.size(); ++a)
+                if (a != b && !is_bad[a] && br[a].root.converged) others.push_back({0.0, a});
+            for (size_t i = 0; i < others.size(); ++i) {
+                size_t best = dense.size();
+                double dmin = INFINITY;
+                for (size_t c = 0; c < dense.size(); ++c) {
+                    const double d = std::abs(dense[c].s - br[others[i].second].e.s);
+                    if (!used[c] && d < dmin) dmin = d, best = c;
+                }
+                if (best < dense.size()) used[best] = 1;
+            }
+            int best = -1;
+            double qbest = -INFINITY;
+            for (size_t c = 0; c < dense.size(); ++c) {
+                if (used[c]) continue;
+                const double q = mac(ref.x0[b], dense[c].x) - std::abs(dense[c].s - ref.s0[b]) / std::abs(ref.s0[b]);
+                if (q > qbest) qbest = q, best = static_cast<int>(c);
+            }
+            if (best < 0) continue;
+            ++count;
+            const int its = br[b].root.iterations;
+            Branch nb2 = iterate_branch(mats, aero, strips, options, br[b].w, dense[static_cast<size_t>(best)],
+                                        options.max_iter);
+            nb2.root.iterations += its;
+            nb2.root.start_mode = br[b].root.start_mode;
+            br[b] = std::move(nb2);
+            is_bad[b] = !br[b].root.converged;
+        }
+    }
+    return count;
+}
+
+// the mistuned p-k of `rotor` from the reference (threads over branches)
+// every branch's p-k iteration on the rotor `r` from (w[b], e[b])
+std::vector<Branch> run_branches(const RotorMatrices& r, const RotorAero& aero, const std::vector<Strip>& strips,
+                                 const PkOptions& options, int threads, const std::vector<double>& w,
+                                 const std::vector<Pair>& e, int p) {
+    std::vector<Branch> br(w.size());
+    detail::parallel_for(w.size(), threads, [&](size_t b) {
+        br[b] = iterate_branch(r, aero, strips, options, w[b], e[b], options.max_iter);
+        br[b].root.start_mode = static_cast<int>(b) % p;
+    });
+    return br;
+}
+
+// the mistuned p-k of `rotor` from the reference (threads over branches)
+MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const PkOptions& options, int threads) {
+    const int nb = rotor.n_blades(), p = rotor.blades[0].n_modes(), n = nb * p;
+    const RotorMatrices mats = assemble(rotor);
+    const RotorAero& aero = *ref.table;
+    std::vector<Pair> e0(static_cast<size_t>(n));
+    for (size_t b = 0; b < e0.size(); ++b) e0[b] = Pair{ref.s0[b], ref.x0[b]};
+    std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, ref.w0, e0, p);
+    MistunedPkResult res;
+    res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref, p);
+    // still a branch lost or two on one root: continuation in the mistuning, M, K, C = R0 + t (R - R0)
+    // from the tuned reference R0 (t = 0) to the rotor (t = 1) in 4 equal steps, each step's roots the
+    // next step's starts, then the restarts again; kept if it leaves fewer problems (docs/mistuning.md)
+    if (n_problems(br) > 0) {
+        const RotorMatrices m0 = assemble(tuned_rotor(BladeModel{ref.blade, rotor.strips}, nb));
+        const int steps = 4;
+        std::vector<double> w = ref.w0;
+        std::vector<Pair> e = e0;
+        std::vector<Branch> h;
+        std::vector<int> its(static_cast<size_t>(n), 0);
+        for (int i = 1; i <= steps; ++i) {
+            const double t = double(i) / steps;
+            const RotorMatrices mt{m0.m + t * (mats.m - m0.m), m0.k + t * (mats.k - m0.k), m0.c + t * (mats.c - m0.c)};
+            h = run_branches(mt, aero, rotor.strips, options, threads, w, e, p);
+            for (size_t b = 0; b < h.size(); ++b) {
+                its[b] += h[b].root.iterations;
+                if (h[b].root.converged) w[b] = h[b].w, e[b] = h[b].e;
+            }
+        }
+        for (size_t b = 0; b < h.size(); ++b) h[b].root.iterations = its[b] + br[b].root.iterations;
+        const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref, p);
+        if (n_problems(h) < n_problems(br)) {
+            br = std::move(h);
+            res.collisions += c;
+            res.continuation_steps = steps;
+        }
+    }
+    // report what is left: a lost branch keeps its message; one on another's root names it
+    for (size_t b = 0; b < br.size(); ++b)
+        for (size_t a = 0; a < b; ++a)
+            if (same_root(br[a], br[b])) {
+                br[b].root.converged = false;
+                br[b].root.message = "converged to the root of branch (wave " + std::to_string(a / p) + ", mode " +
+                                     std::to_string(a % p) + ") after a restart";
+                break;
+            }
+    // fixed-point scan of each branch (continuation of its eigenpair)
+    const auto& reson = aero.resonances();
+    if (options.scan != FixedPointScan::Off)
+        detail::parallel_for(br.size(), threads, [&](size_t b) {
+            Branch& x = br[b];
+            if (!x.root.converged) return;
+            const double lo = x.w * (1 - options.scan_width), hi = x.w * (1 + options.scan_width);
+            std::vector<double> breaks;
+            for (double w : reson)
+                if (w > lo && w < hi) breaks.push_back(w);
+            x.root.scanned = options.scan == FixedPointScan::Always || !breaks.empty();
+            if (!x.root.scanned) return;
+            auto eval = [&](double w, Pair& e, double& g) {
+                Eigen::MatrixXcd kw, cw;
+                try {
+                    frozen_matrices(mats, aero, w, kw, cw);
+                } catch (const std::exception&) {
+                    return false;
+                }
+                if (!follow(mats, kw, cw, e) || !(e.s.imag() > 0)) return false;
+                g = e.s.imag();
+                return true;
+            };
+            const auto fps = detail::scan_fixed_points(eval, x.w, x.e, lo, hi, breaks, options.tol);
+            if (fps.size() < 2) return;
+            x.root.multiplicity = static_cast<int>(fps.size());
+            size_t least = 0;
+            double zmin = INFINITY;
+            for (size_t j = 0; j < fps.size(); ++j) {
+                x.root.fixed_points.push_back(fps[j].second.s);
+                const double z = -fps[j].second.s.real() / std::abs(fps[j].second.s);
+                if (z < zmin) zmin = z, least = j;
+            }
+            if (fps[least].first == x.w) return;
+            Branch alt = iterate_branch(mats, aero, rotor.strips, options, fps[least].first, fps[least].second, 3);
+            if (!alt.root.converged) return;
+            alt.root.iterations += x.root.iterations;
+            alt.root.start_mode = x.root.start_mode;
+            alt.root.scanned = true;
+            alt.root.multiplicity = x.root.multiplicity;
+            alt.root.fixed_points = x.root.fixed_points;
+            x = std::move(alt);
+        });
+
+    // sort by frequency; contents and summary
+    std::vector<size_t> order(br.size());
+    for (size_t b = 0; b < order.size(); ++b) order[b] = b;
+    auto key = [&](size_t b) { return br[b].root.converged ? br[b].e.s.imag() : ref.s0[b].imag(); };
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return key(a) < key(b); });
+    res.n_blades = nb;
+    res.n_modes = p;
+    res.n_strips = static_cast<int>(rotor.strips.size());
+    res.ibpa_content = Eigen::MatrixXd::Zero(n, nb);
+    res.converged = true;
+    std::ostringstream msg;
+    int bad = 0;
+    double zmin = INFINITY;
+    const std::vector<double>& sig = aero.ibpa();
+    for (size_t i = 0; i < order.size(); ++i) {
+        Branch& x = br[order[i]];
+        res.wave.push_back(static_cast<int>(order[i]) / p);
+        const Eigen::VectorXcd& v = x.root.eigenvector.size() == n ? x.root.eigenvector : ref.x0[order[i]];
+        const double tot = v.squaredNorm();
+        for (int w = 0; w < nb; ++w) {
+            double e = 0;
+            for (int q = 0; q < p; ++q) {
+                cdouble acc = 0;
+                for (int j = 0; j < nb; ++j) acc += v(j * p + q) * std::exp(cdouble(0, -j * sig[static_cast<size_t>(w)]));
+                e += std::norm(acc);
+            }
+            res.ibpa_content(static_cast<Eigen::Index>(i), w) = tot > 0 ? e / (nb * tot) : 0.0;
+        }
+        const PkRoot& q = x.root;
+        res.iterations = std::max(res.iterations, q.iterations);
+        if (std::isfinite(q.residual)) res.residual = std::max(res.residual, q.residual);
+        if (q.multiplicity > 1) res.non_unique = true;
+        if (q.converged && q.damping_ratio < zmin) zmin = q.damping_ratio, res.least_stable = static_cast<int>(i);
+        if (!q.converged) {
+            res.converged = false;
+            if (bad++ < 5)
+                msg << (bad > 1 ? "; " : "") << "branch (wave " << order[i] / p << ", mode " << order[i] % p
+                    << "): " << q.message;
+        }
+        res.roots.push_back(std::move(x.root));
+    }
+    if (bad > 5) msg << "; ... (" << bad << " roots not converged)";
+    res.message = msg.str();
+    res.tuned = ref.tuned;
+    return res;
+}
+
+BladeModel mean_blade(const MistunedRotor& rotor) {
+    BladeModel b{rotor.blades[0], rotor.strips};
+    const double nb = rotor.n_blades();
+    b.structure.mass.setZero();
+    b.structure.stiffness.setZero();
+    Eigen::MatrixXd c = Eigen::MatrixXd::Zero(b.structure.mass.rows(), b.structure.mass.cols());
+    bool damped = false;
+    for (const auto& s : rotor.blades) {
+        b.structure.mass += s.mass / nb;
+        b.structure.stiffness += s.stiffness / nb;
+        c += s.damping_or_zero() / nb;
+        damped = damped || s.damping.size() != 0;
+    }
+    b.structure.damping = damped ? c : Eigen::MatrixXd();
+    return b;
+}
+
+// range of the blades' structural frequencies relative to the mean blade's, over the modes
+void frequency_spread(const MistunedRotor& rotor, const BladeModel& mean, double& lo, double& hi) {
+    Eigen::VectorXcd s0, sj;
+    Eigen::MatrixXcd v;
+    structural_roots(mean.structure, s0, v);
+    lo = 1.0, hi = 1.0;
+    for (const auto& b : rotor.blades) {
+        structural_roots(b, sj, v);
+        for (int k = 0; k < s0.size(); ++k) {
+            const double q = sj(k).imag() / s0(k).imag();
+            lo = std::min(lo, q), hi = std::max(hi, q);
+        }
     }
 }
 
@@ -108,95 +654,136 @@ MistunedRotor stiffness_mistuned_rotor(const BladeModel& blade, const std::vecto
     return r;
 }
 
+double frequency_to_stiffness_mistuning(double delta) {
+    require(std::isfinite(delta) && delta > -1, "delta", "> -1 (relative blade-frequency deviation)", delta);
+    return (1.0 + delta) * (1.0 + delta) - 1.0;
+}
+
+MistunedRotor frequency_mistuned_rotor(const BladeModel& blade, const std::vector<double>& delta) {
+    require(!delta.empty(), "delta.size", ">= 1 (one entry per blade)", 0.0);
+    std::vector<double> eps(delta.size());
+    for (size_t j = 0; j < delta.size(); ++j) {
+        require(std::isfinite(delta[j]) && delta[j] > -1, "delta[" + std::to_string(j) + "]", "> -1", delta[j]);
+        eps[j] = frequency_to_stiffness_mistuning(delta[j]);
+    }
+    return stiffness_mistuned_rotor(blade, eps);
+}
+
+MistunedRotor measured_frequency_rotor(const BladeModel& blade, const std::vector<double>& f_hz, int mode) {
+    blade.validate();
+    require(mode >= 0 && mode < blade.n_modes(), "mode", "in [0, P - 1]", mode);
+    require(!f_hz.empty(), "blade_frequency_hz.size", ">= 1 (one entry per blade)", 0.0);
+    Eigen::VectorXcd s0;
+    Eigen::MatrixXcd v;
+    structural_roots(blade.structure, s0, v);
+    const double f0 = s0(mode).imag() / (2.0 * kPi);
+    std::vector<double> delta(f_hz.size());
+    for (size_t j = 0; j < f_hz.size(); ++j) {
+        require(std::isfinite(f_hz[j]) && f_hz[j] > 0, "blade_frequency_hz[" + std::to_string(j) + "]", "> 0 [Hz]",
+                f_hz[j]);
+        delta[j] = f_hz[j] / f0 - 1.0;
+    }
+    return frequency_mistuned_rotor(blade, delta);
+}
+
 MistunedPkResult mistuned_pk(const MistunedRotor& rotor, const PkOptions& options, const AeroProvider& aero_in) {
     rotor.validate();
     options.validate();
     const AeroProvider aero = aero_in ? aero_in : linsub_aero();
-    const int nb = rotor.n_blades(), p = rotor.blades[0].n_modes(), n = nb * p;
-    const RotorMatrices s = assemble(rotor);
-    Eigen::LLT<Eigen::MatrixXd> llt(s.m);
-    BladeModel blade{rotor.blades[0], rotor.strips};
+    const BladeModel mean = mean_blade(rotor);
+    double lo = 1, hi = 1;
+    frequency_spread(rotor, mean, lo, hi);
+    const auto ref = make_reference(mean, rotor.n_blades(), options, aero_in, aero, lo, hi);
+    return solve(rotor, *ref, options, options.threads);
+}
 
-    std::vector<std::complex<double>> ev0;
-    std::vector<Eigen::VectorXcd> vec0;
-    rotor_roots(s, llt, Eigen::MatrixXcd(), Eigen::MatrixXcd(), 1.0, ev0, vec0);
-    if (static_cast<int>(ev0.size()) != n)
-        throw InvalidArgument("every blade structure must have P oscillatory modes with the aerodynamics off (found " +
-                              std::to_string(ev0.size()) + " of N P = " + std::to_string(n) + ")");
+Eigen::MatrixXcd rotor_aero_matrix(const BladeModel& blade, int n_blades, double omega, const AeroProvider& aero_in,
+                                   int threads) {
+    blade.validate();
+    require(n_blades >= 1, "n_blades", ">= 1", n_blades);
+    require(std::isfinite(omega) && omega > 0, "omega", "> 0 [rad/s]", omega);
+    require(threads >= 1, "threads", ">= 1", threads);
+    const AeroProvider aero = aero_in ? aero_in : linsub_aero();
+    const int p = blade.n_modes();
+    const std::vector<double> sig = wave_ibpas(n_blades);
+    Eigen::MatrixXcd l(n_blades * p, p);
+    detail::parallel_for(static_cast<size_t>(n_blades), threads, [&](size_t n) {
+        l.middleRows(static_cast<Eigen::Index>(n) * p, p) = generalized_aero_force(blade, omega, sig[n], aero);
+    });
+    return rotor::influence_coefficients(l);
+}
 
-    MistunedPkResult res;
-    res.n_blades = nb;
-    res.n_modes = p;
-    res.n_strips = static_cast<int>(rotor.strips.size());
-    res.roots.resize(static_cast<size_t>(n));
+void MistunedMonteCarloParams::validate() const {
+    blade.validate();
+    require(n_blades >= 2, "n_blades", ">= 2", n_blades);
+    require(std::isfinite(frequency_std) && frequency_std >= 0 && frequency_std <= 0.2, "frequency_std",
+            "in [0, 0.2]", frequency_std);
+    require(std::isfinite(stiffness_std) && stiffness_std >= 0 && stiffness_std <= 0.4, "stiffness_std",
+            "in [0, 0.4]", stiffness_std);
+    require(samples >= 1, "samples", ">= 1", samples);
+    require(threads >= 1, "threads", ">= 1", threads);
+    options.validate();
+}
 
-    auto solve_root = [&](int r) {
-        PkRoot root;
-        root.start_mode = r;
-        double omega = ev0[static_cast<size_t>(r)].imag();
-        detail::FrequencyIteration step(options.secant);
-        std::vector<std::complex<double>> ev;
-        std::vector<Eigen::VectorXcd> vec;
-        for (int it = 1; it <= options.max_iter; ++it) {
-            root.iterations = it;
-            try {
-                Eigen::MatrixXcd re(n, p), im(n, p);
-                for (int k = 0; k < nb; ++k) {
-                    const Eigen::MatrixXcd a = generalized_aero_force(blade, omega, 2.0 * kPi * k / nb, aero);
-                    re.middleRows(k * p, p) = a.real().cast<cdouble>();
-                    im.middleRows(k * p, p) = a.imag().cast<cdouble>();
-                }
-                rotor_roots(s, llt, rotor::influence_coefficients(re), rotor::influence_coefficients(im), omega, ev,
-                            vec);
-            } catch (const std::exception& e) {
-                root.message = std::string("aerodynamics/eigen-solve failed at iteration ") + std::to_string(it) +
-                               ": " + e.what();
-                return root;
-            }
-            if (static_cast<int>(ev.size()) != n) {
-                root.message = "only " + std::to_string(ev.size()) + " of N P = " + std::to_string(n) +
-                               " roots are oscillatory at iteration " + std::to_string(it);
-                return root;
-            }
-            const std::complex<double> sv = ev[static_cast<size_t>(r)];
-            const double g = sv.imag(), res_w = g - omega;
-            root.eigenvalue = sv;
-            root.damping_ratio = -sv.real() / std::abs(sv);
-            root.frequency_hz = g / (2.0 * kPi);
-            root.eigenvector = vec[static_cast<size_t>(r)];
-            root.reduced_frequency.resize(res.n_strips);
-            for (int m = 0; m < res.n_strips; ++m)
-                root.reduced_frequency(m) =
-                    omega * rotor.strips[static_cast<size_t>(m)].chord / rotor.strips[static_cast<size_t>(m)].velocity;
-            root.residual = std::abs(res_w) / omega;
-            if (std::abs(res_w) <= options.tol * omega) {
-                root.converged = true;
-                return root;
-            }
-            omega = step.next(omega, g);
+MistunedMonteCarloResult mistuned_monte_carlo(const MistunedMonteCarloParams& prm, const AeroProvider& aero_in) {
+    prm.validate();
+    const AeroProvider aero = aero_in ? aero_in : linsub_aero();
+    const int nb = prm.n_blades;
+    // the frequency factor's spread: 5 standard deviations of (1 + delta) sqrt(1 + epsilon)
+    const double sd = std::sqrt(prm.frequency_std * prm.frequency_std + 0.25 * prm.stiffness_std * prm.stiffness_std);
+    const double lo = std::max(0.2, 1.0 - 5.0 * sd), hi = 1.0 + 5.0 * sd;
+    PkOptions o = prm.options;
+    o.threads = prm.threads;
+    const auto ref = make_reference(prm.blade, nb, o, aero_in, aero, lo, hi);
+    o.threads = 1;
+    MistunedMonteCarloResult out;
+    const int ns = prm.samples;
+    out.least_damping_ratio = Eigen::VectorXd::Constant(ns, NAN);
+    out.mode = Eigen::VectorXi::Constant(ns, -1);
+    out.ibpa_content = Eigen::MatrixXd::Zero(ns, nb);
+    out.eigenvalue = Eigen::VectorXcd::Constant(ns, cdouble(NAN, NAN));
+    out.stiffness_mistuning = Eigen::MatrixXd::Zero(ns, nb);
+    out.converged.assign(static_cast<size_t>(ns), 0);
+    out.messages.assign(static_cast<size_t>(ns), std::string());
+    if (prm.keep_roots) out.roots.resize(static_cast<size_t>(ns));
+    out.threads_used = std::min(prm.threads, ns);
+    detail::parallel_for(static_cast<size_t>(ns), prm.threads, [&](size_t s) {
+        const auto u = static_cast<std::uint64_t>(s);
+        const Eigen::VectorXd d = rotor::random_mistuning(nb, prm.frequency_std, rotor::sample_seed(prm.seed, 2 * u));
+        const Eigen::VectorXd e = rotor::random_mistuning(nb, prm.stiffness_std, rotor::sample_seed(prm.seed, 2 * u + 1));
+        std::vector<double> eps(static_cast<size_t>(nb));
+        for (int j = 0; j < nb; ++j) {
+            eps[static_cast<size_t>(j)] = (1.0 + d(j)) * (1.0 + d(j)) * (1.0 + e(j)) - 1.0;
+            out.stiffness_mistuning(static_cast<Eigen::Index>(s), j) = eps[static_cast<size_t>(j)];
         }
-        root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +
-                       " eigen-solves (relative frequency residual " + to_string_prec(root.residual) + ")";
-        return root;
-    };
-
-    detail::parallel_for(static_cast<size_t>(n), options.threads,
-                         [&](size_t r) { res.roots[r] = solve_root(static_cast<int>(r)); });
-
-    res.converged = true;
-    std::ostringstream msg;
-    int bad = 0;
-    for (int r = 0; r < n; ++r) {
-        const PkRoot& q = res.roots[static_cast<size_t>(r)];
-        res.iterations = std::max(res.iterations, q.iterations);
-        if (std::isfinite(q.residual)) res.residual = std::max(res.residual, q.residual);
-        if (!q.converged) {
-            res.converged = false;
-            if (bad++ < 5) msg << (bad > 1 ? "; " : "") << "root " << r << ": " << q.message;
+        try {
+            MistunedPkResult r = solve(stiffness_mistuned_rotor(prm.blade, eps), *ref, o, 1);
+            out.converged[s] = r.converged;
+            out.messages[s] = r.message;
+            if (r.least_stable >= 0) {
+                const size_t i = static_cast<size_t>(r.least_stable);
+                out.least_damping_ratio(static_cast<Eigen::Index>(s)) = r.roots[i].damping_ratio;
+                out.mode(static_cast<Eigen::Index>(s)) = r.roots[i].start_mode;
+                out.eigenvalue(static_cast<Eigen::Index>(s)) = r.roots[i].eigenvalue;
+                out.ibpa_content.row(static_cast<Eigen::Index>(s)) = r.ibpa_content.row(static_cast<Eigen::Index>(i));
+            }
+            if (prm.keep_roots) {
+                r.tuned = PkResult();
+                out.roots[s] = std::move(r);
+            }
+        } catch (const std::exception& ex) {
+            out.messages[s] = ex.what();
         }
-    }
-    res.message = msg.str();
-    return res;
+    });
+    // the tuned rotor's least stable root, from the reference
+    double zmin = INFINITY;
+    for (int k = 0; k < prm.blade.n_modes(); ++k)
+        for (int n = 0; n < nb; ++n) {
+            const PkRoot& r = ref->tuned.root(n, k);
+            if (r.converged && r.damping_ratio < zmin) zmin = r.damping_ratio, out.tuned_mode = k;
+        }
+    out.tuned_least_damping_ratio = std::isfinite(zmin) ? zmin : NAN;
+    return out;
 }
 
 }  // namespace turboflutter::flutter

@@ -1,7 +1,8 @@
 #pragma once
 /// \file mistuned.hpp
 /// p-k of a (mistuned) rotor in individual-blade coordinates (theory eq. 2.31-2.35 with the p-k
-/// iteration of eq. 6.7-6.12).
+/// iteration of eq. 6.7-6.12), its Monte Carlo over random mistuning, and the frozen-frequency
+/// whole-rotor aerodynamic matrix.  Method, accuracy and cost: docs/mistuning.md.
 ///
 /// N blades share the strips (aerodynamics of the tuned cascade) but each has its own modal
 /// M_j, K_j, C_j (P modes, same mode shapes).  Coordinates are blade-major (entry j*P + p is
@@ -13,15 +14,30 @@
 /// (rotor::influence_coefficients, L = E diag(.) E^*):
 ///     K_AE = -L[Re A_n],   C_AE = -L[Im A_n] / w,
 /// so that at s = i w the aerodynamic force is L[A_n] q (the frozen-frequency influence
-/// coefficients of eq. 2.32) and a tuned rotor reproduces the per-IBPA p-k roots exactly.
-/// The 2NP complex state matrix [[0, I], [-M^-1 (K - L[Re A]), -M^-1 (C - L[Im A]/w)]] has NP
-/// roots with Im s > 0; root r iterates its own w_r (every strip at lambda_m = w_r c_m / V_m,
-/// every IBPA evaluated at that w_r) and takes the r-th root by increasing frequency.
-/// Cost per iteration and root: N * M aerodynamic evaluations and one 2NP complex eigen-solve.
+/// coefficients of eq. 2.32) and a tuned rotor reproduces the per-IBPA p-k roots.
+///
+/// Branches: one per (wave n, mode k).  The tuned reference rotor (every blade the mean of the
+/// blades' M, K, C) is solved by pk() at the N IBPAs; branch (n, k) starts from that root (its
+/// frequency, eigenvalue and travelling-wave vector x_j = q exp(i j sigma_n) / sqrt(N)) and
+/// follows its eigenvalue by nonlinear inverse iteration (Newton on det(s^2 M + s C_w + K_w),
+/// one LU of the N P x N P matrix per step, no dense eigen-decomposition) while the frequency
+/// iterates as in pk (eq. 6.12 with the same safeguarded secant steps).  A tuned rotor thus
+/// returns the tuned roots, one per (IBPA, mode), by construction of the start and of the
+/// continuation.  Two branches that end on the same root (same eigenvalue to 1e-7 and MAC > 0.9)
+/// are a collision: the later ones restart from the free roots of a dense eigen-decomposition at
+/// their frequency (assigned one-to-one by MAC to their start vectors); a collision that remains
+/// is reported (converged = false, a message naming the other branch).
+/// Aerodynamics: A_n(w) is interpolated per strip and IBPA from a Chebyshev table over each mode
+/// family's frequency interval (9 nodes, one IBPA sweep per strip and node), except for the
+/// (strip, IBPA) pairs with an acoustic resonance inside the interval or whose table fails its
+/// accuracy check (evaluated exactly at every w), and for any w outside the tables (all exact).
+/// Fixed-point scan: as pk (PkOptions::scan) on each branch's residual Im s(w) - w, the
+/// eigenvalue followed by continuation.
 
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/strip.hpp"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -39,21 +55,85 @@ struct MistunedRotor {
 MistunedRotor tuned_rotor(const BladeModel& blade, int n_blades);
 /// Stiffness-mistuned rotor: blade j has K_j = (1 + epsilon_j) K (epsilon_j > -1).
 MistunedRotor stiffness_mistuned_rotor(const BladeModel& blade, const std::vector<double>& epsilon);
+/// Frequency-mistuned rotor: every blade-alone frequency of blade j is (1 + delta_j) times the
+/// nominal one (delta_j > -1), i.e. K_j = (1 + delta_j)^2 K (frequency_to_stiffness_mistuning).
+MistunedRotor frequency_mistuned_rotor(const BladeModel& blade, const std::vector<double>& delta);
+/// Rotor from measured blade-alone frequencies (e.g. a ping test), one per blade [Hz] of the
+/// blade's structural mode `mode` (0-based, by frequency): delta_j = f_j / f_mode - 1 with f_mode
+/// the nominal blade's structural frequency of that mode, then frequency_mistuned_rotor.
+MistunedRotor measured_frequency_rotor(const BladeModel& blade, const std::vector<double>& blade_frequency_hz,
+                                       int mode = 0);
+/// Stiffness mistuning epsilon = (1 + delta)^2 - 1 that scales every natural frequency of a
+/// blade by 1 + delta (mass unchanged); delta > -1.
+double frequency_to_stiffness_mistuning(double delta);
 
 /// Result of mistuned_pk: N*P roots sorted by frequency; eigenvectors of length N*P.
 struct MistunedPkResult {
     int n_blades = 0, n_modes = 0, n_strips = 0;
-    std::vector<PkRoot> roots;   ///< PkRoot::eigenvector is blade-major (N*P)
+    std::vector<PkRoot> roots;   ///< PkRoot::eigenvector is blade-major (N*P); start_mode = family k
+    std::vector<int> wave;       ///< per root: the travelling wave n of the tuned root it started from
+    /// Per root (rows) and wave n (columns): the fraction of the eigenvector's energy in wave n,
+    /// sum_p |sum_j x_{j p} exp(-i j sigma_n)|^2 / (N |x|^2); each row sums to 1.
+    Eigen::MatrixXd ibpa_content;
+    int least_stable = -1;       ///< index of the converged root with the least damping ratio (-1: none)
+    PkResult tuned;              ///< the tuned reference p-k (mean blade) at sigma_n, n = 0..N-1
     bool converged = false;
+    bool non_unique = false;     ///< some branch has more than one fixed point (PkRoot::multiplicity)
     int iterations = 0;
     double residual = 0.0;
+    int continuation_steps = 0;  ///< steps of the mistuning continuation (0: the direct start sufficed)
+    int collisions = 0;          ///< branches restarted after ending on another branch's root
     std::string message;
 };
 
 /// p-k roots of the rotor in individual-blade coordinates (see file comment).  `aero` defaults
-/// to linsub_aero(); options.threads parallelises over roots; options.selection is ignored
-/// (frequency rank), options.track is ignored.
+/// to linsub_aero(); options.threads parallelises the tuned reference, the tables and the roots;
+/// options.selection and options.track are ignored.
 MistunedPkResult mistuned_pk(const MistunedRotor& rotor, const PkOptions& options = {},
                              const AeroProvider& aero = AeroProvider());
+
+/// Whole-rotor aerodynamic matrix in blade coordinates at angular frequency w > 0:
+/// L[A_n(w)] = E diag(A_n(w)) E^* (N P x N P, blade-major), the load on the blades for unit
+/// motion of each blade DOF (the frozen-frequency influence coefficients of eq. 2.32; the
+/// rotor::MonteCarloParams::aero_stiffness of a tuned rotor with these blades).
+Eigen::MatrixXcd rotor_aero_matrix(const BladeModel& blade, int n_blades, double omega,
+                                   const AeroProvider& aero = AeroProvider(), int threads = 1);
+
+/// Inputs of mistuned_monte_carlo().
+struct MistunedMonteCarloParams {
+    BladeModel blade;              ///< the nominal blade
+    int n_blades = 0;              ///< N >= 2
+    double frequency_std = 0.0;    ///< std of delta_j (blade-alone frequency factor 1 + delta_j), in [0, 0.2]
+    double stiffness_std = 0.0;    ///< std of epsilon_j (K_j = (1 + epsilon_j) K), in [0, 0.4]
+    int samples = 100;             ///< >= 1
+    std::uint64_t seed = 0;        ///< sample s draws with rotor::sample_seed(seed, s) (see .cpp)
+    int threads = 1;               ///< worker threads over samples, >= 1 (results do not depend on it)
+    bool keep_roots = false;       ///< keep every sample's MistunedPkResult
+    PkOptions options;             ///< p-k options (threads ignored: one sample per thread)
+    void validate() const;
+};
+
+/// Per-sample least stable root of the mistuned p-k.
+struct MistunedMonteCarloResult {
+    Eigen::VectorXd least_damping_ratio;  ///< (samples): least damping ratio over the N P roots
+    Eigen::VectorXi mode;                 ///< (samples): mode family k of that root
+    Eigen::MatrixXd ibpa_content;         ///< (samples x N): its travelling-wave energy fractions
+    Eigen::VectorXcd eigenvalue;          ///< (samples): its eigenvalue s [1/s]
+    Eigen::MatrixXd stiffness_mistuning;  ///< (samples x N): the applied epsilon_j (frequency draws converted)
+    std::vector<char> converged;          ///< (samples): every root of the sample converged
+    std::vector<std::string> messages;    ///< (samples): the sample's message (empty when converged)
+    std::vector<MistunedPkResult> roots;  ///< every sample's result when keep_roots
+    double tuned_least_damping_ratio = NAN;  ///< of the tuned rotor (the zero-spread sample)
+    int tuned_mode = -1;
+    int threads_used = 1;
+};
+
+/// Monte Carlo of mistuned p-k: `samples` rotors, blade j of sample s with
+/// K_j = (1 + delta_j)^2 (1 + epsilon_j) K, delta ~ N(0, frequency_std), epsilon ~ N(0,
+/// stiffness_std) (rotor::random_mistuning, seeds sample_seed(seed, 2 s) and sample_seed(seed,
+/// 2 s + 1)).  The tuned reference p-k and the aerodynamic tables are computed once (the table
+/// intervals widened by 5 standard deviations of the frequency spread) and shared by the samples.
+MistunedMonteCarloResult mistuned_monte_carlo(const MistunedMonteCarloParams& params,
+                                              const AeroProvider& aero = AeroProvider());
 
 }  // namespace turboflutter::flutter

@@ -95,6 +95,7 @@ TEST_CASE("mistuned rotor: aerodynamics off gives each blade's roots; cyclic rel
     std::vector<double> shifted(eps.begin() + 2, eps.end());
     shifted.insert(shifted.end(), eps.begin(), eps.begin() + 2);
     const MistunedPkResult b = mistuned_pk(stiffness_mistuned_rotor(blade, shifted), PkOptions{}, aero);
+    INFO(a.message);
     REQUIRE(a.converged);
     REQUIRE(b.converged);
     for (size_t i = 0; i < a.roots.size(); ++i)
