@@ -32,6 +32,12 @@ using ::turboflutter::detail::kPi;
 // error is then of the order of its square (docs/mistuning.md)
 constexpr int kTableNodes = 9;
 constexpr double kTableCheck = 1e-5;
+// a (strip, wave) pair whose table is not trusted (resonance inside the interval, failed check) is
+// still interpolated for a root whose energy fraction in that wave is below kContentCut (the
+// eigenvalue's first-order sensitivity to A_n is proportional to that fraction); the fixed-point
+// scan looks at the resonances of the waves holding at least kScanContent of the root's energy
+constexpr double kContentCut = 1e-6;
+constexpr double kScanContent = 1e-3;
 
 struct RotorMatrices {
     Eigen::MatrixXd m, k, c;
@@ -81,6 +87,7 @@ public:
                 x.nodes[j] = 0.5 * (x.lo + x.hi) + 0.5 * (x.hi - x.lo) * std::cos(kPi * double(j) / double(nn - 1));
             x.values.assign(ns * nw * nn, Eigen::Matrix2cd::Zero());
             x.exact.assign(ns * nw, 0);
+            wave_res_.assign(nw, {});
         }
         // one IBPA sweep per (interval, node, strip)
         const size_t n_tasks = iv_.size() * nn * ns;
@@ -113,11 +120,11 @@ public:
                 for (size_t n = 0; n < nw; ++n) {
                     char& ex = x.exact[m * nw + n];
                     for (size_t j = 0; j < nn; ++j)
-                        if (failed[(i * nn + j) * ns + m] || !x.values[(m * nw + n) * nn + j].allFinite()) ex = 1;
+                        if (failed[(i * nn + j) * ns + m] || !x.values[(m * nw + n) * nn + j].allFinite()) ex = 2;
                     const auto res = detail::resonance_frequencies(strips_[m], sigma_[n], x.lo, x.hi);
                     if (!res.empty()) {
-                        ex = 1;
-                        resonances_.insert(resonances_.end(), res.begin(), res.end());
+                        ex = std::max<char>(ex, 1);
+                        wave_res_[n].insert(wave_res_[n].end(), res.begin(), res.end());
                     }
                     if (ex) continue;
                     // the 5-node interpolant (even nodes) checked at the odd nodes
@@ -129,13 +136,14 @@ public:
                     }
                     if (!(err <= kTableCheck * size)) ex = 1;
                 }
-            for (char e : x.exact) n_exact_ += e;
+            for (char e : x.exact) n_exact_ += e != 0;
         }
-        std::sort(resonances_.begin(), resonances_.end());
+        for (auto& r : wave_res_) std::sort(r.begin(), r.end());
     }
 
-    // stacked travelling-wave forces (N P x P): block n = A_n(w); throws on a provider failure
-    Eigen::MatrixXcd forces(double w) const {
+    // stacked travelling-wave forces (N P x P): block n = A_n(w); throws on a provider failure.
+    // content (N, optional): the root's energy fraction per wave (see kContentCut)
+    Eigen::MatrixXcd forces(double w, const Eigen::VectorXd* content = nullptr) const {
         const Interval* x = nullptr;
         for (const Interval& i : iv_)
             if (w >= i.lo && w <= i.hi) x = &i;
@@ -146,7 +154,9 @@ public:
             const double lambda = w * s.chord / s.velocity;
             const Eigen::MatrixXcd u = s.mode_shape.cast<cdouble>();
             for (size_t n = 0; n < nw; ++n) {
-                const Eigen::Matrix2cd cb = (x && !x->exact[m * nw + n])
+                const char ex = x ? x->exact[m * nw + n] : 2;
+                const bool table = ex == 0 || (ex == 1 && content && (*content)(static_cast<Eigen::Index>(n)) < kContentCut);
+                const Eigen::Matrix2cd cb = table
                                                 ? interpolate(*x, m * nw + n, w, 1)
                                                 : Eigen::Matrix2cd(aero_(s, static_cast<int>(m), lambda, sigma_[n]));
                 if (!cb.allFinite())
@@ -159,7 +169,8 @@ public:
         return f;
     }
 
-    const std::vector<double>& resonances() const { return resonances_; }
+    // resonance frequencies [rad/s] of wave n's strips inside the tables, sorted
+    const std::vector<double>& resonances(size_t n) const { return wave_res_[n]; }
     int exact_pairs() const { return n_exact_; }
     const std::vector<double>& ibpa() const { return sigma_; }
 
@@ -168,7 +179,7 @@ private:
         double lo = 0, hi = 0;
         std::vector<double> nodes;
         std::vector<Eigen::Matrix2cd> values;  // ((m * N + n) * nodes + j)
-        std::vector<char> exact;               // (m * N + n)
+        std::vector<char> exact;               // (m * N + n): 0 trusted, 1 not trusted, 2 not usable
     };
     // barycentric Chebyshev (second kind) interpolation over every `step`-th node
     static Eigen::Matrix2cd interpolate(const Interval& x, size_t pair, double w, size_t step) {
@@ -191,7 +202,7 @@ private:
     AeroProvider aero_;
     std::vector<double> sigma_;
     std::vector<Interval> iv_;
-    std::vector<double> resonances_;
+    std::vector<std::vector<double>> wave_res_;
     int n_exact_ = 0;
 };
 
@@ -285,10 +296,28 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
     return false;
 }
 
+// energy fraction of the blade-major vector v (N P) per travelling wave n (sigma_n = 2 pi n / N):
+// sum_p |sum_j v_{j p} exp(-i j sigma_n)|^2 / (N |v|^2); O(N^2 P)
+Eigen::VectorXd wave_content(const Eigen::VectorXcd& v, int nb, int p) {
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(nb);
+    const double tot = v.squaredNorm();
+    if (!(tot > 0)) return out;
+    for (int w = 0; w < nb; ++w) {
+        double e = 0;
+        for (int q = 0; q < p; ++q) {
+            cdouble acc = 0;
+            for (int j = 0; j < nb; ++j) acc += v(j * p + q) * std::polar(1.0, -2.0 * kPi * double((long(j) * w) % nb) / nb);
+            e += std::norm(acc);
+        }
+        out(w) = e / (nb * tot);
+    }
+    return out;
+}
+
 // the frozen matrices K_w = K - L[Re A], C_w = C - L[Im A] / w at w
 void frozen_matrices(const RotorMatrices& r, const RotorAero& aero, double w, Eigen::MatrixXcd& kw,
-                     Eigen::MatrixXcd& cw) {
-    const Eigen::MatrixXcd f = aero.forces(w);
+                     Eigen::MatrixXcd& cw, const Eigen::VectorXd* content = nullptr) {
+    const Eigen::MatrixXcd f = aero.forces(w, content);
     kw = r.k.cast<cdouble>() - rotor::influence_coefficients(f.real().cast<cdouble>());
     cw = r.c.cast<cdouble>() - rotor::influence_coefficients(f.imag().cast<cdouble>()) / w;
 }
@@ -322,10 +351,12 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
     PkRoot& root = b.root;
     detail::FrequencyIteration step(options.secant);
     Eigen::MatrixXcd kw, cw;
+    const int nb = static_cast<int>(aero.ibpa().size()), p = static_cast<int>(e.x.size()) / nb;
     for (int it = 1; it <= max_iter; ++it) {
         root.iterations = it;
         try {
-            frozen_matrices(r, aero, w, kw, cw);
+            const Eigen::VectorXd content = wave_content(e.x, nb, p);
+            frozen_matrices(r, aero, w, kw, cw, &content);
         } catch (const std::exception& ex) {
             root.message = std::string("aerodynamics failed at iteration ") + std::to_string(it) + " (w = " +
                            to_string_prec(w) + " rad/s): " + ex.what();
@@ -381,7 +412,7 @@ int n_problems(const std::vector<Branch>& br) { return static_cast<int>(problems
 // with the best MAC with its start vector less its relative distance from its start eigenvalue, and
 // iterates from there.  Returns the number of restarts.
 int restart_collisions(std::vector<Branch>& br, const RotorMatrices& mats, const RotorAero& aero,
-                       const std::vector<Strip>& strips, const PkOptions& options, const Reference& ref, int p) {
+                       const std::vector<Strip>& strips, const PkOptions& options, const Reference& ref) {
     int count = 0;
     for (int pass = 0; pass < 2; ++pass) {
         const std::vector<size_t> bad = problems(br);
@@ -454,7 +485,7 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     for (size_t b = 0; b < e0.size(); ++b) e0[b] = Pair{ref.s0[b], ref.x0[b]};
     std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, ref.w0, e0, p);
     MistunedPkResult res;
-    res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref, p);
+    res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref);
     // still a branch lost or two on one root: continuation in the mistuning, M, K, C = R0 + t (R - R0)
     // from the tuned reference R0 (t = 0) to the rotor (t = 1) in 4 equal steps, each step's roots the
     // next step's starts, then the restarts again; kept if it leaves fewer problems (docs/mistuning.md)
@@ -475,7 +506,7 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
             }
         }
         for (size_t b = 0; b < h.size(); ++b) h[b].root.iterations = its[b] + br[b].root.iterations;
-        const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref, p);
+        const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref);
         if (n_problems(h) < n_problems(br)) {
             br = std::move(h);
             res.collisions += c;
@@ -492,21 +523,25 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
                 break;
             }
     // fixed-point scan of each branch (continuation of its eigenpair)
-    const auto& reson = aero.resonances();
     if (options.scan != FixedPointScan::Off)
         detail::parallel_for(br.size(), threads, [&](size_t b) {
             Branch& x = br[b];
             if (!x.root.converged) return;
             const double lo = x.w * (1 - options.scan_width), hi = x.w * (1 + options.scan_width);
             std::vector<double> breaks;
-            for (double w : reson)
-                if (w > lo && w < hi) breaks.push_back(w);
+            const Eigen::VectorXd content = wave_content(x.e.x, nb, p);
+            for (int q = 0; q < nb; ++q)
+                if (content(q) >= kScanContent)
+                    for (double w : aero.resonances(static_cast<size_t>(q)))
+                        if (w > lo && w < hi) breaks.push_back(w);
+            std::sort(breaks.begin(), breaks.end());
             x.root.scanned = options.scan == FixedPointScan::Always || !breaks.empty();
             if (!x.root.scanned) return;
             auto eval = [&](double w, Pair& e, double& g) {
                 Eigen::MatrixXcd kw, cw;
                 try {
-                    frozen_matrices(mats, aero, w, kw, cw);
+                    const Eigen::VectorXd c = wave_content(e.x, nb, p);
+                    frozen_matrices(mats, aero, w, kw, cw, &c);
                 } catch (const std::exception&) {
                     return false;
                 }
@@ -548,21 +583,11 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     std::ostringstream msg;
     int bad = 0;
     double zmin = INFINITY;
-    const std::vector<double>& sig = aero.ibpa();
     for (size_t i = 0; i < order.size(); ++i) {
         Branch& x = br[order[i]];
         res.wave.push_back(static_cast<int>(order[i]) / p);
         const Eigen::VectorXcd& v = x.root.eigenvector.size() == n ? x.root.eigenvector : ref.x0[order[i]];
-        const double tot = v.squaredNorm();
-        for (int w = 0; w < nb; ++w) {
-            double e = 0;
-            for (int q = 0; q < p; ++q) {
-                cdouble acc = 0;
-                for (int j = 0; j < nb; ++j) acc += v(j * p + q) * std::exp(cdouble(0, -j * sig[static_cast<size_t>(w)]));
-                e += std::norm(acc);
-            }
-            res.ibpa_content(static_cast<Eigen::Index>(i), w) = tot > 0 ? e / (nb * tot) : 0.0;
-        }
+        res.ibpa_content.row(static_cast<Eigen::Index>(i)) = wave_content(v, nb, p).transpose();
         const PkRoot& q = x.root;
         res.iterations = std::max(res.iterations, q.iterations);
         if (std::isfinite(q.residual)) res.residual = std::max(res.residual, q.residual);
