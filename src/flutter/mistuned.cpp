@@ -747,6 +747,16 @@ void MistunedMonteCarloParams::validate() const {
             "in [0, 0.4]", stiffness_std);
     require(samples >= 1, "samples", ">= 1", samples);
     require(threads >= 1, "threads", ">= 1", threads);
+    if (stiffness_mistuning.size() != 0) {
+        require(stiffness_mistuning.cols() == n_blades, "stiffness_mistuning.cols", "= n_blades",
+                static_cast<double>(stiffness_mistuning.cols()));
+        for (Eigen::Index i = 0; i < stiffness_mistuning.rows(); ++i)
+            for (Eigen::Index j = 0; j < stiffness_mistuning.cols(); ++j) {
+                const double e = stiffness_mistuning(i, j);
+                require(std::isfinite(e) && e > -1,
+                        "stiffness_mistuning[" + std::to_string(i) + ", " + std::to_string(j) + "]", "> -1", e);
+            }
+    }
     options.validate();
 }
 
@@ -755,14 +765,20 @@ MistunedMonteCarloResult mistuned_monte_carlo(const MistunedMonteCarloParams& pr
     const AeroProvider aero = aero_in ? aero_in : linsub_aero();
     const int nb = prm.n_blades;
     // the frequency factor's spread: 5 standard deviations of (1 + delta) sqrt(1 + epsilon)
+    const bool given = prm.stiffness_mistuning.size() != 0;
     const double sd = std::sqrt(prm.frequency_std * prm.frequency_std + 0.25 * prm.stiffness_std * prm.stiffness_std);
-    const double lo = std::max(0.2, 1.0 - 5.0 * sd), hi = 1.0 + 5.0 * sd;
+    double lo = std::max(0.2, 1.0 - 5.0 * sd), hi = 1.0 + 5.0 * sd;
+    if (given) {  // the patterns' own frequency factors sqrt(1 + epsilon)
+        lo = std::sqrt(1.0 + prm.stiffness_mistuning.minCoeff());
+        hi = std::sqrt(1.0 + prm.stiffness_mistuning.maxCoeff());
+        lo = std::min(lo, 1.0), hi = std::max(hi, 1.0);
+    }
     PkOptions o = prm.options;
     o.threads = prm.threads;
     const auto ref = make_reference(prm.blade, nb, o, aero_in, aero, lo, hi);
     o.threads = 1;
     MistunedMonteCarloResult out;
-    const int ns = prm.samples;
+    const int ns = given ? static_cast<int>(prm.stiffness_mistuning.rows()) : prm.samples;
     out.least_damping_ratio = Eigen::VectorXd::Constant(ns, NAN);
     out.mode = Eigen::VectorXi::Constant(ns, -1);
     out.ibpa_content = Eigen::MatrixXd::Zero(ns, nb);
@@ -774,12 +790,19 @@ MistunedMonteCarloResult mistuned_monte_carlo(const MistunedMonteCarloParams& pr
     out.threads_used = std::min(prm.threads, ns);
     detail::parallel_for(static_cast<size_t>(ns), prm.threads, [&](size_t s) {
         const auto u = static_cast<std::uint64_t>(s);
-        const Eigen::VectorXd d = rotor::random_mistuning(nb, prm.frequency_std, rotor::sample_seed(prm.seed, 2 * u));
-        const Eigen::VectorXd e = rotor::random_mistuning(nb, prm.stiffness_std, rotor::sample_seed(prm.seed, 2 * u + 1));
         std::vector<double> eps(static_cast<size_t>(nb));
-        for (int j = 0; j < nb; ++j) {
-            eps[static_cast<size_t>(j)] = (1.0 + d(j)) * (1.0 + d(j)) * (1.0 + e(j)) - 1.0;
-            out.stiffness_mistuning(static_cast<Eigen::Index>(s), j) = eps[static_cast<size_t>(j)];
+        if (given) {
+            for (int j = 0; j < nb; ++j) {
+                eps[static_cast<size_t>(j)] = prm.stiffness_mistuning(static_cast<Eigen::Index>(s), j);
+                out.stiffness_mistuning(static_cast<Eigen::Index>(s), j) = eps[static_cast<size_t>(j)];
+            }
+        } else {
+            const Eigen::VectorXd d = rotor::random_mistuning(nb, prm.frequency_std, rotor::sample_seed(prm.seed, 2 * u));
+            const Eigen::VectorXd e = rotor::random_mistuning(nb, prm.stiffness_std, rotor::sample_seed(prm.seed, 2 * u + 1));
+            for (int j = 0; j < nb; ++j) {
+                eps[static_cast<size_t>(j)] = (1.0 + d(j)) * (1.0 + d(j)) * (1.0 + e(j)) - 1.0;
+                out.stiffness_mistuning(static_cast<Eigen::Index>(s), j) = eps[static_cast<size_t>(j)];
+            }
         }
         try {
             MistunedPkResult r = solve(stiffness_mistuned_rotor(prm.blade, eps), *ref, o, 1);

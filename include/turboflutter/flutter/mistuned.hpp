@@ -109,6 +109,10 @@ struct MistunedMonteCarloParams {
     std::uint64_t seed = 0;        ///< sample s draws with rotor::sample_seed(seed, s) (see .cpp)
     int threads = 1;               ///< worker threads over samples, >= 1 (results do not depend on it)
     bool keep_roots = false;       ///< keep every sample's MistunedPkResult
+    /// Explicit patterns instead of draws (samples x N, entries > -1): row s is sample s's epsilon
+    /// (K_j = (1 + epsilon_j) K); when given, samples = its rows and the standard deviations and
+    /// the seed are not used.
+    Eigen::MatrixXd stiffness_mistuning;
     PkOptions options;             ///< p-k options (threads ignored: one sample per thread)
     void validate() const;
 };

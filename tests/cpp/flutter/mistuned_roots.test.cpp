@@ -376,6 +376,14 @@ TEST_CASE("mistuned_monte_carlo: zero spread gives the tuned least stable root; 
     const MistunedPkResult one = mistuned_pk(stiffness_mistuned_rotor(blade, eps), PkOptions{}, aero);
     REQUIRE(one.least_stable >= 0);
     CHECK(one.roots[static_cast<size_t>(one.least_stable)].damping_ratio == Approx(a.least_damping_ratio(1)).epsilon(1e-7));
+    // explicit patterns: the same rows give the same samples
+    MistunedMonteCarloParams given = prm;
+    given.stiffness_mistuning = a.stiffness_mistuning.topRows(2);
+    const MistunedMonteCarloResult g = mistuned_monte_carlo(given, aero);
+    REQUIRE(g.least_damping_ratio.size() == 2);
+    CHECK(g.least_damping_ratio(1) == Approx(a.least_damping_ratio(1)).epsilon(1e-9));
+    given.stiffness_mistuning(1, 2) = -1.5;
+    REQUIRE_THROWS_WITH(mistuned_monte_carlo(given, aero), Catch::Contains("stiffness_mistuning[1, 2]"));
     prm.frequency_std = 0.5;
     REQUIRE_THROWS_WITH(mistuned_monte_carlo(prm, aero), Catch::Contains("frequency_std"));
 }
