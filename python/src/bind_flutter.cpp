@@ -134,6 +134,8 @@ py::dict crossing_to_dict(const tf::Crossing& c) {
 
 }  // namespace
 
+static void bind_flutter_mistuned(py::module_& m);
+
 void bind_flutter(py::module_& m) {
     m.doc() = "p-k flutter eigenvalues of blade rows: structure, strips, p-k, tracking, boundaries (radians).";
 
@@ -368,4 +370,85 @@ void bind_flutter(py::module_& m) {
     m.def("mac", &tf::mac, py::arg("a"), py::arg("b"));
     m.def("mac_matrix", &tf::mac_matrix, py::arg("reference"), py::arg("candidates"));
     m.def("assign_max", &tf::assign_max, py::arg("score"));
+    bind_flutter_mistuned(m);
+}
+
+// Mistuned Monte Carlo and the frozen-frequency rotor matrix (include/turboflutter/flutter/mistuned.hpp).
+static void bind_flutter_mistuned(py::module_& m) {
+    py::class_<tf::MistunedMonteCarloResult>(m, "MistunedMonteCarloResult",
+                                             "Per-sample least stable root of the mistuned p-k (radians).")
+        .def_readonly("least_damping_ratio", &tf::MistunedMonteCarloResult::least_damping_ratio)
+        .def_readonly("mode", &tf::MistunedMonteCarloResult::mode)
+        .def_readonly("ibpa_content", &tf::MistunedMonteCarloResult::ibpa_content)
+        .def_readonly("eigenvalue", &tf::MistunedMonteCarloResult::eigenvalue)
+        .def_readonly("eigenvector", &tf::MistunedMonteCarloResult::eigenvector)
+        .def_readonly("stiffness_mistuning", &tf::MistunedMonteCarloResult::stiffness_mistuning)
+        .def_property_readonly("converged",
+                               [](const tf::MistunedMonteCarloResult& r) {
+                                   std::vector<bool> c(r.converged.begin(), r.converged.end());
+                                   return c;
+                               })
+        .def_readonly("messages", &tf::MistunedMonteCarloResult::messages)
+        .def_property_readonly("roots",
+                               [](const tf::MistunedMonteCarloResult& r) {
+                                   py::list out;
+                                   for (const auto& x : r.roots) {
+                                       py::dict d;
+                                       Eigen::VectorXcd ev(static_cast<Eigen::Index>(x.roots.size()));
+                                       Eigen::VectorXd z(ev.size());
+                                       Eigen::VectorXi mult(ev.size());
+                                       for (size_t i = 0; i < x.roots.size(); ++i) {
+                                           ev(static_cast<Eigen::Index>(i)) = x.roots[i].eigenvalue;
+                                           z(static_cast<Eigen::Index>(i)) = x.roots[i].damping_ratio;
+                                           mult(static_cast<Eigen::Index>(i)) = x.roots[i].multiplicity;
+                                       }
+                                       d["eigenvalues"] = ev;
+                                       d["damping_ratio"] = z;
+                                       d["multiplicity"] = mult;
+                                       d["wave"] = x.wave;
+                                       d["ibpa_content"] = x.ibpa_content;
+                                       d["converged"] = x.converged;
+                                       d["message"] = x.message;
+                                       out.append(d);
+                                   }
+                                   return out;
+                               })
+        .def_readonly("tuned_least_damping_ratio", &tf::MistunedMonteCarloResult::tuned_least_damping_ratio)
+        .def_readonly("tuned_mode", &tf::MistunedMonteCarloResult::tuned_mode)
+        .def_readonly("threads_used", &tf::MistunedMonteCarloResult::threads_used);
+    m.def(
+        "mistuned_monte_carlo",
+        [](const tf::BladeModel& model, int n_blades, double frequency_std, double stiffness_std, int samples,
+           std::uint64_t seed, int threads, bool keep_roots, const Eigen::MatrixXd& stiffness_mistuning, double tol,
+           int max_iter, bool secant, const py::object& aero, int n_points, const std::string& kernel) {
+            tf::MistunedMonteCarloParams p;
+            p.blade = model;
+            p.n_blades = n_blades;
+            p.frequency_std = frequency_std;
+            p.stiffness_std = stiffness_std;
+            p.samples = samples;
+            p.seed = seed;
+            p.threads = threads;
+            p.keep_roots = keep_roots;
+            p.stiffness_mistuning = stiffness_mistuning;
+            p.options = pk_options(tol, max_iter, 1, secant, false, "frequency");
+            const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            py::gil_scoped_release release;
+            return tf::mistuned_monte_carlo(p, a);
+        },
+        py::arg("model"), py::arg("n_blades"), py::arg("frequency_std") = 0.0, py::arg("stiffness_std") = 0.0,
+        py::arg("samples") = 100, py::arg("seed") = 0, py::arg("threads") = 1, py::arg("keep_roots") = false,
+        py::arg("stiffness_mistuning") = Eigen::MatrixXd(), py::arg("tol") = 1e-8, py::arg("max_iter") = 50,
+        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto");
+    m.def(
+        "rotor_aero_matrix",
+        [](const tf::BladeModel& model, int n_blades, double omega, const py::object& aero, int n_points,
+           const std::string& kernel, int threads) {
+            const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            py::gil_scoped_release release;
+            return tf::rotor_aero_matrix(model, n_blades, omega, a, threads);
+        },
+        py::arg("model"), py::arg("n_blades"), py::arg("omega"), py::arg("aero") = py::none(), py::arg("n_points") = 0,
+        py::arg("kernel") = "auto", py::arg("threads") = 1);
+    m.def("frequency_to_stiffness_mistuning", &tf::frequency_to_stiffness_mistuning, py::arg("delta"));
 }

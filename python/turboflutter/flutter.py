@@ -59,6 +59,9 @@ __all__ = [
     "mac",
     "mac_matrix",
     "track_sweep",
+    "mistuned_monte_carlo",
+    "rotor_aero_matrix",
+    "frequency_to_stiffness_mistuning",
 ]
 
 
@@ -721,7 +724,8 @@ class MistunedPkResult:
 
 def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mistuning=None, blades=None,
                 tol: float = 1e-8, max_iter: int = 50, threads: int = 1, aero: AeroSpec = None, n_points: int = 0,
-                kernel: str = "auto") -> MistunedPkResult:
+                kernel: str = "auto", frequency_mistuning=None, blade_frequency_hz=None,
+                frequency_mode: int = 0) -> MistunedPkResult:
     """p-k of a (mistuned) rotor in individual-blade coordinates; each root iterates its own frequency.
 
     The blades share ``model``'s strips and mode shapes.  IBPAs are ``sigma_n = 360 n / N`` deg
@@ -739,9 +743,19 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
         Blade j has ``K_j = (1 + eps_j) K`` (``eps_j > -1``), the nominal mass and damping.
     blades : sequence of tuples, optional
         N ``(mass, stiffness)`` or ``(mass, stiffness, damping)`` tuples, each (P, P).
-        Give exactly one of ``n_blades``, ``stiffness_mistuning`` and ``blades``.
+        Give exactly one of ``n_blades``, ``stiffness_mistuning``, ``blades``,
+        ``frequency_mistuning`` and ``blade_frequency_hz``.
     tol, max_iter, threads, aero, n_points, kernel
         As in :func:`pk`.
+    frequency_mistuning : array_like, shape (N,), optional
+        Every blade-alone frequency of blade j is ``(1 + delta_j)`` times the nominal one
+        (``delta_j > -1``): ``K_j = (1 + delta_j)**2 K`` (see
+        :func:`frequency_to_stiffness_mistuning`).
+    blade_frequency_hz : array_like, shape (N,), optional
+        Measured blade-alone frequencies [Hz] of structural mode ``frequency_mode`` (e.g. from a
+        ping test), one per blade: ``delta_j = f_j / f_nominal - 1``, then as ``frequency_mistuning``.
+    frequency_mode : int
+        The nominal blade's structural mode (0-based, by frequency) that ``blade_frequency_hz`` measures.
 
     Returns
     -------
@@ -756,9 +770,24 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
     """
     if not isinstance(model, BladeModel):
         raise ValueError("model must be a turboflutter.flutter.BladeModel")
-    given = sum(x is not None for x in (n_blades, stiffness_mistuning, blades))
+    given = sum(x is not None for x in (n_blades, stiffness_mistuning, blades, frequency_mistuning,
+                                         blade_frequency_hz))
     if given != 1:
-        raise ValueError("give exactly one of n_blades, stiffness_mistuning, blades")
+        raise ValueError("give exactly one of n_blades, stiffness_mistuning, blades, frequency_mistuning, "
+                         "blade_frequency_hz")
+    if blade_frequency_hz is not None:
+        f = np.atleast_1d(_numeric(blade_frequency_hz, "blade_frequency_hz", "a sequence of frequencies [Hz]"))
+        if np.any(~np.isfinite(f)) or np.any(f <= 0):
+            raise ValueError("blade_frequency_hz must be finite and > 0 [Hz]")
+        mode = _int(frequency_mode, "frequency_mode", 0, model.n_modes - 1)
+        f0 = structural_roots(model.mass, model.stiffness, model.damping if model._c.structure.damping.size
+                              else None)[0][mode].imag / (2 * np.pi)
+        frequency_mistuning = f / f0 - 1.0
+    if frequency_mistuning is not None:
+        delta = np.atleast_1d(_numeric(frequency_mistuning, "frequency_mistuning", "a sequence of numbers"))
+        if np.any(~np.isfinite(delta)) or np.any(delta <= -1):
+            raise ValueError("frequency_mistuning must be finite and > -1")
+        stiffness_mistuning = (1.0 + delta) ** 2 - 1.0
     m0, k0 = model.mass, model.stiffness
     d0 = model.damping if model._c.structure.damping.size else np.zeros((0, 0))
     if n_blades is not None:
@@ -1060,3 +1089,124 @@ def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
         out.append(new)
         prev = new
     return out
+
+
+def frequency_to_stiffness_mistuning(delta: float) -> float:
+    """Stiffness mistuning that scales every natural frequency of a blade by ``1 + delta``.
+
+    Parameters
+    ----------
+    delta : float
+        Relative blade-alone frequency deviation, ``> -1``.
+
+    Returns
+    -------
+    float
+        ``eps = (1 + delta)**2 - 1`` (``K_j = (1 + eps) K``, mass unchanged).
+    """
+    return _c.frequency_to_stiffness_mistuning(_real(delta, "delta"))
+
+
+def rotor_aero_matrix(model: BladeModel, n_blades: int, omega: float, aero: AeroSpec = None, n_points: int = 0,
+                      kernel: str = "auto", threads: int = 1) -> np.ndarray:
+    """Whole-rotor aerodynamic matrix in blade coordinates at a frozen frequency.
+
+    ``L = E diag(A_n(omega)) E^*`` with ``A_n`` the generalized aerodynamic force of :func:`pk` at
+    IBPA ``360 n / N`` deg: the load on blade j's modes for unit motion of blade l's modes
+    (blade-major, entry ``j*P + p``), the ``aero_stiffness`` of
+    :func:`turboflutter.rotor.monte_carlo` for a rotor of these blades.
+
+    Parameters
+    ----------
+    model : BladeModel
+        The blade (strips and mode shapes; the structure is not used).
+    n_blades : int
+        Number of blades N >= 1.
+    omega : float
+        Angular frequency [rad/s], > 0.
+    aero, n_points, kernel
+        As in :func:`pk`.
+    threads : int
+        Worker threads over the N travelling waves.
+
+    Returns
+    -------
+    ndarray of complex, shape (N*P, N*P)
+
+    Raises
+    ------
+    ValueError
+        Invalid ``n_blades``, ``omega`` or options.
+    """
+    if not isinstance(model, BladeModel):
+        raise ValueError("model must be a turboflutter.flutter.BladeModel")
+    return _c.rotor_aero_matrix(model._c, _int(n_blades, "n_blades", 1), _real(omega, "omega"), aero=_aero_arg(aero),
+                                n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel,
+                                threads=_int(threads, "threads", 1, 1024))
+
+
+def mistuned_monte_carlo(model: BladeModel, n_blades: int, frequency_std: Optional[float] = None,
+                         stiffness_std: Optional[float] = None, samples: int = 100, seed: int = 0, threads: int = 1,
+                         stiffness_mistuning=None, keep_roots: bool = False, tol: float = 1e-8, max_iter: int = 50,
+                         aero: AeroSpec = None, n_points: int = 0, kernel: str = "auto"):
+    """Monte Carlo of the mistuned p-k: the least stable root of random mistuned rotors.
+
+    Sample s gives blade j the stiffness ``K_j = (1 + delta_j)**2 (1 + eps_j) K`` with
+    ``delta ~ N(0, frequency_std)`` (blade-alone frequency factor ``1 + delta_j``) and
+    ``eps ~ N(0, stiffness_std)``, drawn from seeds depending only on ``seed`` and s, so the samples
+    do not depend on ``threads``.  The tuned reference p-k and the aerodynamic tables are computed
+    once and shared by the samples (docs/mistuning.md).
+
+    Parameters
+    ----------
+    model : BladeModel
+        The nominal blade.
+    n_blades : int
+        Number of blades N >= 2.
+    frequency_std : float, optional
+        Standard deviation of ``delta`` in [0, 0.2] (None: 0).
+    stiffness_std : float, optional
+        Standard deviation of ``eps`` in [0, 0.4] (None: 0).
+    samples : int
+        Number of rotors >= 1.
+    seed : int
+        Seed of the draws (>= 0).
+    threads : int
+        Worker threads over the samples.
+    stiffness_mistuning : array_like, shape (S, N), optional
+        Explicit patterns ``eps`` instead of draws (row s: sample s); ``samples``, the standard
+        deviations and ``seed`` are then not used.
+    keep_roots : bool
+        Keep every sample's roots (``result.roots``).
+    tol, max_iter, aero, n_points, kernel
+        As in :func:`pk`.
+
+    Returns
+    -------
+    turboflutter._core.flutter.MistunedMonteCarloResult
+        Per sample: ``least_damping_ratio``, ``mode`` (the mode family of that root),
+        ``ibpa_content`` (S, N) (energy fraction per travelling wave, IBPA ``360 n / N`` deg),
+        ``eigenvalue``, ``eigenvector`` (S, N*P, blade-major), ``stiffness_mistuning`` (the applied ``K_j / K - 1``), ``converged``,
+        ``messages``; ``tuned_least_damping_ratio`` and ``tuned_mode``; ``roots`` when kept.
+
+    Raises
+    ------
+    ValueError
+        A standard deviation out of range, ``n_blades < 2``, a pattern entry ``<= -1`` or of the
+        wrong shape, or invalid options (the message names the parameter).
+    """
+    if not isinstance(model, BladeModel):
+        raise ValueError("model must be a turboflutter.flutter.BladeModel")
+    pattern = np.zeros((0, 0))
+    if stiffness_mistuning is not None:
+        pattern = np.atleast_2d(_numeric(stiffness_mistuning, "stiffness_mistuning", "an (S, N) array"))
+        if pattern.ndim != 2 or pattern.shape[1] != int(n_blades):
+            raise ValueError(f"stiffness_mistuning must have shape (samples, n_blades = {n_blades}), "
+                             f"got {pattern.shape}")
+    return _c.mistuned_monte_carlo(
+        model._c, _int(n_blades, "n_blades", 2), frequency_std=0.0 if frequency_std is None else
+        _real(frequency_std, "frequency_std"), stiffness_std=0.0 if stiffness_std is None else
+        _real(stiffness_std, "stiffness_std"), samples=_int(samples, "samples", 1),
+        seed=_int(seed, "seed", 0, 2**63 - 1), threads=_int(threads, "threads", 1, 1024), keep_roots=bool(keep_roots),
+        stiffness_mistuning=pattern, tol=_real(tol, "tol"), max_iter=_int(max_iter, "max_iter", 1),
+        aero=_aero_arg(aero), n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel)

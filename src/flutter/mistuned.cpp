@@ -783,6 +783,7 @@ MistunedMonteCarloResult mistuned_monte_carlo(const MistunedMonteCarloParams& pr
     out.mode = Eigen::VectorXi::Constant(ns, -1);
     out.ibpa_content = Eigen::MatrixXd::Zero(ns, nb);
     out.eigenvalue = Eigen::VectorXcd::Constant(ns, cdouble(NAN, NAN));
+    out.eigenvector = Eigen::MatrixXcd::Constant(ns, nb * prm.blade.n_modes(), cdouble(NAN, NAN));
     out.stiffness_mistuning = Eigen::MatrixXd::Zero(ns, nb);
     out.converged.assign(static_cast<size_t>(ns), 0);
     out.messages.assign(static_cast<size_t>(ns), std::string());
@@ -813,6 +814,8 @@ MistunedMonteCarloResult mistuned_monte_carlo(const MistunedMonteCarloParams& pr
                 out.least_damping_ratio(static_cast<Eigen::Index>(s)) = r.roots[i].damping_ratio;
                 out.mode(static_cast<Eigen::Index>(s)) = r.roots[i].start_mode;
                 out.eigenvalue(static_cast<Eigen::Index>(s)) = r.roots[i].eigenvalue;
+                if (r.roots[i].eigenvector.size() == out.eigenvector.cols())
+                    out.eigenvector.row(static_cast<Eigen::Index>(s)) = r.roots[i].eigenvector.transpose();
                 out.ibpa_content.row(static_cast<Eigen::Index>(s)) = r.ibpa_content.row(static_cast<Eigen::Index>(i));
             }
             if (prm.keep_roots) {

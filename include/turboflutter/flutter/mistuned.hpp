@@ -123,6 +123,7 @@ struct MistunedMonteCarloResult {
     Eigen::VectorXi mode;                 ///< (samples): mode family k of that root
     Eigen::MatrixXd ibpa_content;         ///< (samples x N): its travelling-wave energy fractions
     Eigen::VectorXcd eigenvalue;          ///< (samples): its eigenvalue s [1/s]
+    Eigen::MatrixXcd eigenvector;         ///< (samples x N P): its blade-major eigenvector
     Eigen::MatrixXd stiffness_mistuning;  ///< (samples x N): the applied epsilon_j (frequency draws converted)
     std::vector<char> converged;          ///< (samples): every root of the sample converged
     std::vector<std::string> messages;    ///< (samples): the sample's message (empty when converged)

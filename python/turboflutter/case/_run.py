@@ -187,29 +187,36 @@ def _mistuned_chunk(spec, chunk, threads, tick) -> dict:
     model = _spec.blade_model(spec)
     eps_all = mistuning_draws(spec)
     n, p = spec.n_blades, model.n_modes
-    rows = []
+    rows = {i: dict(sample=i, eps=eps_all[i], error="") for i in chunk.index}
+    ok = []
     for i in chunk.index:
-        eps = eps_all[i]
-        row = dict(sample=i, eps=eps, error="")
+        if np.any(eps_all[i] <= -1.0):
+            rows[i]["error"] = (f"sample {i}: a blade's stiffness deviation is <= -100 % "
+                                f"({eps_all[i].min():.3g}); reduce the standard deviation")
+        else:
+            ok.append(i)
+    if ok:  # one Monte Carlo over the chunk's samples: the tuned reference and tables are shared
         try:
-            if np.any(eps <= -1.0):
-                raise ValueError(f"sample {i}: a blade's stiffness deviation is <= -100 % "
-                                 f"({eps.min():.3g}); reduce the standard deviation")
-            r = fl.mistuned_pk(model, stiffness_mistuning=eps, threads=threads,
-                               **{k: v for k, v in spec.options.items() if k != "selection"})
-            k = int(np.nanargmin(r.damping_ratio))
-            v = np.asarray(r.eigenvectors[k]).reshape(n, p)
-            row.update(damping_ratio=float(r.damping_ratio[k]), growth_rate=float(np.real(r.eigenvalues[k])),
-                       frequency_hz=float(r.frequency_hz[k]),
-                       mode=int(np.argmax(np.sum(np.abs(v) ** 2, axis=0))),
-                       content=_ibpa_content(r.eigenvectors[k], n, p), converged=bool(r.converged[k]),
-                       all_converged=bool(r.all_converged), message="" if r.all_converged else _one_line(r.message))
+            r = fl.mistuned_monte_carlo(model, n, stiffness_mistuning=eps_all[ok], threads=threads,
+                                        **{k: v for k, v in spec.options.items() if k != "selection"})
+            for q, i in enumerate(ok):
+                s = r.eigenvalue[q]
+                if not np.isfinite(r.least_damping_ratio[q]):
+                    rows[i]["error"] = _one_line(r.messages[q] or "no converged root")
+                    continue
+                v = np.asarray(r.eigenvector[q]).reshape(n, p)
+                rows[i].update(damping_ratio=float(r.least_damping_ratio[q]), growth_rate=float(s.real),
+                               frequency_hz=float(s.imag / (2 * math.pi)),
+                               mode=int(np.argmax(np.sum(np.abs(v) ** 2, axis=0))),
+                               content=_ibpa_content(r.eigenvector[q], n, p), converged=True,
+                               all_converged=bool(r.converged[q]),
+                               message="" if r.converged[q] else _one_line(r.messages[q]))
         except (ValueError, RuntimeError, ArithmeticError) as e:
-            row["error"] = _one_line(e)
-        rows.append(row)
-        if tick is not None:
-            tick(1)
-    return dict(rows=rows, error="")
+            for i in ok:
+                rows[i]["error"] = _one_line(e)
+    if tick is not None:
+        tick(len(chunk.index))
+    return dict(rows=[rows[i] for i in chunk.index], error="")
 
 
 # --- local execution ----------------------------------------------------------------------------
