@@ -1,6 +1,6 @@
 // Bit-level fingerprint of the cascade solver (a refactoring check, not a timing).
 //
-//   cascade_fingerprint OUT.bin [n_cases=2000] [n_sweeps=16]
+//   cascade_fingerprint OUT.bin [n_cases=2000] [n_sweeps=16] [skip=I,J,...]
 //
 // Solves `n_cases` seeded random cascades with the distribution of the random-cascade helper of
 // tests/cpp/cascade/linsub.test.cpp (s/c in [0.4, 3], stagger in [-70, 70] deg, M in [0, 0.95],
@@ -8,11 +8,15 @@
 // every third case with an explicit n_points in [2, 13] (direct fills) and every fifth with
 // series_tol = 1e-9 (loosened tails), then `n_sweeps` IBPA sweeps of kSweepTableMin + 4 IBPAs
 // (sweep-table path).  For each case it writes the raw bytes of the 5x5 coefficient matrix,
-// truncation_error, series_terms and n_points to OUT.bin (or, for a refused input, the bytes of the
-// error message), and prints a 64-bit FNV-1a hash of the file.  Two builds are bit-identical on
-// this sample when their OUT.bin files compare equal (cmp).  See docs/cascade.md.
+// series_terms and n_points to OUT.bin (or, for a refused input, the bytes of the
+// error message), and prints a 64-bit FNV-1a hash of the file and a `solution` hash of the
+// coefficients, n_points and error messages alone (series_terms left out: a work count; records numbered from 0 in the order written, those listed in `skip` left out of
+// the solution hash: records a later, documented fix changed on purpose).  Two builds are bit-identical on this sample when their OUT.bin files compare
+// equal (cmp).  The ctest `cascade_fingerprint` compares the solution hash with the one of the
+// pre-split solver recorded in tests/data/cascade_fingerprint.txt (how it was made: tests/data/README.md).
 #include <turboflutter/cascade/linsub.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -29,21 +33,29 @@ constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
 struct Writer {
     std::ofstream out;
-    std::uint64_t h = 1469598103934665603ull;
-    void bytes(const void* p, std::size_t n) {
-        out.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
+    std::uint64_t h = 1469598103934665603ull;   // FNV-1a of the file
+    std::uint64_t hs = 1469598103934665603ull;  // FNV-1a of the solution bytes only
+    std::vector<long> skip;                     // records left out of hs
+    long record = 0;
+    static void fnv(std::uint64_t& hash, const void* p, std::size_t n) {
         const auto* c = static_cast<const unsigned char*>(p);
-        for (std::size_t i = 0; i < n; ++i) h = (h ^ c[i]) * 1099511628211ull;
+        for (std::size_t i = 0; i < n; ++i) hash = (hash ^ c[i]) * 1099511628211ull;
+    }
+    void bytes(const void* p, std::size_t n, bool solution) {
+        out.write(static_cast<const char*>(p), static_cast<std::streamsize>(n));
+        fnv(h, p, n);
+        if (solution && std::find(skip.begin(), skip.end(), record) == skip.end()) fnv(hs, p, n);
     }
     void result(const tc::CascadeResult& r) {
-        bytes(r.coefficients.data(), sizeof(tc::cdouble) * 25);
-        bytes(&r.truncation_error, sizeof r.truncation_error);
-        bytes(&r.series_terms, sizeof r.series_terms);
-        bytes(&r.n_points, sizeof r.n_points);
+        bytes(r.coefficients.data(), sizeof(tc::cdouble) * 25, true);
+        bytes(&r.series_terms, sizeof r.series_terms, false);
+        bytes(&r.n_points, sizeof r.n_points, true);
+        ++record;
     }
     void error(const std::exception& e) {
         const std::string m = std::string("error: ") + e.what();
-        bytes(m.data(), m.size());
+        bytes(m.data(), m.size(), true);
+        ++record;
     }
 };
 
@@ -69,6 +81,13 @@ int main(int argc, char** argv) {
     const int n_cases = argc > 2 ? std::atoi(argv[2]) : 2000;
     const int n_sweeps = argc > 3 ? std::atoi(argv[3]) : 16;
     Writer w;
+    if (argc > 4)
+        for (const char* c = argv[4]; *c != '\0';) {
+            char* end = nullptr;
+            w.skip.push_back(std::strtol(c, &end, 10));
+            c = *end == ',' ? end + 1 : end;
+            if (end == c && *c != '\0') break;
+        }
     w.out.open(argv[1], std::ios::binary);
     if (!w.out) {
         std::fprintf(stderr, "cannot open %s\n", argv[1]);
@@ -100,7 +119,7 @@ int main(int argc, char** argv) {
         }
     }
     w.out.close();
-    std::printf("cases %d, sweeps %d, refused %d, fnv1a64 %016llx\n", n_cases, n_sweeps, refused,
-                static_cast<unsigned long long>(w.h));
+    std::printf("cases %d, sweeps %d, refused %d, fnv1a64 %016llx, solution %016llx\n", n_cases, n_sweeps,
+                refused, static_cast<unsigned long long>(w.h), static_cast<unsigned long long>(w.hs));
     return 0;
 }

@@ -59,77 +59,336 @@ tf::PkOptions pk_options(double tol, int max_iter, int threads, bool secant, boo
     return o;
 }
 
-// PkResult -> dict of numpy arrays
-py::dict pk_to_dict(const tf::PkResult& r) {
-    const auto n = static_cast<py::ssize_t>(r.ibpa.size());
-    const py::ssize_t p = r.n_modes, m = r.n_strips;
-    py::array_t<cd> ev({n, p}), vec({n, p, p});
-    py::array_t<double> zeta({n, p}), fhz({n, p}), lam({n, p, m}), res({n, p});
-    py::array_t<bool> conv({n, p});
-    py::array_t<int> it({n, p}), start({n, p});
-    py::list messages;
-    auto e = ev.mutable_unchecked<2>();
-    auto v = vec.mutable_unchecked<3>();
-    auto z = zeta.mutable_unchecked<2>();
-    auto f = fhz.mutable_unchecked<2>();
-    auto l = lam.mutable_unchecked<3>();
-    auto rs = res.mutable_unchecked<2>();
-    auto c = conv.mutable_unchecked<2>();
-    auto iv = it.mutable_unchecked<2>();
-    auto sm = start.mutable_unchecked<2>();
-    for (py::ssize_t i = 0; i < n; ++i) {
-        py::list row;
-        for (py::ssize_t k = 0; k < p; ++k) {
-            const tf::PkRoot& q = r.root(static_cast<int>(i), static_cast<int>(k));
-            e(i, k) = q.eigenvalue;
-            z(i, k) = q.damping_ratio;
-            f(i, k) = q.frequency_hz;
-            rs(i, k) = q.residual;
-            c(i, k) = q.converged;
-            iv(i, k) = q.iterations;
-            sm(i, k) = q.start_mode;
-            for (py::ssize_t j = 0; j < p; ++j)
-                v(i, k, j) = q.eigenvector.size() == p ? q.eigenvector(j) : cd(NAN, NAN);
-            for (py::ssize_t j = 0; j < m; ++j) l(i, k, j) = q.reduced_frequency.size() == m ? q.reduced_frequency(j) : NAN;
-            row.append(q.message);
-        }
-        messages.append(row);
-    }
-    py::dict d;
-    d["ibpa"] = r.ibpa;
-    d["eigenvalues"] = ev;
-    d["eigenvectors"] = vec;
-    d["damping_ratio"] = zeta;
-    d["frequency_hz"] = fhz;
-    d["reduced_frequency"] = lam;
-    d["residuals"] = res;
-    d["converged_roots"] = conv;
-    d["iterations_roots"] = it;
-    d["start_mode"] = start;
-    d["messages"] = messages;
-    d["converged"] = r.converged;
-    d["iterations"] = r.iterations;
-    d["residual"] = r.residual;
-    d["message"] = r.message;
-    d["mass_factor"] = r.mass_factor;
-    return d;
+// PkOptions::scan from its Python name, and its bracket half-width
+void set_scan(tf::PkOptions& o, const std::string& scan, double scan_width) {
+    if (scan == "resonance")
+        o.scan = tf::FixedPointScan::Resonance;
+    else if (scan == "always")
+        o.scan = tf::FixedPointScan::Always;
+    else if (scan == "off")
+        o.scan = tf::FixedPointScan::Off;
+    else
+        throw turboflutter::InvalidArgument("scan must be 'resonance', 'always' or 'off', got '" + scan + "'");
+    o.scan_width = scan_width;
 }
 
-py::dict crossing_to_dict(const tf::Crossing& c) {
-    py::dict d;
-    d["parameter"] = c.parameter;
-    d["ibpa"] = c.ibpa;
-    d["ibpa_index"] = c.ibpa_index;
-    d["mode"] = c.mode;
-    d["eigenvalue"] = c.eigenvalue;
-    d["frequency_hz"] = c.frequency_hz;
-    d["direction"] = c.direction;
-    d["bracket_low"] = c.bracket_low;
-    d["bracket_high"] = c.bracket_high;
-    d["iterations"] = c.iterations;
-    d["converged"] = c.converged;
-    d["message"] = c.message;
-    return d;
+// Per root: the eigenvalues of its branch's fixed points (empty list when unique or not scanned).
+py::list root_fixed_points(const std::vector<tf::PkRoot>& roots) {
+    py::list out;
+    for (const auto& q : roots) {
+        py::array_t<cd> a(static_cast<py::ssize_t>(q.fixed_points.size()));
+        auto v = a.mutable_unchecked<1>();
+        for (py::ssize_t i = 0; i < v.shape(0); ++i) v(i) = q.fixed_points[static_cast<size_t>(i)];
+        out.append(a);
+    }
+    return out;
+}
+
+constexpr double kDeg = 57.29577951308232;  // degrees per radian
+
+// Per-root arrays of a set of roots laid out (rows x cols): a(i, k) = get(root(i, k)).
+template <class T, class Roots, class Get>
+py::array_t<T> root_array(const Roots& roots, py::ssize_t rows, py::ssize_t cols, Get get) {
+    py::array_t<T> a({rows, cols});
+    auto v = a.template mutable_unchecked<2>();
+    for (py::ssize_t i = 0; i < rows; ++i)
+        for (py::ssize_t k = 0; k < cols; ++k) v(i, k) = get(roots[static_cast<size_t>(i * cols + k)]);
+    return a;
+}
+
+// (rows, cols, n) array of a per-root vector (NaN where a root has none of length n)
+template <class T, class Roots, class Get>
+py::array_t<T> root_vectors(const Roots& roots, py::ssize_t rows, py::ssize_t cols, py::ssize_t n, Get get) {
+    py::array_t<T> a({rows, cols, n});
+    auto v = a.template mutable_unchecked<3>();
+    for (py::ssize_t i = 0; i < rows; ++i)
+        for (py::ssize_t k = 0; k < cols; ++k) {
+            const auto& x = get(roots[static_cast<size_t>(i * cols + k)]);
+            for (py::ssize_t j = 0; j < n; ++j) v(i, k, j) = x.size() == n ? T(x(j)) : T(NAN);
+        }
+    return a;
+}
+
+py::list root_messages(const std::vector<tf::PkRoot>& roots, py::ssize_t rows, py::ssize_t cols) {
+    py::list out;
+    for (py::ssize_t i = 0; i < rows; ++i) {
+        py::list row;
+        for (py::ssize_t k = 0; k < cols; ++k) row.append(roots[static_cast<size_t>(i * cols + k)].message);
+        out.append(row);
+    }
+    return out;
+}
+
+py::ssize_t n_ibpa(const tf::PkResult& r) { return static_cast<py::ssize_t>(r.ibpa.size()); }
+
+py::array_t<double> to_array(const std::vector<double>& v, double scale = 1.0) {
+    py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+    auto w = a.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < w.shape(0); ++i) w(i) = v[static_cast<size_t>(i)] * scale;
+    return a;
+}
+
+// PkResult, read-only: every array property is a new numpy array (n_ibpa, P[, ...]).
+void bind_pk_result(py::module_& m) {
+    using R = tf::PkResult;
+    using Root = tf::PkRoot;
+    auto roots = [](const R& r, auto get) {
+        return root_array<decltype(get(std::declval<const Root&>()))>(r.roots, n_ibpa(r), r.n_modes, get);
+    };
+    py::class_<R>(m, "PkResult", R"doc(p-k roots over ``n_ibpa`` IBPAs and ``P`` modes (read-only).
+
+Attributes
+----------
+ibpa_deg : ndarray, shape (n_ibpa,)
+    IBPAs [deg] in the order requested (``ibpa``: the same in radians).
+eigenvalues : ndarray of complex, shape (n_ibpa, P)
+    ``s`` [1/s], ``Im s > 0`` (NaN where a root failed; see ``converged``/``messages``).
+damping_ratio, frequency_hz : ndarray, shape (n_ibpa, P)
+    ``-Re s / |s|`` and ``Im s / (2 pi)``.
+reduced_frequency : ndarray, shape (n_ibpa, P, M)
+    Per-strip ``lambda_m = w c_m / V_m`` at each root.
+eigenvectors : ndarray of complex, shape (n_ibpa, P, P)
+    ``eigenvectors[i, k]`` is the modal vector of root ``k`` (unit norm, largest entry real).
+converged, iterations, residual : ndarray, shape (n_ibpa, P)
+    Per-root status, eigen-solves and relative frequency residual.
+start_mode : ndarray of int, shape (n_ibpa, P)
+    Structural mode each root's branch started from (columns are MAC-tracked modes).
+messages : list of list of str
+    Per-root messages (empty when converged).
+all_converged : bool
+message : str
+    Summary of the non-converged roots.
+mass_factor : ndarray, shape (P, P), or None
+    Upper Cholesky factor ``L^T`` of the modal mass ``M = L L^T``: mode tracking compares
+    eigenvectors by the mass-weighted MAC (the plain MAC of ``L^T a`` and ``L^T b``), which
+    does not depend on how the modal coordinates are scaled.  None: the plain MAC.
+multiplicity : ndarray of int, shape (n_ibpa, P)
+    Fixed points of each branch's frequency iteration found by the scan (1: unique or not
+    scanned); where > 1 the root returned is the least stable of them.
+fixed_points : list of list of ndarray of complex
+    ``fixed_points[i][k]``: the eigenvalues of all fixed points of that branch, by frequency
+    (empty when ``multiplicity`` is 1).
+scanned : ndarray of bool, shape (n_ibpa, P)
+    The fixed-point scan ran on the branch (see ``scan`` of :func:`turboflutter.flutter.pk`).
+non_unique : bool
+    Some branch has more than one fixed point.
+)doc")
+        .def_property_readonly("ibpa", [](const R& r) { return to_array(r.ibpa); }, "IBPAs [rad]")
+        .def_property_readonly("ibpa_deg", [](const R& r) { return to_array(r.ibpa, kDeg); }, "IBPAs [deg]")
+        .def_property_readonly("n_ibpa", [](const R& r) { return n_ibpa(r); })
+        .def_property_readonly("n_modes", [](const R& r) { return r.n_modes; })
+        .def_property_readonly("n_strips", [](const R& r) { return r.n_strips; })
+        .def_property_readonly("eigenvalues", [roots](const R& r) { return roots(r, [](const Root& q) { return q.eigenvalue; }); })
+        .def_property_readonly("damping_ratio", [roots](const R& r) { return roots(r, [](const Root& q) { return q.damping_ratio; }); })
+        .def_property_readonly("frequency_hz", [roots](const R& r) { return roots(r, [](const Root& q) { return q.frequency_hz; }); })
+        .def_property_readonly("converged", [roots](const R& r) { return roots(r, [](const Root& q) { return q.converged; }); })
+        .def_property_readonly("iterations", [roots](const R& r) { return roots(r, [](const Root& q) { return q.iterations; }); })
+        .def_property_readonly("residual", [roots](const R& r) { return roots(r, [](const Root& q) { return q.residual; }); })
+        .def_property_readonly("start_mode", [roots](const R& r) { return roots(r, [](const Root& q) { return q.start_mode; }); })
+        .def_property_readonly("reduced_frequency", [](const R& r) {
+            return root_vectors<double>(r.roots, n_ibpa(r), r.n_modes, r.n_strips,
+                                        [](const Root& q) -> const Eigen::VectorXd& { return q.reduced_frequency; });
+        })
+        .def_property_readonly("eigenvectors", [](const R& r) {
+            return root_vectors<cd>(r.roots, n_ibpa(r), r.n_modes, r.n_modes,
+                                    [](const Root& q) -> const Eigen::VectorXcd& { return q.eigenvector; });
+        })
+        .def_property_readonly("messages", [](const R& r) { return root_messages(r.roots, n_ibpa(r), r.n_modes); })
+        .def_property_readonly("all_converged", [](const R& r) { return r.converged; })
+        .def_property_readonly("message", [](const R& r) { return r.message; })
+        .def_property_readonly("multiplicity", [roots](const R& r) { return roots(r, [](const Root& q) { return q.multiplicity; }); })
+        .def_property_readonly("scanned", [roots](const R& r) { return roots(r, [](const Root& q) { return q.scanned; }); })
+        .def_property_readonly("fixed_points", [](const R& r) {
+            const py::list flat = root_fixed_points(r.roots);
+            py::list out;
+            for (py::ssize_t i = 0; i < n_ibpa(r); ++i) {
+                py::list row;
+                for (int k = 0; k < r.n_modes; ++k) row.append(flat[static_cast<size_t>(i * r.n_modes + k)]);
+                out.append(row);
+            }
+            return out;
+        })
+        .def_property_readonly("non_unique", [](const R& r) { return r.non_unique; })
+        .def_property_readonly("mass_factor", [](const R& r) -> py::object {
+            if (r.mass_factor.size() == 0) return py::none();
+            return py::cast(r.mass_factor);
+        })
+        .def("__repr__", [](const R& r) {
+            return py::str("PkResult(n_ibpa={}, P={}, M={}, all_converged={})")
+                .format(n_ibpa(r), r.n_modes, r.n_strips, r.converged);
+        });
+}
+
+void bind_boundary_result(py::module_& m) {
+    using C = tf::Crossing;
+    py::class_<C>(m, "Crossing", R"doc(A zero crossing of ``Re s`` (flutter onset when ``direction == +1``), read-only.
+
+Attributes
+----------
+parameter : float
+    Critical parameter value.
+ibpa_deg : float
+    IBPA [deg] (``ibpa``: radians); ``ibpa_index`` its index in the sweep's IBPAs.
+mode : int
+    Tracked mode label (column of the sweep results).
+eigenvalue : complex
+    Root at the critical value (``Re s ~ 0``).
+frequency_hz : float
+direction : int
+    +1: becomes unstable with increasing parameter, -1: becomes stable.
+bracket : tuple of float
+    Final bracket ``(low, high)``.
+iterations : int
+    p-k solves in the refinement.
+converged : bool
+message : str
+)doc")
+        .def_property_readonly("parameter", [](const C& c) { return c.parameter; })
+        .def_property_readonly("ibpa", [](const C& c) { return c.ibpa; })
+        .def_property_readonly("ibpa_deg", [](const C& c) { return c.ibpa * kDeg; })
+        .def_property_readonly("ibpa_index", [](const C& c) { return c.ibpa_index; })
+        .def_property_readonly("mode", [](const C& c) { return c.mode; })
+        .def_property_readonly("eigenvalue", [](const C& c) { return c.eigenvalue; })
+        .def_property_readonly("frequency_hz", [](const C& c) { return c.frequency_hz; })
+        .def_property_readonly("direction", [](const C& c) { return c.direction; })
+        .def_property_readonly("bracket", [](const C& c) { return py::make_tuple(c.bracket_low, c.bracket_high); })
+        .def_property_readonly("iterations", [](const C& c) { return c.iterations; })
+        .def_property_readonly("converged", [](const C& c) { return c.converged; })
+        .def_property_readonly("message", [](const C& c) { return c.message; })
+        .def("__repr__", [](const C& c) {
+            return py::str("Crossing(parameter={}, ibpa_deg={}, mode={}, direction={:+d}, frequency_hz={}, converged={})")
+                .format(c.parameter, c.ibpa * kDeg, c.mode, c.direction, c.frequency_hz, c.converged);
+        });
+
+    using B = tf::BoundaryResult;
+    py::class_<B>(m, "BoundaryResult", R"doc(Sweep result: tracked p-k results and every zero crossing of ``Re s`` (read-only).
+
+Attributes
+----------
+parameter : ndarray
+    Swept values.
+sweep : list of PkResult
+    One per value (modes tracked along the sweep by MAC).
+crossings : list of Crossing
+    Sorted by parameter.
+critical_parameter : float
+    Lowest value at which a root becomes unstable (NaN if none).
+converged : bool
+message : str
+)doc")
+        .def_property_readonly("parameter", [](const B& b) { return to_array(b.parameter); })
+        .def_property_readonly("sweep", [](const B& b) { return b.sweep; })
+        .def_property_readonly("crossings", [](const B& b) { return b.crossings; })
+        .def_property_readonly("critical_parameter", &B::critical_parameter)
+        .def_property_readonly("converged", [](const B& b) { return b.converged; })
+        .def_property_readonly("message", [](const B& b) { return b.message; })
+        .def(
+            "real_part",
+            [](const B& b) {
+                const py::ssize_t n = static_cast<py::ssize_t>(b.sweep.size());
+                const py::ssize_t ni = n ? n_ibpa(b.sweep[0]) : 0, p = n ? b.sweep[0].n_modes : 0;
+                py::array_t<double> a({n, ni, p});
+                auto v = a.mutable_unchecked<3>();
+                for (py::ssize_t j = 0; j < n; ++j)
+                    for (py::ssize_t i = 0; i < ni; ++i)
+                        for (py::ssize_t k = 0; k < p; ++k)
+                            v(j, i, k) = b.sweep[static_cast<size_t>(j)].root(static_cast<int>(i), static_cast<int>(k)).eigenvalue.real();
+                return a;
+            },
+            "``Re s`` as an array of shape (n_values, n_ibpa, P).")
+        .def("__repr__", [](const B& b) {
+            return py::str("BoundaryResult(n_values={}, crossings={}, critical_parameter={}, converged={})")
+                .format(b.parameter.size(), b.crossings.size(), b.critical_parameter(), b.converged);
+        });
+}
+
+void bind_mistuned_result(py::module_& m) {
+    using R = tf::MistunedPkResult;
+    using Root = tf::PkRoot;
+    auto col = [](const R& r, auto get) {
+        auto a = root_array<decltype(get(std::declval<const Root&>()))>(r.roots, 1, static_cast<py::ssize_t>(r.roots.size()), get);
+        return a.attr("reshape")(-1);
+    };
+    py::class_<R>(m, "MistunedPkResult", R"doc(p-k roots of a rotor in individual-blade coordinates (``N*P`` roots by frequency), read-only.
+
+Attributes
+----------
+eigenvalues, damping_ratio, frequency_hz, converged, iterations, residual : ndarray, shape (N*P,)
+reduced_frequency : ndarray, shape (N*P, M)
+eigenvectors : ndarray of complex, shape (N*P, N*P)
+    ``eigenvectors[r]`` is root r's vector, blade-major (entry ``j*P + p``: mode p of blade j).
+messages : list of str
+all_converged : bool
+message : str
+n_blades, n_modes, n_strips : int
+wave : ndarray of int, shape (N*P,)
+    The travelling wave n (IBPA ``360 n / N`` deg) of the tuned root each root's branch started from.
+start_mode : ndarray of int, shape (N*P,)
+    The mode family k of that tuned root.
+ibpa_content : ndarray, shape (N*P, N)
+    Per root, the fraction of its eigenvector's energy in each travelling wave (rows sum to 1).
+least_stable : int
+    Index of the converged root with the least damping ratio (-1: none).
+multiplicity, scanned : ndarray, shape (N*P,)
+    As in :class:`PkResult`, per root.
+fixed_points : list of ndarray of complex
+    Per root, the eigenvalues of all fixed points of its branch (empty when unique).
+non_unique : bool
+    Some branch has more than one fixed point.
+tuned : PkResult
+    The tuned reference p-k (the mean blade) at the N IBPAs.
+collisions : int
+    Branches restarted after ending on another branch's root.
+continuation_steps : int
+    Steps of the mistuning continuation (0: the direct start sufficed).
+)doc")
+        .def_property_readonly("n_blades", [](const R& r) { return r.n_blades; })
+        .def_property_readonly("n_modes", [](const R& r) { return r.n_modes; })
+        .def_property_readonly("n_strips", [](const R& r) { return r.n_strips; })
+        .def_property_readonly("eigenvalues", [col](const R& r) { return col(r, [](const Root& q) { return q.eigenvalue; }); })
+        .def_property_readonly("damping_ratio", [col](const R& r) { return col(r, [](const Root& q) { return q.damping_ratio; }); })
+        .def_property_readonly("frequency_hz", [col](const R& r) { return col(r, [](const Root& q) { return q.frequency_hz; }); })
+        .def_property_readonly("converged", [col](const R& r) { return col(r, [](const Root& q) { return q.converged; }); })
+        .def_property_readonly("iterations", [col](const R& r) { return col(r, [](const Root& q) { return q.iterations; }); })
+        .def_property_readonly("residual", [col](const R& r) { return col(r, [](const Root& q) { return q.residual; }); })
+        .def_property_readonly("reduced_frequency", [](const R& r) {
+            const auto n = static_cast<py::ssize_t>(r.roots.size());
+            return root_vectors<double>(r.roots, 1, n, r.n_strips,
+                                        [](const Root& q) -> const Eigen::VectorXd& { return q.reduced_frequency; })
+                .attr("reshape")(n, r.n_strips);
+        })
+        .def_property_readonly("eigenvectors", [](const R& r) {
+            const auto n = static_cast<py::ssize_t>(r.roots.size());
+            return root_vectors<cd>(r.roots, 1, n, n, [](const Root& q) -> const Eigen::VectorXcd& { return q.eigenvector; })
+                .attr("reshape")(n, n);
+        })
+        .def_property_readonly("messages", [](const R& r) {
+            py::list out;
+            for (const auto& q : r.roots) out.append(q.message);
+            return out;
+        })
+        .def_property_readonly("all_converged", [](const R& r) { return r.converged; })
+        .def_property_readonly("message", [](const R& r) { return r.message; })
+        .def_property_readonly("wave", [](const R& r) {
+            py::array_t<int> a(static_cast<py::ssize_t>(r.wave.size()));
+            auto v = a.mutable_unchecked<1>();
+            for (py::ssize_t i = 0; i < v.shape(0); ++i) v(i) = r.wave[static_cast<size_t>(i)];
+            return a;
+        })
+        .def_property_readonly("start_mode", [col](const R& r) { return col(r, [](const Root& q) { return q.start_mode; }); })
+        .def_property_readonly("ibpa_content", [](const R& r) { return r.ibpa_content; })
+        .def_property_readonly("least_stable", [](const R& r) { return r.least_stable; })
+        .def_property_readonly("multiplicity", [col](const R& r) { return col(r, [](const Root& q) { return q.multiplicity; }); })
+        .def_property_readonly("scanned", [col](const R& r) { return col(r, [](const Root& q) { return q.scanned; }); })
+        .def_property_readonly("fixed_points", [](const R& r) { return root_fixed_points(r.roots); })
+        .def_property_readonly("non_unique", [](const R& r) { return r.non_unique; })
+        .def_property_readonly("tuned", [](const R& r) { return r.tuned; })
+        .def_property_readonly("collisions", [](const R& r) { return r.collisions; })
+        .def_property_readonly("continuation_steps", [](const R& r) { return r.continuation_steps; })
+        .def("__repr__", [](const R& r) {
+            return py::str("MistunedPkResult(N={}, P={}, M={}, all_converged={})")
+                .format(r.n_blades, r.n_modes, r.n_strips, r.converged);
+        });
 }
 
 }  // namespace
@@ -138,6 +397,9 @@ static void bind_flutter_mistuned(py::module_& m);
 
 void bind_flutter(py::module_& m) {
     m.doc() = "p-k flutter eigenvalues of blade rows: structure, strips, p-k, tracking, boundaries (radians).";
+    bind_pk_result(m);
+    bind_boundary_result(m);
+    bind_mistuned_result(m);
 
     py::class_<tf::StructuralModel>(m, "StructuralModel", "Modal M, K, C (P x P); empty damping means C = 0.")
         .def(py::init([](const Eigen::MatrixXd& mass, const Eigen::MatrixXd& stiffness, const Eigen::MatrixXd& damping) {
@@ -273,8 +535,9 @@ void bind_flutter(py::module_& m) {
         "pk",
         [](const tf::BladeModel& model, const std::vector<double>& ibpa, double tol, int max_iter, int threads,
            bool secant, bool track, const std::string& selection, const py::object& aero, int n_points,
-           const std::string& kernel, const py::object& start) {
+           const std::string& kernel, const py::object& start, const std::string& scan, double scan_width) {
             tf::PkOptions o = pk_options(tol, max_iter, threads, secant, track, selection);
+            set_scan(o, scan, scan_width);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
             o.start_aero = turboflutter_py::make_start_aero(aero, n_points, kernel);
             const bool has_start = !start.is_none();
@@ -284,14 +547,14 @@ void bind_flutter(py::module_& m) {
                 py::gil_scoped_release release;
                 r = has_start ? tf::pk(model, ibpa, o, a, w0) : tf::pk(model, ibpa, o, a);
             }
-            return pk_to_dict(r);
+            return r;
         },
         py::arg("model"), py::arg("ibpa"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
         py::arg("secant") = true, py::arg("track") = true, py::arg("selection") = "frequency",
         py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
-        py::arg("start_frequency") = py::none(),
+        py::arg("start_frequency") = py::none(), py::arg("scan") = "resonance", py::arg("scan_width") = 0.03,
         "p-k over the IBPAs (radians), optionally from given start frequencies (rad/s, NaN: the default "
-        "start); returns a dict of numpy arrays (see turboflutter.flutter.pk).");
+        "start); returns a PkResult (see turboflutter.flutter.pk).");
 
     m.def(
         "flutter_boundary",
@@ -321,17 +584,7 @@ void bind_flutter(py::module_& m) {
                 py::gil_scoped_release release;
                 r = tf::flutter_boundary(builder, values, ibpa, o, a);
             }
-            py::dict d;
-            d["parameter"] = r.parameter;
-            py::list sweep, crossings;
-            for (const auto& s : r.sweep) sweep.append(pk_to_dict(s));
-            for (const auto& c : r.crossings) crossings.append(crossing_to_dict(c));
-            d["sweep"] = sweep;
-            d["crossings"] = crossings;
-            d["converged"] = r.converged;
-            d["message"] = r.message;
-            d["critical_parameter"] = r.critical_parameter();
-            return d;
+            return r;
         },
         py::arg("model"), py::arg("parameter"), py::arg("values"), py::arg("ibpa"), py::arg("tol") = 1e-8,
         py::arg("max_iter") = 50, py::arg("secant") = true, py::arg("selection") = "frequency",
@@ -341,32 +594,31 @@ void bind_flutter(py::module_& m) {
     m.def(
         "mistuned_pk",
         [](const std::vector<tf::StructuralModel>& blades, const std::vector<tf::Strip>& strips, double tol,
-           int max_iter, int threads, bool secant, const py::object& aero, int n_points, const std::string& kernel) {
+           int max_iter, int threads, bool secant, const py::object& aero, int n_points, const std::string& kernel,
+           const std::string& scan, double scan_width) {
             tf::MistunedRotor rotor{blades, strips};
-            const tf::PkOptions o = pk_options(tol, max_iter, threads, secant, false, "frequency");
+            tf::PkOptions o = pk_options(tol, max_iter, threads, secant, false, "frequency");
+            set_scan(o, scan, scan_width);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
             tf::MistunedPkResult r;
             {
                 py::gil_scoped_release release;
                 r = tf::mistuned_pk(rotor, o, a);
             }
-            tf::PkResult flat;  // reuse the (n_ibpa = 1, P = N*P) array conversion
-            flat.ibpa = {0.0};
-            flat.n_modes = r.n_blades * r.n_modes;
-            flat.n_strips = r.n_strips;
-            flat.roots = r.roots;
-            flat.converged = r.converged;
-            flat.iterations = r.iterations;
-            flat.residual = r.residual;
-            flat.message = r.message;
-            py::dict d = pk_to_dict(flat);
-            d["n_blades"] = r.n_blades;
-            d["n_modes"] = r.n_modes;
-            return d;
+            return r;
         },
         py::arg("blades"), py::arg("strips"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
-        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto");
+        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
+        py::arg("scan") = "resonance", py::arg("scan_width") = 0.03);
 
+    m.def(
+        "track_sweep",
+        [](std::vector<tf::PkResult> results) {
+            tf::track_sweep(results);
+            return results;
+        },
+        py::arg("results"),
+        "Relabel a sweep of PkResults (same IBPAs and P) so that mode k follows its eigenvector; new results.");
     m.def("mac", &tf::mac, py::arg("a"), py::arg("b"));
     m.def("mac_matrix", &tf::mac_matrix, py::arg("reference"), py::arg("candidates"));
     m.def("assign_max", &tf::assign_max, py::arg("score"));
@@ -375,52 +627,56 @@ void bind_flutter(py::module_& m) {
 
 // Mistuned Monte Carlo and the frozen-frequency rotor matrix (include/turboflutter/flutter/mistuned.hpp).
 static void bind_flutter_mistuned(py::module_& m) {
-    py::class_<tf::MistunedMonteCarloResult>(m, "MistunedMonteCarloResult",
-                                             "Per-sample least stable root of the mistuned p-k (radians).")
-        .def_readonly("least_damping_ratio", &tf::MistunedMonteCarloResult::least_damping_ratio)
-        .def_readonly("mode", &tf::MistunedMonteCarloResult::mode)
-        .def_readonly("ibpa_content", &tf::MistunedMonteCarloResult::ibpa_content)
-        .def_readonly("eigenvalue", &tf::MistunedMonteCarloResult::eigenvalue)
-        .def_readonly("eigenvector", &tf::MistunedMonteCarloResult::eigenvector)
-        .def_readonly("stiffness_mistuning", &tf::MistunedMonteCarloResult::stiffness_mistuning)
-        .def_property_readonly("converged",
-                               [](const tf::MistunedMonteCarloResult& r) {
-                                   std::vector<bool> c(r.converged.begin(), r.converged.end());
-                                   return c;
-                               })
-        .def_readonly("messages", &tf::MistunedMonteCarloResult::messages)
-        .def_property_readonly("roots",
-                               [](const tf::MistunedMonteCarloResult& r) {
-                                   py::list out;
-                                   for (const auto& x : r.roots) {
-                                       py::dict d;
-                                       Eigen::VectorXcd ev(static_cast<Eigen::Index>(x.roots.size()));
-                                       Eigen::VectorXd z(ev.size());
-                                       Eigen::VectorXi mult(ev.size());
-                                       for (size_t i = 0; i < x.roots.size(); ++i) {
-                                           ev(static_cast<Eigen::Index>(i)) = x.roots[i].eigenvalue;
-                                           z(static_cast<Eigen::Index>(i)) = x.roots[i].damping_ratio;
-                                           mult(static_cast<Eigen::Index>(i)) = x.roots[i].multiplicity;
-                                       }
-                                       d["eigenvalues"] = ev;
-                                       d["damping_ratio"] = z;
-                                       d["multiplicity"] = mult;
-                                       d["wave"] = x.wave;
-                                       d["ibpa_content"] = x.ibpa_content;
-                                       d["converged"] = x.converged;
-                                       d["message"] = x.message;
-                                       out.append(d);
-                                   }
-                                   return out;
-                               })
-        .def_readonly("tuned_least_damping_ratio", &tf::MistunedMonteCarloResult::tuned_least_damping_ratio)
-        .def_readonly("tuned_mode", &tf::MistunedMonteCarloResult::tuned_mode)
-        .def_readonly("threads_used", &tf::MistunedMonteCarloResult::threads_used);
+    using R = tf::MistunedMonteCarloResult;
+    py::class_<R>(m, "MistunedMonteCarloResult", R"doc(Per-sample least stable root of the mistuned p-k (read-only).
+
+Attributes
+----------
+least_damping_ratio : ndarray, shape (S,)
+    Least damping ratio over the sample's ``N*P`` roots (NaN: no converged root).
+mode : ndarray of int, shape (S,)
+    Mode family k of that root (-1: none).
+ibpa_content : ndarray, shape (S, N)
+    Its energy fraction per travelling wave (IBPA ``360 n / N`` deg); rows sum to 1.
+eigenvalue : ndarray of complex, shape (S,)
+    Its eigenvalue ``s`` [1/s].
+eigenvector : ndarray of complex, shape (S, N*P)
+    Its eigenvector, blade-major (entry ``j*P + p``: mode p of blade j).
+stiffness_mistuning : ndarray, shape (S, N)
+    The applied ``K_j / K - 1`` (frequency draws converted).
+converged : list of bool
+    Every root of the sample converged.
+messages : list of str
+    Per sample (empty when converged).
+roots : list of MistunedPkResult
+    Every sample's result (empty unless ``keep_roots``).
+tuned_least_damping_ratio : float
+tuned_mode : int
+    The least stable root of the tuned rotor (the zero-spread sample).
+threads_used : int
+)doc")
+        .def_readonly("least_damping_ratio", &R::least_damping_ratio)
+        .def_readonly("mode", &R::mode)
+        .def_readonly("ibpa_content", &R::ibpa_content)
+        .def_readonly("eigenvalue", &R::eigenvalue)
+        .def_readonly("eigenvector", &R::eigenvector)
+        .def_readonly("stiffness_mistuning", &R::stiffness_mistuning)
+        .def_property_readonly("converged", [](const R& r) { return std::vector<bool>(r.converged.begin(), r.converged.end()); })
+        .def_readonly("messages", &R::messages)
+        .def_readonly("roots", &R::roots)
+        .def_readonly("tuned_least_damping_ratio", &R::tuned_least_damping_ratio)
+        .def_readonly("tuned_mode", &R::tuned_mode)
+        .def_readonly("threads_used", &R::threads_used)
+        .def("__repr__", [](const R& r) {
+            return py::str("MistunedMonteCarloResult(samples={}, N={}, tuned_least_damping_ratio={})")
+                .format(r.least_damping_ratio.size(), r.stiffness_mistuning.cols(), r.tuned_least_damping_ratio);
+        });
     m.def(
         "mistuned_monte_carlo",
         [](const tf::BladeModel& model, int n_blades, double frequency_std, double stiffness_std, int samples,
            std::uint64_t seed, int threads, bool keep_roots, const Eigen::MatrixXd& stiffness_mistuning, double tol,
-           int max_iter, bool secant, const py::object& aero, int n_points, const std::string& kernel) {
+           int max_iter, bool secant, const py::object& aero, int n_points, const std::string& kernel,
+           const std::string& scan, double scan_width) {
             tf::MistunedMonteCarloParams p;
             p.blade = model;
             p.n_blades = n_blades;
@@ -432,6 +688,7 @@ static void bind_flutter_mistuned(py::module_& m) {
             p.keep_roots = keep_roots;
             p.stiffness_mistuning = stiffness_mistuning;
             p.options = pk_options(tol, max_iter, 1, secant, false, "frequency");
+            set_scan(p.options, scan, scan_width);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
             py::gil_scoped_release release;
             return tf::mistuned_monte_carlo(p, a);
@@ -439,7 +696,8 @@ static void bind_flutter_mistuned(py::module_& m) {
         py::arg("model"), py::arg("n_blades"), py::arg("frequency_std") = 0.0, py::arg("stiffness_std") = 0.0,
         py::arg("samples") = 100, py::arg("seed") = 0, py::arg("threads") = 1, py::arg("keep_roots") = false,
         py::arg("stiffness_mistuning") = Eigen::MatrixXd(), py::arg("tol") = 1e-8, py::arg("max_iter") = 50,
-        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto");
+        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
+        py::arg("scan") = "resonance", py::arg("scan_width") = 0.03);
     m.def(
         "rotor_aero_matrix",
         [](const tf::BladeModel& model, int n_blades, double omega, const py::object& aero, int n_points,
@@ -451,4 +709,6 @@ static void bind_flutter_mistuned(py::module_& m) {
         py::arg("model"), py::arg("n_blades"), py::arg("omega"), py::arg("aero") = py::none(), py::arg("n_points") = 0,
         py::arg("kernel") = "auto", py::arg("threads") = 1);
     m.def("frequency_to_stiffness_mistuning", &tf::frequency_to_stiffness_mistuning, py::arg("delta"));
+    m.def("measured_frequency_mistuning", &tf::measured_frequency_mistuning, py::arg("model"),
+          py::arg("blade_frequency_hz"), py::arg("frequency_mode") = 0);
 }

@@ -13,7 +13,7 @@ Examples
 (5, 5)
 """
 
-from ._core import __version__, have_suitesparse
+from ._core import InvalidArgument, __version__, have_suitesparse
 from . import cascade, energy, flutter, identification, rotor, statespace  # noqa: F401  (tf.energy.*, ...)
 from . import case  # noqa: F401,E402  (case files: tf.case.load, ...; imports xarray only to run)
 from .cascade import (
@@ -25,6 +25,7 @@ from .cascade import (
 )
 from .energy import aerodynamic_damping, work_per_cycle
 from . import fe  # noqa: F401,E402  (tf.fe: FE mode shapes -> strip plunge and pitch)
+from . import forced  # noqa: F401,E402  (tf.forced: forced response, mistuning amplification)
 
 __all__ = [
     "__version__",
@@ -32,11 +33,13 @@ __all__ = [
     "case",
     "energy",
     "fe",
+    "forced",
     "flutter",
     "identification",
     "rotor",
     "statespace",
     "have_suitesparse",
+    "InvalidArgument",
     "CascadeResult",
     "aero_matrix",
     "linsub",

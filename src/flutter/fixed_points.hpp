@@ -1,5 +1,5 @@
 #pragma once
-// Private: the fixed-point scan of a p-k branch (docs/mistuning.md, "Non-unique roots") and the
+// Private: the fixed-point scan of a p-k branch (docs/flutter.md, "Non-unique p-k roots") and the
 // acoustic-resonance frequencies that trigger it.  Used by pk.cpp and mistuned.cpp.
 
 #include "turboflutter/flutter/pk.hpp"

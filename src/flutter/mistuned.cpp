@@ -29,7 +29,7 @@ using ::turboflutter::detail::kPi;
 
 // Chebyshev nodes of the second kind per table interval, and the accuracy asked of the interpolant
 // of the 5 even nodes at the 4 odd ones (relative to the block's size): the 9-node interpolant's
-// error is then of the order of its square (docs/mistuning.md)
+// error is then of the order of its square (docs/flutter.md, "Mistuned rotors")
 constexpr int kTableNodes = 9;
 constexpr double kTableCheck = 1e-5;
 // a (strip, wave) pair whose table is not trusted (resonance inside the interval, failed check) is
@@ -488,7 +488,7 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref);
     // still a branch lost or two on one root: continuation in the mistuning, M, K, C = R0 + t (R - R0)
     // from the tuned reference R0 (t = 0) to the rotor (t = 1) in 4 equal steps, each step's roots the
-    // next step's starts, then the restarts again; kept if it leaves fewer problems (docs/mistuning.md)
+    // next step's starts, then the restarts again; kept if it leaves fewer problems (docs/flutter.md, "Mistuned rotors")
     if (n_problems(br) > 0) {
         const RotorMatrices m0 = assemble(tuned_rotor(BladeModel{ref.blade, rotor.strips}, nb));
         const int steps = 4;
@@ -694,21 +694,27 @@ MistunedRotor frequency_mistuned_rotor(const BladeModel& blade, const std::vecto
     return stiffness_mistuned_rotor(blade, eps);
 }
 
-MistunedRotor measured_frequency_rotor(const BladeModel& blade, const std::vector<double>& f_hz, int mode) {
+std::vector<double> measured_frequency_mistuning(const BladeModel& blade, const std::vector<double>& f_hz,
+                                                 int frequency_mode) {
     blade.validate();
-    require(mode >= 0 && mode < blade.n_modes(), "mode", "in [0, P - 1]", mode);
+    require(frequency_mode >= 0 && frequency_mode < blade.n_modes(), "frequency_mode", "in [0, P - 1]",
+            frequency_mode);
     require(!f_hz.empty(), "blade_frequency_hz.size", ">= 1 (one entry per blade)", 0.0);
     Eigen::VectorXcd s0;
     Eigen::MatrixXcd v;
     structural_roots(blade.structure, s0, v);
-    const double f0 = s0(mode).imag() / (2.0 * kPi);
+    const double f0 = s0(frequency_mode).imag() / (2.0 * kPi);
     std::vector<double> delta(f_hz.size());
     for (size_t j = 0; j < f_hz.size(); ++j) {
         require(std::isfinite(f_hz[j]) && f_hz[j] > 0, "blade_frequency_hz[" + std::to_string(j) + "]", "> 0 [Hz]",
                 f_hz[j]);
         delta[j] = f_hz[j] / f0 - 1.0;
     }
-    return frequency_mistuned_rotor(blade, delta);
+    return delta;
+}
+
+MistunedRotor measured_frequency_rotor(const BladeModel& blade, const std::vector<double>& f_hz, int frequency_mode) {
+    return frequency_mistuned_rotor(blade, measured_frequency_mistuning(blade, f_hz, frequency_mode));
 }
 
 MistunedPkResult mistuned_pk(const MistunedRotor& rotor, const PkOptions& options, const AeroProvider& aero_in) {

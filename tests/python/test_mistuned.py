@@ -1,11 +1,14 @@
 """Mistuned rotors from Python: the Monte Carlo of mistuned p-k, frequency and measured mistuning,
 the frozen-frequency whole-rotor aerodynamic matrix."""
+import pathlib
+
 import numpy as np
 import pytest
 
 import turboflutter as tf
 
 fl = tf.flutter
+CASES = pathlib.Path(__file__).resolve().parents[2] / "examples" / "cases"
 
 
 def model():
@@ -41,7 +44,10 @@ def test_monte_carlo_zero_spread_is_tuned_and_threads_do_not_matter():
     # explicit patterns
     g = fl.mistuned_monte_carlo(m, n, stiffness_mistuning=a.stiffness_mistuning[1:3], aero=synthetic, keep_roots=True)
     assert g.least_damping_ratio == pytest.approx(a.least_damping_ratio[1:3], rel=1e-9)
-    assert len(g.roots) == 2 and g.roots[0]["eigenvalues"].shape == (2 * n,)
+    assert len(g.roots) == 2 and g.roots[0].eigenvalues.shape == (2 * n,)
+    assert [x.damping_ratio.min() for x in g.roots] == pytest.approx(g.least_damping_ratio, rel=1e-12)
+    v = g.roots[1].eigenvectors[g.roots[1].least_stable]
+    assert abs(np.vdot(v, g.eigenvector[1])) == pytest.approx(np.linalg.norm(v) * np.linalg.norm(g.eigenvector[1]))
     with pytest.raises(ValueError, match="frequency_std"):
         fl.mistuned_monte_carlo(m, n, frequency_std=0.5, samples=2, aero=synthetic)
     with pytest.raises(ValueError, match="stiffness_mistuning"):
@@ -77,3 +83,55 @@ def test_rotor_aero_matrix_travelling_waves():
             np.testing.assert_allclose(L @ x, np.kron(ph, A[:, c]), rtol=1e-12, atol=1e-12 * np.abs(A).max())
     with pytest.raises(ValueError, match="omega"):
         fl.rotor_aero_matrix(m, n, -1.0)
+
+
+def frozen_root(m, w, ibpa_deg, mode):
+    """Root ``mode`` (by frequency) of s^2 M + s (C - Im A / w) + (K - Re A) at the frozen w, composed
+    here from generalized_aero_force (a companion matrix, not the library's state matrix)."""
+    a = fl.generalized_aero_force(m, w, ibpa_deg)
+    p = m.n_modes
+    mi = np.linalg.inv(m.mass)
+    c = np.zeros((2 * p, 2 * p), dtype=complex)
+    c[:p, p:] = np.eye(p)
+    c[p:, :p] = -mi @ (m.stiffness - a.real)
+    c[p:, p:] = -mi @ (-a.imag / w)
+    ev = np.linalg.eigvals(c)
+    up = ev[ev.imag > 0]
+    return up[np.argsort(up.imag)][mode]
+
+
+def test_table61_branch_with_three_fixed_points_is_flagged_and_every_one_is_a_fixed_point():
+    # the Table 6.1 rotor's bending branch at IBPA 75 deg crosses a strip's acoustic resonance
+    m = tf.case.load(CASES / "compressor_rotor.toml").model()
+    r = fl.pk(m, [75.0])
+    assert r.non_unique
+    assert r.multiplicity[0, 0] == 3 and r.scanned[0, 0]
+    fp = r.fixed_points[0][0]
+    assert fp.shape == (3,)
+    assert np.all(np.diff(fp.imag) > 0)
+    for s in fp:  # each is the frozen root of the bending mode at its own frequency
+        assert abs(frozen_root(m, s.imag, 75.0, 0) - s) < 1e-6 * abs(s)
+    assert r.damping_ratio[0, 0] == pytest.approx(np.min(-fp.real / np.abs(fp)), rel=1e-6)
+    assert r.multiplicity[0, 1] == 1 and len(r.fixed_points[0][1]) == 0
+    off = fl.pk(m, [75.0], scan="off")
+    assert not off.non_unique and off.multiplicity[0, 0] == 1 and not off.scanned[0, 0]
+    with pytest.raises(ValueError, match="scan"):
+        fl.pk(m, [75.0], scan="sometimes")
+    with pytest.raises(ValueError, match="scan_width"):
+        fl.pk(m, [75.0], scan_width=0.7)
+
+
+def test_tuned_mistuned_pk_returns_each_pk_root_once():
+    m, n = model(), 5
+    t = fl.pk(m, ibpa_deg=360.0 * np.arange(n) / n, aero=synthetic, track=False)
+    r = fl.mistuned_pk(m, n_blades=n, aero=synthetic)
+    assert r.all_converged and r.collisions == 0
+    labels = set(zip(r.wave.tolist(), r.start_mode.tolist()))
+    assert len(labels) == n * m.n_modes
+    for i in range(n * m.n_modes):
+        w, k = r.wave[i], r.start_mode[i]
+        assert r.eigenvalues[i] == pytest.approx(t.eigenvalues[w, k], rel=1e-8)
+        assert r.ibpa_content[i, w] == pytest.approx(1.0, abs=1e-9)
+    assert np.sort_complex(r.eigenvalues) == pytest.approx(np.sort_complex(t.eigenvalues.ravel()), rel=1e-8)
+    assert r.least_stable == int(np.argmin(r.damping_ratio))
+    assert r.tuned.n_ibpa == n and not r.non_unique and np.all(r.multiplicity == 1)

@@ -2,7 +2,7 @@
 /// \file mistuned.hpp
 /// p-k of a (mistuned) rotor in individual-blade coordinates (theory eq. 2.31-2.35 with the p-k
 /// iteration of eq. 6.7-6.12), its Monte Carlo over random mistuning, and the frozen-frequency
-/// whole-rotor aerodynamic matrix.  Method, accuracy and cost: docs/mistuning.md.
+/// whole-rotor aerodynamic matrix.  Method, accuracy and cost: docs/flutter.md ("Mistuned rotors").
 ///
 /// N blades share the strips (aerodynamics of the tuned cascade) but each has its own modal
 /// M_j, K_j, C_j (P modes, same mode shapes).  Coordinates are blade-major (entry j*P + p is
@@ -58,11 +58,15 @@ MistunedRotor stiffness_mistuned_rotor(const BladeModel& blade, const std::vecto
 /// Frequency-mistuned rotor: every blade-alone frequency of blade j is (1 + delta_j) times the
 /// nominal one (delta_j > -1), i.e. K_j = (1 + delta_j)^2 K (frequency_to_stiffness_mistuning).
 MistunedRotor frequency_mistuned_rotor(const BladeModel& blade, const std::vector<double>& delta);
-/// Rotor from measured blade-alone frequencies (e.g. a ping test), one per blade [Hz] of the
-/// blade's structural mode `mode` (0-based, by frequency): delta_j = f_j / f_mode - 1 with f_mode
-/// the nominal blade's structural frequency of that mode, then frequency_mistuned_rotor.
+/// Frequency mistuning from measured blade-alone frequencies (e.g. a ping test), one per blade
+/// [Hz] of the blade's structural mode `frequency_mode` (0-based, by frequency):
+/// delta_j = f_j / f_mode - 1 with f_mode the nominal blade's structural frequency of that mode.
+std::vector<double> measured_frequency_mistuning(const BladeModel& blade, const std::vector<double>& blade_frequency_hz,
+                                                 int frequency_mode = 0);
+/// Rotor from measured blade-alone frequencies: frequency_mistuned_rotor of
+/// measured_frequency_mistuning.
 MistunedRotor measured_frequency_rotor(const BladeModel& blade, const std::vector<double>& blade_frequency_hz,
-                                       int mode = 0);
+                                       int frequency_mode = 0);
 /// Stiffness mistuning epsilon = (1 + delta)^2 - 1 that scales every natural frequency of a
 /// blade by 1 + delta (mass unchanged); delta > -1.
 double frequency_to_stiffness_mistuning(double delta);

@@ -72,7 +72,7 @@ enum class RootSelection {
     Mac,        ///< root assigned to structural mode k by one-to-one mass-weighted MAC
 };
 
-/// Which converged branches get the fixed-point scan (docs/mistuning.md, "Non-unique roots").
+/// Which converged branches get the fixed-point scan (docs/flutter.md, "Non-unique p-k roots").
 enum class FixedPointScan {
     Off,        ///< none
     Resonance,  ///< those with an acoustic resonance of some strip inside the scan bracket (default)

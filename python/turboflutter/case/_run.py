@@ -3,7 +3,8 @@ NumPy arrays and strings, picklable) are assembled into one ``xarray.Dataset``.
 
 Chunks: "pk" - one per nodal-diameter group (one group unless the modes are disk-coupled);
 "boundary" - one per group (the library's flutter_boundary over that group's IBPAs and the sweep's
-valid points); "mistuned" - blocks of Monte-Carlo samples.  A chunk that raises is recorded as
+valid points); "mistuned" - blocks of Monte-Carlo samples (one tf.flutter.mistuned_monte_carlo of
+explicit patterns per block).  A chunk that raises is recorded as
 failed points with its message; the other chunks are unaffected.  Results do not depend on the
 order in which chunks run or on where they run.
 """
@@ -18,7 +19,7 @@ from typing import Callable, List, Optional, Tuple
 
 import numpy as np
 
-from . import _spec
+from . import _forced, _spec
 
 MAX_LISTED = 10  # failed points listed one per line; beyond, an aggregated count
 
@@ -37,6 +38,8 @@ def chunks(case, samples_per_chunk: int = 1) -> List[Chunk]:
     """The tasks of a run of ``case``, in a fixed order."""
     spec = case.spec
     kind = spec.analysis["type"]
+    if kind == "forced":
+        return [Chunk(kind, None, ())]
     if kind == "mistuned":
         n = int(spec.analysis["samples"])
         return [Chunk(kind, None, tuple(range(i, min(n, i + samples_per_chunk))))
@@ -85,11 +88,13 @@ def run_chunk(case, chunk: Chunk, threads: int = 1, tick: Optional[Callable[[int
             out = dict(_roots(r), error="")
         elif chunk.kind == "boundary":
             out = _boundary_chunk(spec, chunk, threads, tick)
+        elif chunk.kind == "forced":
+            out = _forced.run_chunk(spec, threads)
         else:
             out = _mistuned_chunk(spec, chunk, threads, tick)
     except (ValueError, RuntimeError, ArithmeticError) as e:  # recorded, the other chunks go on
         out = dict(error=_one_line(e))
-    if tick is not None and chunk.kind == "pk":
+    if tick is not None and chunk.kind in ("pk", "forced"):
         tick(1)
     return out
 
@@ -226,9 +231,15 @@ def progress_bar(progress, total, desc):
     show = progress if progress is not None else (hasattr(sys.stderr, "isatty") and sys.stderr.isatty())
     if not show:
         return None
+    import shutil
+
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=desc, unit="pt", file=sys.stderr, leave=False, dynamic_ncols=True)
+    # the size from the terminal, else $COLUMNS/$LINES, else 80 x 24 (a pseudo-terminal may report
+    # 0 x 0, for which tqdm would print nothing)
+    size = shutil.get_terminal_size(fallback=(80, 24))
+    return tqdm(total=total, desc=desc, unit="pt", file=sys.stderr, leave=False, ncols=max(40, size.columns),
+                nrows=max(2, size.lines))
 
 
 def work_units(case, tasks) -> int:
@@ -237,11 +248,19 @@ def work_units(case, tasks) -> int:
         return len(tasks) * spec.values.size
     if spec.analysis["type"] == "mistuned":
         return int(spec.analysis["samples"])
-    return len(tasks)
+    return len(tasks)  # pk: one per group; forced: one
+
+
+def local_samples_per_chunk(case) -> int:
+    """Samples per "mistuned" chunk of a local run: about 50 chunks (the progress steps), each one
+    Monte Carlo whose tuned reference p-k and aerodynamic tables serve all its samples."""
+    if case.spec.analysis["type"] != "mistuned":
+        return 1
+    return max(1, math.ceil(int(case.spec.analysis["samples"]) / 50))
 
 
 def run_local(case, threads=1, progress=None):
-    tasks = chunks(case)
+    tasks = chunks(case, samples_per_chunk=local_samples_per_chunk(case))
     bar = progress_bar(progress, work_units(case, tasks), f"{case.spec.analysis['type']}")
     tick = bar.update if bar is not None else None
     try:
@@ -304,6 +323,8 @@ def assemble(case, tasks: List[Chunk], slices: List[dict], run_opts: dict):
     attrs = _attrs(case, run_opts)
     if kind == "mistuned":
         return _assemble_mistuned(spec, tasks, slices, attrs)
+    if kind == "forced":
+        return _forced.assemble(spec, slices, attrs)
     n_ib, m = spec.ibpa_deg.size, spec.n_strips
     p = max(s.n_modes for s in spec.structure.values())
     coords = {"ibpa_deg": ("ibpa_deg", spec.ibpa_deg, {"units": "deg", "long_name": "inter-blade phase angle"}),

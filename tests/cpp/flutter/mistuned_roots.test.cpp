@@ -276,7 +276,7 @@ TEST_CASE("frequency mistuning: blade-alone frequencies scale by 1 + delta; meas
     std::sort(want.begin(), want.end());
     for (int i = 0; i < 3; ++i) CHECK(got[static_cast<size_t>(i)] == Approx(want[static_cast<size_t>(i)]).epsilon(1e-10));
     REQUIRE_THROWS_WITH(measured_frequency_rotor(blade, {f0, -1.0}, 0), Catch::Contains("blade_frequency_hz[1]"));
-    REQUIRE_THROWS_WITH(measured_frequency_rotor(blade, {f0}, 2), Catch::Contains("mode"));
+    REQUIRE_THROWS_WITH(measured_frequency_rotor(blade, {f0}, 2), Catch::Contains("frequency_mode"));
 }
 
 TEST_CASE("rotor_aero_matrix: each travelling wave is an eigenvector with A_n; frozen Monte Carlo equals the "
