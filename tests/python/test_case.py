@@ -398,7 +398,8 @@ def test_mistuned_samples_are_seeded_and_equal_mistuned_pk():
                              density=1.2, rpm=6000.0, mode_shapes=shapes, pitch_axis=0.5)
     m, k, _ = fl.modal_structure([0.05, 2e-5], [300.0, 900.0])
     r = fl.mistuned_pk(fl.BladeModel(m, k, strips), stiffness_mistuning=eps, aero="theodorsen")
-    assert ds.damping_ratio.values[1] == np.min(r.damping_ratio)
+    # the case runs a Monte Carlo (tables over the samples' frequency range): equal to the tables' accuracy
+    assert ds.damping_ratio.values[1] == pytest.approx(np.min(r.damping_ratio), rel=1e-9)
     np.testing.assert_allclose(ds.ibpa_content.values.sum(axis=1), 1.0, rtol=1e-12)
     ds2 = c.run(progress=False, threads=2)
     np.testing.assert_array_equal(ds.damping_ratio.values, ds2.damping_ratio.values)
