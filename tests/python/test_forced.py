@@ -135,6 +135,16 @@ def test_mistuned_solution_satisfies_the_assembled_equations():
         np.testing.assert_allclose(q, np.linalg.solve(z, rhs), rtol=1e-9, atol=1e-12 * np.abs(q).max())
 
 
+@pytest.mark.skipif(tf.forced.sparse_available(), reason="built with SuiteSparse")
+def test_without_suitesparse_sparse_is_refused_and_auto_is_dense():
+    n = 10
+    b = blade(gap_chord=0.8, stagger_deg=17.0, mach=0.4, zeta=0.001)
+    kw = dict(ibpa_deg=108.0, stiffness_mistuning=0.02 * np.sin(np.arange(n)), coupling_neighbours=1, **EXC)
+    with pytest.raises(ValueError, match="solver='sparse'.*SuiteSparse"):
+        tf.forced.response(b, [150.0], n, solver="sparse", **kw)
+    assert tf.forced.response(b, [150.0], n, **kw).solver_used == "dense"
+
+
 @pytest.mark.skipif(not tf.forced.sparse_available(), reason="built without SuiteSparse")
 def test_dense_and_sparse_agree_and_the_dropped_coupling_is_reported():
     n = 10
@@ -232,6 +242,15 @@ def test_invalid_input_names_the_parameter():
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, coupling_neighbours=-2)
     with pytest.raises(ValueError, match="threads"):
         tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, threads=0)
+    with pytest.raises(ValueError, match="excitation.*too large"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1e308)
+    with pytest.raises(ValueError, match="excitation.*too large"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1e308, stiffness_mistuning=np.zeros(6),
+                           coupling_neighbours=1)
+    with pytest.raises(ValueError, match=r"aero_samples.*\[4, 256\]"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, aero_samples=3)
+    with pytest.raises(ValueError, match="kernel"):
+        tf.forced.response(b, f, 6, ibpa_deg=60.0, vorticity=1.0, kernel=3)
     with pytest.raises(ValueError, match="engine_order"):
         tf.forced.response(b, f, 6, engine_order=0, vorticity=1.0)
     with pytest.raises(ValueError, match="model"):
@@ -271,14 +290,31 @@ def test_plots_write_pngs_and_reject_bad_arguments(tmp_path):
                                        path=tmp_path / "h.png")
     bound = [ln.get_xdata()[0] for ln in fig.axes[0].lines if "Whitehead" in ln.get_label()]
     assert bound == [pytest.approx((1 + np.sqrt(n)) / 2)]
+    assert fig.axes[0].get_xlim()[1] > bound[0]
+    bars = fig.axes[0].patches  # every sample counted once per row
+    assert sum(b.get_height() for b in bars) == 6
+    assert max(b.get_width() for b in bars) == pytest.approx(0.9 / 20)  # bins over the samples' range 1.0-1.9
+    with pytest.raises(ValueError, match="bins"):
+        plot.amplification_histogram([1.0, 1.1], n, bins=0)
     with pytest.raises(ValueError, match="labels"):
         plot.amplification_histogram([[1.0, 1.1]], n, labels=["a", "b"])
     with pytest.raises(ValueError, match="n_blades"):
         plot.amplification_histogram([1.0, 1.1], 0)
+    # the mode line f = 80 + (rpm - 1000) / 400 meets the EO 2 line f = rpm / 30 at rpm = 77.5 / (1/30 - 1/400)
+    rpm_x = 77.5 / (1.0 / 30.0 - 1.0 / 400.0)
+    x = tf.forced.Crossing(mode=0, engine_order=2, nodal_diameter=2, ibpa_deg=120.0, rpm=rpm_x,
+                           frequency_hz=2 * rpm_x / 60, converged=True, eigenvalue=complex(-3.0, 2 * np.pi * 80.6),
+                           damping_ratio=0.006, has_response=False, peak_amplitude=np.nan,
+                           peak_frequency_hz=np.nan, message="")
     camp = tf.forced.CampbellResult(rpm=np.array([1000.0, 5000.0]), frequency_hz=np.array([[80.0], [90.0]]),
-                                    engine_orders=[2], n_blades=n, rotation=1, crossings=[])
+                                    engine_orders=[2], n_blades=n, rotation=1, crossings=[x])
     fig = plot.campbell_diagram(camp, path=tmp_path / "c.png")
-    np.testing.assert_allclose(fig.axes[0].lines[1].get_ydata(), 2 * camp.rpm / 60)  # the EO 2 line
+    lines = fig.axes[0].lines
+    np.testing.assert_allclose(lines[1].get_ydata(), 2 * camp.rpm / 60)  # the EO 2 line
+    (marker,) = [ln for ln in lines if ln.get_label() == "crossing"]
+    np.testing.assert_allclose([marker.get_xdata()[0], marker.get_ydata()[0]],
+                               [rpm_x, 80.0 + (rpm_x - 1000.0) / 400.0])
+    assert any("0.60%" in t.get_text() for t in fig.axes[0].texts)  # its damping ratio
 
 
 # --- case files: [analysis] type = "forced" -------------------------------------------------------
@@ -371,3 +407,54 @@ def test_case_file_forced_analysis_equals_the_library_call(tmp_path):
     assert np.all(np.isnan(bad.amplitude.values))
     files = write_all(bad, tmp_path / "bad")
     assert "FAILED POINTS" in (tmp_path / "bad" / "flutter_summary.txt").read_text()
+
+
+def test_interpolated_sweep_aerodynamics_agree_with_exact_solves():
+    # 45 deg on this cascade: the r = 0 acoustic waves cut on inside 200-600 Hz (about 391 Hz)
+    b = blade(stagger_deg=np.rad2deg(0.4))
+    f = np.linspace(200.0, 600.0, 300)
+    kw = dict(ibpa_deg=45.0, vorticity=0.5 + 0.2j, pressure_downstream=-20.0 + 5.0j)
+    e = tf.forced.response(b, f, 8, aero_samples=0, **kw)
+    a = tf.forced.response(b, f, 8, **kw)
+    assert e.aero_samples == 0 and e.cascade_solves == f.size
+    assert a.aero_samples == 16 and a.aero_interpolation_error <= 1e-9
+    assert a.cascade_solves < e.cascade_solves
+    scale = np.abs(e.modal_amplitude).max()
+    assert np.abs(a.modal_amplitude - e.modal_amplitude).max() <= 1e-7 * scale
+
+
+HOSTILE = [None, True, "1", 1 + 2j, np.nan, np.inf, -np.inf, 1e308, 5e-324, 2**40, 2**70, 2.5, -3, 0, [],
+           np.zeros((2, 2)), object(), [np.nan] * 6, np.full(6, 1e308)]
+
+
+def test_hostile_arguments_raise_value_or_type_errors_or_give_finite_results():
+    """Each argument of response / amplification_monte_carlo replaced by a hostile value: a
+    TypeError or ValueError with a message, or a result with finite amplitudes; never another
+    exception (RuntimeError, SystemError), NaN or inf."""
+    b = blade()
+    cases = [
+        (tf.forced.response, dict(model=b, frequency_hz=[140.0, 150.0], n_blades=6, ibpa_deg=60.0, vorticity=1.0,
+                                  pressure_upstream=None, pressure_downstream=None, stiffness_mistuning=None,
+                                  coupling_neighbours=None, solver="auto", threads=1, mass_mistuning=None,
+                                  damping_mistuning=None, rotation=None, check_stability=True, n_points=None,
+                                  kernel="auto", aero_samples=None, interpolation_tol=1e-9),
+         lambda r: r.modal_amplitude),
+        (tf.forced.amplification_monte_carlo, dict(model=b, frequency_hz=[140.0, 150.0], n_blades=6, std_dev=[0.01],
+                                                   ibpa_deg=60.0, vorticity=1.0, n_samples=2, seed=1,
+                                                   distribution="normal", threads=1, coupling_neighbours=None,
+                                                   solver="auto"),
+         lambda r: r.amplification),
+    ]
+    for fn, valid, values in cases:
+        for name in list(valid) + ["engine_order"]:
+            for h in HOSTILE:
+                kw = dict(valid)
+                kw[name] = h
+                if name == "engine_order" and h is not None:
+                    kw.pop("ibpa_deg")
+                try:
+                    out = fn(**kw)
+                except (TypeError, ValueError) as e:
+                    assert str(e), (fn.__name__, name, h)
+                    continue
+                assert np.all(np.isfinite(values(out))), (fn.__name__, name, repr(h))
