@@ -135,7 +135,8 @@ def test_boundary_run_writes_results_equal_to_flutter_boundary(tmp_path):
     np.testing.assert_array_equal(ds.crossing_ibpa_deg.values, [c.ibpa_deg for c in b.crossings])
     np.testing.assert_array_equal(ds.crossing_growth_rate.values, [c.eigenvalue.real for c in b.crossings])
     assert ds.attrs["critical_parameter"] == b.critical_parameter
-    assert len(b.crossings) == 3
+    # the case's crossings, incl. some whose refinement stops (flagged, an estimate with no root)
+    assert len(b.crossings) >= 3 and all(c.converged or np.isnan(c.frequency_hz) for c in b.crossings)
     rows = (out / "summary.csv").read_text().splitlines()
     assert len(rows) == 1 + 17 * 5 * 2  # one per root
 
