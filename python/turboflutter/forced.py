@@ -524,7 +524,9 @@ class Crossing:
     damping_ratio : float
     has_response : bool
     peak_amplitude, peak_frequency_hz : float
-        Tuned resonant response (NaN without an excitation).
+        Tuned resonant response: largest ``|q|`` of modal coordinate ``mode`` over a band around
+        the root's frequency, and where (NaN without an excitation).  It is the crossing mode's
+        own amplitude when the structure is diagonal in the model's coordinates.
     message : str
     """
 

@@ -40,7 +40,9 @@ struct Crossing {
     std::complex<double> eigenvalue{NAN, NAN};  ///< p-k root of the mode at that speed and IBPA [1/s]
     double damping_ratio = NAN;      ///< -Re s / |s| (aerodynamic plus structural)
     bool has_response = false;       ///< an excitation was given and the response solved
-    double peak_amplitude = NAN;     ///< max |q_mode| over the resonant sweep (tuned)
+    /// max |q_mode| over the resonant sweep (tuned): coordinate `mode` of the model, the crossing
+    /// mode's own amplitude when the structure is diagonal in the model's coordinates
+    double peak_amplitude = NAN;
     double peak_frequency_hz = NAN;
     std::string message;             ///< why something is missing (empty when all is there)
 };
