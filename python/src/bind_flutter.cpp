@@ -59,6 +59,31 @@ tf::PkOptions pk_options(double tol, int max_iter, int threads, bool secant, boo
     return o;
 }
 
+// PkOptions::scan from its Python name, and its bracket half-width
+void set_scan(tf::PkOptions& o, const std::string& scan, double scan_width) {
+    if (scan == "resonance")
+        o.scan = tf::FixedPointScan::Resonance;
+    else if (scan == "always")
+        o.scan = tf::FixedPointScan::Always;
+    else if (scan == "off")
+        o.scan = tf::FixedPointScan::Off;
+    else
+        throw turboflutter::InvalidArgument("scan must be 'resonance', 'always' or 'off', got '" + scan + "'");
+    o.scan_width = scan_width;
+}
+
+// Per root: the eigenvalues of its branch's fixed points (empty list when unique or not scanned).
+py::list root_fixed_points(const std::vector<tf::PkRoot>& roots) {
+    py::list out;
+    for (const auto& q : roots) {
+        py::array_t<cd> a(static_cast<py::ssize_t>(q.fixed_points.size()));
+        auto v = a.mutable_unchecked<1>();
+        for (py::ssize_t i = 0; i < v.shape(0); ++i) v(i) = q.fixed_points[static_cast<size_t>(i)];
+        out.append(a);
+    }
+    return out;
+}
+
 constexpr double kDeg = 57.29577951308232;  // degrees per radian
 
 // Per-root arrays of a set of roots laid out (rows x cols): a(i, k) = get(root(i, k)).
@@ -137,6 +162,16 @@ mass_factor : ndarray, shape (P, P), or None
     Upper Cholesky factor ``L^T`` of the modal mass ``M = L L^T``: mode tracking compares
     eigenvectors by the mass-weighted MAC (the plain MAC of ``L^T a`` and ``L^T b``), which
     does not depend on how the modal coordinates are scaled.  None: the plain MAC.
+multiplicity : ndarray of int, shape (n_ibpa, P)
+    Fixed points of each branch's frequency iteration found by the scan (1: unique or not
+    scanned); where > 1 the root returned is the least stable of them.
+fixed_points : list of list of ndarray of complex
+    ``fixed_points[i][k]``: the eigenvalues of all fixed points of that branch, by frequency
+    (empty when ``multiplicity`` is 1).
+scanned : ndarray of bool, shape (n_ibpa, P)
+    The fixed-point scan ran on the branch (see ``scan`` of :func:`turboflutter.flutter.pk`).
+non_unique : bool
+    Some branch has more than one fixed point.
 )doc")
         .def_property_readonly("ibpa", [](const R& r) { return to_array(r.ibpa); }, "IBPAs [rad]")
         .def_property_readonly("ibpa_deg", [](const R& r) { return to_array(r.ibpa, kDeg); }, "IBPAs [deg]")
@@ -161,6 +196,19 @@ mass_factor : ndarray, shape (P, P), or None
         .def_property_readonly("messages", [](const R& r) { return root_messages(r.roots, n_ibpa(r), r.n_modes); })
         .def_property_readonly("all_converged", [](const R& r) { return r.converged; })
         .def_property_readonly("message", [](const R& r) { return r.message; })
+        .def_property_readonly("multiplicity", [roots](const R& r) { return roots(r, [](const Root& q) { return q.multiplicity; }); })
+        .def_property_readonly("scanned", [roots](const R& r) { return roots(r, [](const Root& q) { return q.scanned; }); })
+        .def_property_readonly("fixed_points", [](const R& r) {
+            const py::list flat = root_fixed_points(r.roots);
+            py::list out;
+            for (py::ssize_t i = 0; i < n_ibpa(r); ++i) {
+                py::list row;
+                for (int k = 0; k < r.n_modes; ++k) row.append(flat[static_cast<size_t>(i * r.n_modes + k)]);
+                out.append(row);
+            }
+            return out;
+        })
+        .def_property_readonly("non_unique", [](const R& r) { return r.non_unique; })
         .def_property_readonly("mass_factor", [](const R& r) -> py::object {
             if (r.mass_factor.size() == 0) return py::none();
             return py::cast(r.mass_factor);
@@ -273,6 +321,26 @@ messages : list of str
 all_converged : bool
 message : str
 n_blades, n_modes, n_strips : int
+wave : ndarray of int, shape (N*P,)
+    The travelling wave n (IBPA ``360 n / N`` deg) of the tuned root each root's branch started from.
+start_mode : ndarray of int, shape (N*P,)
+    The mode family k of that tuned root.
+ibpa_content : ndarray, shape (N*P, N)
+    Per root, the fraction of its eigenvector's energy in each travelling wave (rows sum to 1).
+least_stable : int
+    Index of the converged root with the least damping ratio (-1: none).
+multiplicity, scanned : ndarray, shape (N*P,)
+    As in :class:`PkResult`, per root.
+fixed_points : list of ndarray of complex
+    Per root, the eigenvalues of all fixed points of its branch (empty when unique).
+non_unique : bool
+    Some branch has more than one fixed point.
+tuned : PkResult
+    The tuned reference p-k (the mean blade) at the N IBPAs.
+collisions : int
+    Branches restarted after ending on another branch's root.
+continuation_steps : int
+    Steps of the mistuning continuation (0: the direct start sufficed).
 )doc")
         .def_property_readonly("n_blades", [](const R& r) { return r.n_blades; })
         .def_property_readonly("n_modes", [](const R& r) { return r.n_modes; })
@@ -301,6 +369,22 @@ n_blades, n_modes, n_strips : int
         })
         .def_property_readonly("all_converged", [](const R& r) { return r.converged; })
         .def_property_readonly("message", [](const R& r) { return r.message; })
+        .def_property_readonly("wave", [](const R& r) {
+            py::array_t<int> a(static_cast<py::ssize_t>(r.wave.size()));
+            auto v = a.mutable_unchecked<1>();
+            for (py::ssize_t i = 0; i < v.shape(0); ++i) v(i) = r.wave[static_cast<size_t>(i)];
+            return a;
+        })
+        .def_property_readonly("start_mode", [col](const R& r) { return col(r, [](const Root& q) { return q.start_mode; }); })
+        .def_property_readonly("ibpa_content", [](const R& r) { return r.ibpa_content; })
+        .def_property_readonly("least_stable", [](const R& r) { return r.least_stable; })
+        .def_property_readonly("multiplicity", [col](const R& r) { return col(r, [](const Root& q) { return q.multiplicity; }); })
+        .def_property_readonly("scanned", [col](const R& r) { return col(r, [](const Root& q) { return q.scanned; }); })
+        .def_property_readonly("fixed_points", [](const R& r) { return root_fixed_points(r.roots); })
+        .def_property_readonly("non_unique", [](const R& r) { return r.non_unique; })
+        .def_property_readonly("tuned", [](const R& r) { return r.tuned; })
+        .def_property_readonly("collisions", [](const R& r) { return r.collisions; })
+        .def_property_readonly("continuation_steps", [](const R& r) { return r.continuation_steps; })
         .def("__repr__", [](const R& r) {
             return py::str("MistunedPkResult(N={}, P={}, M={}, all_converged={})")
                 .format(r.n_blades, r.n_modes, r.n_strips, r.converged);
@@ -308,6 +392,8 @@ n_blades, n_modes, n_strips : int
 }
 
 }  // namespace
+
+static void bind_flutter_mistuned(py::module_& m);
 
 void bind_flutter(py::module_& m) {
     m.doc() = "p-k flutter eigenvalues of blade rows: structure, strips, p-k, tracking, boundaries (radians).";
@@ -449,8 +535,9 @@ void bind_flutter(py::module_& m) {
         "pk",
         [](const tf::BladeModel& model, const std::vector<double>& ibpa, double tol, int max_iter, int threads,
            bool secant, bool track, const std::string& selection, const py::object& aero, int n_points,
-           const std::string& kernel, const py::object& start) {
+           const std::string& kernel, const py::object& start, const std::string& scan, double scan_width) {
             tf::PkOptions o = pk_options(tol, max_iter, threads, secant, track, selection);
+            set_scan(o, scan, scan_width);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
             o.start_aero = turboflutter_py::make_start_aero(aero, n_points, kernel);
             const bool has_start = !start.is_none();
@@ -465,7 +552,7 @@ void bind_flutter(py::module_& m) {
         py::arg("model"), py::arg("ibpa"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
         py::arg("secant") = true, py::arg("track") = true, py::arg("selection") = "frequency",
         py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
-        py::arg("start_frequency") = py::none(),
+        py::arg("start_frequency") = py::none(), py::arg("scan") = "resonance", py::arg("scan_width") = 0.03,
         "p-k over the IBPAs (radians), optionally from given start frequencies (rad/s, NaN: the default "
         "start); returns a PkResult (see turboflutter.flutter.pk).");
 
@@ -507,9 +594,11 @@ void bind_flutter(py::module_& m) {
     m.def(
         "mistuned_pk",
         [](const std::vector<tf::StructuralModel>& blades, const std::vector<tf::Strip>& strips, double tol,
-           int max_iter, int threads, bool secant, const py::object& aero, int n_points, const std::string& kernel) {
+           int max_iter, int threads, bool secant, const py::object& aero, int n_points, const std::string& kernel,
+           const std::string& scan, double scan_width) {
             tf::MistunedRotor rotor{blades, strips};
-            const tf::PkOptions o = pk_options(tol, max_iter, threads, secant, false, "frequency");
+            tf::PkOptions o = pk_options(tol, max_iter, threads, secant, false, "frequency");
+            set_scan(o, scan, scan_width);
             const tf::AeroProvider a = make_aero(aero, n_points, kernel);
             tf::MistunedPkResult r;
             {
@@ -519,7 +608,8 @@ void bind_flutter(py::module_& m) {
             return r;
         },
         py::arg("blades"), py::arg("strips"), py::arg("tol") = 1e-8, py::arg("max_iter") = 50, py::arg("threads") = 1,
-        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto");
+        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
+        py::arg("scan") = "resonance", py::arg("scan_width") = 0.03);
 
     m.def(
         "track_sweep",
@@ -532,4 +622,93 @@ void bind_flutter(py::module_& m) {
     m.def("mac", &tf::mac, py::arg("a"), py::arg("b"));
     m.def("mac_matrix", &tf::mac_matrix, py::arg("reference"), py::arg("candidates"));
     m.def("assign_max", &tf::assign_max, py::arg("score"));
+    bind_flutter_mistuned(m);
+}
+
+// Mistuned Monte Carlo and the frozen-frequency rotor matrix (include/turboflutter/flutter/mistuned.hpp).
+static void bind_flutter_mistuned(py::module_& m) {
+    using R = tf::MistunedMonteCarloResult;
+    py::class_<R>(m, "MistunedMonteCarloResult", R"doc(Per-sample least stable root of the mistuned p-k (read-only).
+
+Attributes
+----------
+least_damping_ratio : ndarray, shape (S,)
+    Least damping ratio over the sample's ``N*P`` roots (NaN: no converged root).
+mode : ndarray of int, shape (S,)
+    Mode family k of that root (-1: none).
+ibpa_content : ndarray, shape (S, N)
+    Its energy fraction per travelling wave (IBPA ``360 n / N`` deg); rows sum to 1.
+eigenvalue : ndarray of complex, shape (S,)
+    Its eigenvalue ``s`` [1/s].
+eigenvector : ndarray of complex, shape (S, N*P)
+    Its eigenvector, blade-major (entry ``j*P + p``: mode p of blade j).
+stiffness_mistuning : ndarray, shape (S, N)
+    The applied ``K_j / K - 1`` (frequency draws converted).
+converged : list of bool
+    Every root of the sample converged.
+messages : list of str
+    Per sample (empty when converged).
+roots : list of MistunedPkResult
+    Every sample's result (empty unless ``keep_roots``).
+tuned_least_damping_ratio : float
+tuned_mode : int
+    The least stable root of the tuned rotor (the zero-spread sample).
+threads_used : int
+)doc")
+        .def_readonly("least_damping_ratio", &R::least_damping_ratio)
+        .def_readonly("mode", &R::mode)
+        .def_readonly("ibpa_content", &R::ibpa_content)
+        .def_readonly("eigenvalue", &R::eigenvalue)
+        .def_readonly("eigenvector", &R::eigenvector)
+        .def_readonly("stiffness_mistuning", &R::stiffness_mistuning)
+        .def_property_readonly("converged", [](const R& r) { return std::vector<bool>(r.converged.begin(), r.converged.end()); })
+        .def_readonly("messages", &R::messages)
+        .def_readonly("roots", &R::roots)
+        .def_readonly("tuned_least_damping_ratio", &R::tuned_least_damping_ratio)
+        .def_readonly("tuned_mode", &R::tuned_mode)
+        .def_readonly("threads_used", &R::threads_used)
+        .def("__repr__", [](const R& r) {
+            return py::str("MistunedMonteCarloResult(samples={}, N={}, tuned_least_damping_ratio={})")
+                .format(r.least_damping_ratio.size(), r.stiffness_mistuning.cols(), r.tuned_least_damping_ratio);
+        });
+    m.def(
+        "mistuned_monte_carlo",
+        [](const tf::BladeModel& model, int n_blades, double frequency_std, double stiffness_std, int samples,
+           std::uint64_t seed, int threads, bool keep_roots, const Eigen::MatrixXd& stiffness_mistuning, double tol,
+           int max_iter, bool secant, const py::object& aero, int n_points, const std::string& kernel,
+           const std::string& scan, double scan_width) {
+            tf::MistunedMonteCarloParams p;
+            p.blade = model;
+            p.n_blades = n_blades;
+            p.frequency_std = frequency_std;
+            p.stiffness_std = stiffness_std;
+            p.samples = samples;
+            p.seed = seed;
+            p.threads = threads;
+            p.keep_roots = keep_roots;
+            p.stiffness_mistuning = stiffness_mistuning;
+            p.options = pk_options(tol, max_iter, 1, secant, false, "frequency");
+            set_scan(p.options, scan, scan_width);
+            const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            py::gil_scoped_release release;
+            return tf::mistuned_monte_carlo(p, a);
+        },
+        py::arg("model"), py::arg("n_blades"), py::arg("frequency_std") = 0.0, py::arg("stiffness_std") = 0.0,
+        py::arg("samples") = 100, py::arg("seed") = 0, py::arg("threads") = 1, py::arg("keep_roots") = false,
+        py::arg("stiffness_mistuning") = Eigen::MatrixXd(), py::arg("tol") = 1e-8, py::arg("max_iter") = 50,
+        py::arg("secant") = true, py::arg("aero") = py::none(), py::arg("n_points") = 0, py::arg("kernel") = "auto",
+        py::arg("scan") = "resonance", py::arg("scan_width") = 0.03);
+    m.def(
+        "rotor_aero_matrix",
+        [](const tf::BladeModel& model, int n_blades, double omega, const py::object& aero, int n_points,
+           const std::string& kernel, int threads) {
+            const tf::AeroProvider a = make_aero(aero, n_points, kernel);
+            py::gil_scoped_release release;
+            return tf::rotor_aero_matrix(model, n_blades, omega, a, threads);
+        },
+        py::arg("model"), py::arg("n_blades"), py::arg("omega"), py::arg("aero") = py::none(), py::arg("n_points") = 0,
+        py::arg("kernel") = "auto", py::arg("threads") = 1);
+    m.def("frequency_to_stiffness_mistuning", &tf::frequency_to_stiffness_mistuning, py::arg("delta"));
+    m.def("measured_frequency_mistuning", &tf::measured_frequency_mistuning, py::arg("model"),
+          py::arg("blade_frequency_hz"), py::arg("frequency_mode") = 0);
 }

@@ -3,7 +3,8 @@ NumPy arrays and strings, picklable) are assembled into one ``xarray.Dataset``.
 
 Chunks: "pk" - one per nodal-diameter group (one group unless the modes are disk-coupled);
 "boundary" - one per group (the library's flutter_boundary over that group's IBPAs and the sweep's
-valid points); "mistuned" - blocks of Monte-Carlo samples.  A chunk that raises is recorded as
+valid points); "mistuned" - blocks of Monte-Carlo samples (one tf.flutter.mistuned_monte_carlo of
+explicit patterns per block).  A chunk that raises is recorded as
 failed points with its message; the other chunks are unaffected.  Results do not depend on the
 order in which chunks run or on where they run.
 """
@@ -103,29 +104,42 @@ def _one_line(e) -> str:
     return s if len(s) <= 300 else s[:297] + "..."
 
 
-def _boundary_chunk(spec, chunk, threads, tick) -> dict:
-    """Every sweep point is checked first (its strips and structure built); the invalid ones are
-    recorded with their message and flutter_boundary runs over the others."""
-    from .. import flutter as fl
-
+def sweep_points(spec, group) -> Tuple[List[str], List[int]]:
+    """Every sweep point checked before the work (its strips and structure built): the message of
+    each invalid one ('' when valid) and the indices of the valid ones."""
     par = spec.analysis["parameter"]
     values = spec.values
     errors = [""] * values.size
     for j, v in enumerate(values):
         try:
-            _spec.blade_model(spec, chunk.group, **{par: float(v)})
+            _spec.blade_model(spec, group, **{par: float(v)})
         except ValueError as e:
             errors[j] = f"{par} = {v:g}: {_one_line(e)}"
-    ok = [j for j in range(values.size) if not errors[j]]
-    n_ib, p, m = len(chunk.index), spec.structure_for(chunk.group).n_modes, spec.n_strips
-    out = dict(errors=errors, crossings=[], critical_parameter=float("nan"), error="",
-               eigenvalues=np.full((values.size, n_ib, p), np.nan + 1j * np.nan),
-               damping_ratio=np.full((values.size, n_ib, p), np.nan),
-               frequency_hz=np.full((values.size, n_ib, p), np.nan),
-               reduced_frequency=np.full((values.size, n_ib, p, m), np.nan),
-               converged=np.zeros((values.size, n_ib, p), dtype=bool),
-               iterations=np.zeros((values.size, n_ib, p), dtype=int),
-               messages=[[[""] * p for _ in range(n_ib)] for _ in range(values.size)])
+    return errors, [j for j in range(values.size) if not errors[j]]
+
+
+def empty_boundary_slice(spec, chunk, errors) -> dict:
+    """A boundary slice with every root NaN / not converged and no crossing."""
+    n_v, n_ib, p, m = spec.values.size, len(chunk.index), spec.structure_for(chunk.group).n_modes, spec.n_strips
+    return dict(errors=errors, crossings=[], critical_parameter=float("nan"), error="",
+                eigenvalues=np.full((n_v, n_ib, p), np.nan + 1j * np.nan),
+                damping_ratio=np.full((n_v, n_ib, p), np.nan),
+                frequency_hz=np.full((n_v, n_ib, p), np.nan),
+                reduced_frequency=np.full((n_v, n_ib, p, m), np.nan),
+                converged=np.zeros((n_v, n_ib, p), dtype=bool),
+                iterations=np.zeros((n_v, n_ib, p), dtype=int),
+                messages=[[[""] * p for _ in range(n_ib)] for _ in range(n_v)])
+
+
+def _boundary_chunk(spec, chunk, threads, tick) -> dict:
+    """Every sweep point is checked first; the invalid ones are recorded with their message and
+    flutter_boundary runs over the others."""
+    from .. import flutter as fl
+
+    par = spec.analysis["parameter"]
+    values = spec.values
+    errors, ok = sweep_points(spec, chunk.group)
+    out = empty_boundary_slice(spec, chunk, errors)
     if tick is not None and values.size - len(ok):
         tick(values.size - len(ok))
     if len(ok) < 2:
@@ -191,34 +205,41 @@ def _mistuned_chunk(spec, chunk, threads, tick) -> dict:
     model = _spec.blade_model(spec)
     eps_all = mistuning_draws(spec)
     n, p = spec.n_blades, model.n_modes
-    rows = []
+    rows = {i: dict(sample=i, eps=eps_all[i], error="") for i in chunk.index}
+    ok = []
     for i in chunk.index:
-        eps = eps_all[i]
-        row = dict(sample=i, eps=eps, error="")
+        if np.any(eps_all[i] <= -1.0):
+            rows[i]["error"] = (f"sample {i}: a blade's stiffness deviation is <= -100 % "
+                                f"({eps_all[i].min():.3g}); reduce the standard deviation")
+        else:
+            ok.append(i)
+    if ok:  # one Monte Carlo over the chunk's samples: the tuned reference and tables are shared
         try:
-            if np.any(eps <= -1.0):
-                raise ValueError(f"sample {i}: a blade's stiffness deviation is <= -100 % "
-                                 f"({eps.min():.3g}); reduce the standard deviation")
-            r = fl.mistuned_pk(model, stiffness_mistuning=eps, threads=threads,
-                               **{k: v for k, v in spec.options.items() if k != "selection"})
-            k = int(np.nanargmin(r.damping_ratio))
-            v = np.asarray(r.eigenvectors[k]).reshape(n, p)
-            row.update(damping_ratio=float(r.damping_ratio[k]), growth_rate=float(np.real(r.eigenvalues[k])),
-                       frequency_hz=float(r.frequency_hz[k]),
-                       mode=int(np.argmax(np.sum(np.abs(v) ** 2, axis=0))),
-                       content=_ibpa_content(r.eigenvectors[k], n, p), converged=bool(r.converged[k]),
-                       all_converged=bool(r.all_converged), message="" if r.all_converged else _one_line(r.message))
+            r = fl.mistuned_monte_carlo(model, n, stiffness_mistuning=eps_all[ok], threads=threads,
+                                        **{k: v for k, v in spec.options.items() if k != "selection"})
+            for q, i in enumerate(ok):
+                s = r.eigenvalue[q]
+                if not np.isfinite(r.least_damping_ratio[q]):
+                    rows[i]["error"] = _one_line(r.messages[q] or "no converged root")
+                    continue
+                v = np.asarray(r.eigenvector[q]).reshape(n, p)
+                rows[i].update(damping_ratio=float(r.least_damping_ratio[q]), growth_rate=float(s.real),
+                               frequency_hz=float(s.imag / (2 * math.pi)),
+                               mode=int(np.argmax(np.sum(np.abs(v) ** 2, axis=0))),
+                               content=_ibpa_content(r.eigenvector[q], n, p), converged=True,
+                               all_converged=bool(r.converged[q]),
+                               message="" if r.converged[q] else _one_line(r.messages[q]))
         except (ValueError, RuntimeError, ArithmeticError) as e:
-            row["error"] = _one_line(e)
-        rows.append(row)
-        if tick is not None:
-            tick(1)
-    return dict(rows=rows, error="")
+            for i in ok:
+                rows[i]["error"] = _one_line(e)
+    if tick is not None:
+        tick(len(chunk.index))
+    return dict(rows=[rows[i] for i in chunk.index], error="")
 
 
 # --- local execution ----------------------------------------------------------------------------
 
-def progress_bar(progress, total, desc):
+def progress_bar(progress, total, desc, unit="pt"):
     """A tqdm bar on stderr when ``progress`` is True, or None and stderr is a terminal; else None."""
     show = progress if progress is not None else (hasattr(sys.stderr, "isatty") and sys.stderr.isatty())
     if not show:
@@ -230,7 +251,7 @@ def progress_bar(progress, total, desc):
     # the size from the terminal, else $COLUMNS/$LINES, else 80 x 24 (a pseudo-terminal may report
     # 0 x 0, for which tqdm would print nothing)
     size = shutil.get_terminal_size(fallback=(80, 24))
-    return tqdm(total=total, desc=desc, unit="pt", file=sys.stderr, leave=False, ncols=max(40, size.columns),
+    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False, ncols=max(40, size.columns),
                 nrows=max(2, size.lines))
 
 
@@ -243,8 +264,16 @@ def work_units(case, tasks) -> int:
     return len(tasks)  # pk: one per group; forced: one
 
 
+def local_samples_per_chunk(case) -> int:
+    """Samples per "mistuned" chunk of a local run: about 50 chunks (the progress steps), each one
+    Monte Carlo whose tuned reference p-k and aerodynamic tables serve all its samples."""
+    if case.spec.analysis["type"] != "mistuned":
+        return 1
+    return max(1, math.ceil(int(case.spec.analysis["samples"]) / 50))
+
+
 def run_local(case, threads=1, progress=None):
-    tasks = chunks(case)
+    tasks = chunks(case, samples_per_chunk=local_samples_per_chunk(case))
     bar = progress_bar(progress, work_units(case, tasks), f"{case.spec.analysis['type']}")
     tick = bar.update if bar is not None else None
     try:
