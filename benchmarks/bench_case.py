@@ -2,10 +2,13 @@
 case (wall time of the command, imports included), with the run's breakdown; with --dask, a
 rpm boundary and a Monte Carlo locally vs through `--dask local:N`.
 
-Targets (issue: case files): check <= 0.5 s, run of compressor_rotor.toml <= 2 s including outputs
-and plots.  Figures and their log: benchmarks/README.md.
+Targets: check <= 0.5 s, run of compressor_rotor.toml <= 2 s including outputs and plots; a
+100-point rpm boundary of the Table 6.1 rotor through --dask local:2 <= 1.15x the local two-thread
+run; the scaling of a larger boundary with the number of workers (measured).  Figures and their
+log: benchmarks/README.md.
 
-Run:  PYTHONPATH=build-dev/python python benchmarks/bench_case.py [--repeat 5] [--dask]
+Run:  PYTHONPATH=build-dev/python python benchmarks/bench_case.py [--repeat 5] [--dask [--points 100]
+      [--scaling-points 160] [--workers 1 2 3]]
 """
 
 import argparse
@@ -59,9 +62,18 @@ def breakdown():
           f"import included) {t6 - t5:.3f} s")
 
 
-def dask_bench(repeat, n_points, samples):
-    text = CASE.read_text().replace('type = "pk"', f'type = "boundary"\nparameter = "rpm"\nstart = 14000.0\n'
-                                                     f'stop = 20000.0\nnum = {n_points}')
+def boundary_text(n_points, start=12000.0, stop=22000.0):
+    """The Table 6.1 case as an rpm boundary (the range of bench_flutter's boundary)."""
+    return CASE.read_text().replace('type = "pk"', f'type = "boundary"\nparameter = "rpm"\nstart = {start}\n'
+                                                   f'stop = {stop}\nnum = {n_points}')
+
+
+def dask_bench(repeat, n_points, samples, scaling_points, workers):
+    import dask.distributed as dd
+
+    import turboflutter as tf
+
+    text = boundary_text(n_points)
     mc = CASE.read_text().replace('type = "pk"', f'type = "mistuned"\nsamples = {samples}\nfrequency_std = 0.01\n'
                                                  f'seed = 1')
     mc = "\n".join(ln for ln in mc.splitlines() if not ln.startswith("ibpa_deg"))
@@ -71,17 +83,66 @@ def dask_bench(repeat, n_points, samples):
         m = pathlib.Path(d) / "mc.toml"
         m.write_text(mc)
         out = pathlib.Path(d) / "out"
-        tl = timed(f"run {n_points}-point rpm boundary, local --threads 2",
-                   lambda: command("run", b, "-o", out, "--threads", "2", "--quiet", "--no-plots"), repeat)
-        td = timed(f"run {n_points}-point rpm boundary, --dask local:2",
-                   lambda: command("run", b, "-o", out, "--dask", "local:2", "--quiet", "--no-plots"), repeat)
-        print(f"  dask / local = {td / tl:.2f}")
-        t1 = timed(f"run {samples}-sample Monte Carlo, local --threads 2",
-                   lambda: command("run", m, "-o", out, "--threads", "2", "--quiet", "--no-plots"), repeat)
-        for n in (1, 2):
-            tn = timed(f"run {samples}-sample Monte Carlo, --dask local:{n}",
-                       lambda: command("run", m, "-o", out, "--dask", f"local:{n}", "--quiet", "--no-plots"), repeat)
-            print(f"  dask local:{n} / local 2 threads = {tn / t1:.2f}")
+        print(f"-- the command (wall time, imports and, with --dask, the cluster's start and stop included)")
+        tl, td = [], []
+        for _ in range(repeat):  # alternated, so that a change of the machine's speed hits both
+            t = command("run", b, "-o", out, "--threads", "2", "--quiet", "--no-plots")
+            tl.append(t)
+            t = command("run", b, "-o", out, "--dask", "local:2", "--quiet", "--no-plots")
+            td.append(t)
+        print(f"run {n_points}-point rpm boundary, local --threads 2: {fmt(tl)}")
+        print(f"run {n_points}-point rpm boundary, --dask local:2:    {fmt(td)}")
+        print(f"  dask / local = {statistics.median(td) / statistics.median(tl):.2f} (target <= 1.15); "
+              f"per pair: {', '.join(f'{x / y:.2f}' for x, y in zip(td, tl))}")
+        if samples:
+            t1 = timed(f"run {samples}-sample Monte Carlo, local --threads 2",
+                       lambda: command("run", m, "-o", out, "--threads", "2", "--quiet", "--no-plots"), repeat)
+            tn = timed(f"run {samples}-sample Monte Carlo, --dask local:2",
+                       lambda: command("run", m, "-o", out, "--dask", "local:2", "--quiet", "--no-plots"), repeat)
+            print(f"  dask local:2 / local 2 threads = {tn / t1:.2f}")
+
+    print("-- in-process Case.run (a running cluster: its start is not counted)")
+    case = tf.case.loads(text)
+    start = time.perf_counter()
+    with dd.LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None,
+                         scheduler_kwargs={"dashboard_address": ":0"}) as cluster, dd.Client(cluster) as client:
+        t_start = time.perf_counter() - start
+        client.run(lambda: __import__("turboflutter.case"))  # the workers' imports
+        tl, td = [], []
+        for _ in range(repeat):
+            t0 = time.perf_counter()
+            case.run(threads=2, progress=False)
+            tl.append(time.perf_counter() - t0)
+            t0 = time.perf_counter()
+            case.run(client=client, progress=False)
+            td.append(time.perf_counter() - t0)
+    print(f"  LocalCluster(2) start {t_start:.2f} s")
+    print(f"{n_points}-point boundary, Case.run(threads=2):        {fmt(tl)}")
+    print(f"{n_points}-point boundary, Case.run(client) 2 workers: {fmt(td)}")
+    print(f"  dask / local = {statistics.median(td) / statistics.median(tl):.2f}")
+
+    print(f"-- scaling: {scaling_points}-point boundary, Case.run(client) with n single-threaded workers")
+    big = tf.case.loads(boundary_text(scaling_points))
+    from turboflutter.case import _boundary, _run
+
+    n_chains = len(_boundary.chain_layout(len(_run.sweep_points(big.spec, None)[1])))
+    t0 = time.perf_counter()
+    ref = big.run(threads=1, progress=False)
+    t_ref = time.perf_counter() - t0
+    print(f"  {n_chains} chain tasks, {ref.sizes['crossing']} crossing tasks; Case.run(threads=1) {t_ref:.2f} s")
+    for n in workers:
+        with dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                             scheduler_kwargs={"dashboard_address": ":0"}) as cluster, dd.Client(cluster) as client:
+            client.run(lambda: __import__("turboflutter.case"))
+            t0 = time.perf_counter()
+            big.run(client=client, progress=False)
+            t = time.perf_counter() - t0
+        print(f"  {n} worker(s): {t:.2f} s, speed-up over threads=1 {t_ref / t:.2f}")
+
+
+def fmt(ts):
+    return f"median {statistics.median(ts):7.3f} s   min {min(ts):7.3f} s   ({len(ts)} runs: " + \
+        ", ".join(f"{t:.2f}" for t in ts) + ")"
 
 
 def main():
@@ -89,7 +150,9 @@ def main():
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--dask", action="store_true")
     ap.add_argument("--points", type=int, default=100)
-    ap.add_argument("--samples", type=int, default=16)
+    ap.add_argument("--samples", type=int, default=0, help="a Monte Carlo of this many samples too (0: none)")
+    ap.add_argument("--scaling-points", type=int, default=160)
+    ap.add_argument("--workers", type=int, nargs="+", default=[1, 2, 3])
     a = ap.parse_args()
     import turboflutter as tf
 
@@ -102,7 +165,7 @@ def main():
           f"{'met' if tr <= 2.0 else 'NOT met'}")
     breakdown()
     if a.dask:
-        dask_bench(max(1, a.repeat // 2), a.points, a.samples)
+        dask_bench(max(1, a.repeat // 2), a.points, a.samples, a.scaling_points, a.workers)
 
 
 if __name__ == "__main__":

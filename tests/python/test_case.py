@@ -338,6 +338,28 @@ def test_boundary_in_independent_tasks_equals_flutter_boundary():
     assert (first.crossing_direction.values > 0).sum() >= 2 and not first.crossing_converged.values.all()
 
 
+def test_disk_coupled_boundary_in_independent_tasks_equals_the_local_run():
+    # one flutter_boundary per nodal diameter locally; chains and crossings per nodal diameter as tasks
+    from turboflutter.case import _boundary, _run
+
+    nd = "".join(f"[[structure.nodal_diameter]]\nnodal_diameter = {h}\nfrequency_hz = [{300.0 + 3 * h!r}, {55.0 + h!r}]\n"
+                 "modal_mass = [0.05, 2e-5]\n" for h in (0, 3, 5, 7, 10))
+    text = edit(CROSSING, "[structure]\nfrequency_hz = [300.0, 60.0]\nmodal_mass = [0.05, 2e-5]\n", nd)
+    text = edit(text, "ibpa_deg = [0.0, 54.0, 90.0, 126.0, 180.0]", "ibpa_deg = [0.0, 54.0, 90.0, -90.0, 126.0, 180.0]")
+    case = tf.case.loads(text)
+    tasks = _run.chunks(case)
+    assert [c.group for c in tasks] == [0, 3, 5, 7, 10] and tasks[2].index == (2, 3)
+    ds = _run.assemble(case, tasks, _boundary.run(case, tasks, lambda fn, args: [fn(case, *a) for a in args]),
+                       dict(threads=1))
+    local = case.run(progress=False)
+    _same(ds, local)
+    assert local.sizes["crossing"] > 0
+    # nodal diameter 5 on its own: flutter_boundary over its two IBPAs with its structure
+    five = edit(edit(CROSSING, "frequency_hz = [300.0, 60.0]", "frequency_hz = [315.0, 60.0]"),
+                "ibpa_deg = [0.0, 54.0, 90.0, 126.0, 180.0]", "ibpa_deg = [90.0, -90.0]")
+    np.testing.assert_array_equal(ds.growth_rate.values[:, 2:4], tf.case.loads(five).run(progress=False).growth_rate)
+
+
 def _spec_model(case):
     """What the case gives flutter_boundary: a RotorBlade over its table, else a callable."""
     from turboflutter.case import _spec

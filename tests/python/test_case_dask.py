@@ -48,6 +48,12 @@ def test_monte_carlo_and_boundary_on_dask_equal_local(client):
         _equal(case.run(client=client, progress=False), case.run(progress=False))
     ds = tf.case.loads(CROSSING).run(client=client, progress=False)
     assert ds.sizes["crossing"] == 3 and not ds.crossing_converged.values.all()
+    # samples whose draw is invalid (a stiffness deviation <= -100 %) are failed points, as locally
+    case = tf.case.loads(edit(MC, "frequency_std = 0.02", "stiffness_std = 0.6"))
+    ds = case.run(client=client, progress=False)
+    _equal(ds, case.run(progress=False))
+    assert (ds.status.values == "failed").any() and (ds.status.values == "ok").any()
+    assert all("<= -100 %" in m for m in ds.message.values[ds.status.values == "failed"])
 
 
 def _kill_a_busy_worker(client, killed):

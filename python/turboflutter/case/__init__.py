@@ -117,7 +117,9 @@ class Case:
         progress : bool or None
             A progress bar on stderr: True always, False never, None only on a terminal.
         client : dask.distributed.Client, optional
-            Run the chunks as tasks on a Dask cluster (see docs/dask.md); same results.
+            Run the work as tasks on a Dask cluster (p-k groups, Monte-Carlo samples, a
+            boundary's continuation chains and then its crossings; see docs/dask.md): the
+            same Dataset, bit for bit.
 
         Returns
         -------

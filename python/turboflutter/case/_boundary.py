@@ -283,20 +283,30 @@ def refine(case, group, ibpa_index: Sequence[int], job: dict, threads: int = 1) 
 Mapper = Callable[[Callable, List[tuple]], List[dict]]
 
 
-def run(case, chunks, mapper: Mapper, threads: int = 1) -> List[dict]:
-    """The boundary slices of ``chunks`` (one per nodal-diameter group, as _run.chunks gives them),
-    computed by ``mapper(fn, [args, ...]) -> [fn(case, *args), ...]`` (in order; any executor)."""
+def prepare(case, chunks) -> list:
+    """Per chunk: (messages of the invalid sweep points, indices of the valid ones)."""
     from ._run import sweep_points
 
+    return [sweep_points(case.spec, c.group) for c in chunks]
+
+
+def n_chains(prep) -> int:
+    """The number of chain tasks (the first step) of a prepared boundary."""
+    return sum(len(chain_layout(len(ok))) for _, ok in prep if len(ok) >= 2)
+
+
+def run(case, chunks, mapper: Mapper, threads: int = 1, prep=None) -> List[dict]:
+    """The boundary slices of ``chunks`` (one per nodal-diameter group, as _run.chunks gives them),
+    computed by ``mapper(fn, [args, ...]) -> [fn(case, *args), ...]`` (in order; any executor);
+    ``prep``: :func:`prepare`'s result, if the caller has it."""
     spec = case.spec
-    prep = []
+    prep = prepare(case, chunks) if prep is None else prep
     chain_args = []
-    for c in chunks:
-        errors, ok = sweep_points(spec, c.group)
-        prep.append((errors, ok))
+    for g, c in enumerate(chunks):
+        errors, ok = prep[g]
         if len(ok) >= 2:
             for ch in chain_layout(len(ok)):
-                chain_args.append((len(prep) - 1, (c.group, c.index, tuple(ok), tuple(ch), threads)))
+                chain_args.append((g, (c.group, c.index, tuple(ok), tuple(ch), threads)))
     done = mapper(chain, [a for _, a in chain_args]) if chain_args else []
     sweeps = [dict() for _ in chunks]
     errs: List[Optional[str]] = [None] * len(chunks)

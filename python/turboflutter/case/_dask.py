@@ -61,16 +61,13 @@ def run(case, client, threads: int = 1, progress=None, samples_per_chunk: int = 
     remote_case = client.scatter(case, broadcast=True)
     prefix = f"turboflutter-{case.sha256[:12]}-{uuid.uuid4().hex[:8]}"
     kind = case.spec.analysis["type"]
-    if kind == "boundary":
-        n_first = sum(len(_boundary.chain_layout(len(_run.sweep_points(case.spec, c.group)[1])))
-                      for c in tasks)
-    else:
-        n_first = len(tasks)
+    prep = _boundary.prepare(case, tasks) if kind == "boundary" else None
+    n_first = _boundary.n_chains(prep) if kind == "boundary" else len(tasks)
     bar = _run.progress_bar(progress, n_first, f"{kind} (dask)", unit="task")
     mapper = _mapper(client, remote_case, prefix, bar)
     try:
         if kind == "boundary":
-            slices = _boundary.run(case, tasks, mapper, threads=threads)
+            slices = _boundary.run(case, tasks, mapper, threads=threads, prep=prep)
         else:
             slices = mapper(_run.run_chunk, [(c, threads) for c in tasks])
     finally:
