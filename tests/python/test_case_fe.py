@@ -133,3 +133,22 @@ def test_fe_geometry_that_does_not_match_the_case_is_named(tmp_path):
     f.write_text(edit(f.read_text(), 'file = "modes.csv"', 'file = "missing.csv"'))
     with pytest.raises(CaseError, match=r"modes.file: .*missing.csv: no such file"):
         tf.case.load(f)
+
+
+def test_a_pickled_case_does_not_need_its_files(tmp_path):
+    # what a Dask worker receives: the case with its validated arrays, not the FE file's name only
+    import pickle
+
+    coords, disp = edge_nodes(PLUNGE, PITCH)
+    f = fe_case(tmp_path, fe.FEModes(coords, disp, rotation=+1, frame="cylindrical"))
+    case = tf.case.load(f)
+    blob = pickle.dumps(case)
+    (tmp_path / "modes.csv").unlink()
+    with pytest.raises(CaseError, match="modes.file"):
+        tf.case.load(f)
+    copy = pickle.loads(blob)
+    assert copy == case and copy.sha256 == case.sha256 and copy.text == case.text
+    np.testing.assert_array_equal(copy.spec.shapes[None], case.spec.shapes[None])
+    a, b = copy.run(progress=False), case.run(progress=False)
+    np.testing.assert_array_equal(a.growth_rate.values, b.growth_rate.values)
+    assert a.attrs == b.attrs

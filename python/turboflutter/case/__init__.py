@@ -102,10 +102,13 @@ class Case:
         return f"Case({self.source!r}, analysis={a!r}, N={self.spec.n_blades}, M={self.spec.n_strips})"
 
     def __getstate__(self):
-        return dict(data=self.data, source=self.source, text=self.text, base_dir=self.base_dir, sha256=self.sha256)
+        # the validated spec travels with the data (plain arrays): a worker neither validates
+        # again nor reads the files the case names (FE mode shapes), which it may not have
+        return dict(data=self.data, source=self.source, text=self.text, base_dir=self.base_dir, sha256=self.sha256,
+                    spec=self.spec)
 
     def __setstate__(self, state):
-        self.__init__(state["data"], state["source"], state["text"], state["base_dir"], state["sha256"])
+        self.__dict__.update(state)
 
     def run(self, threads: int = 1, progress: Optional[bool] = None, client=None):
         """Compute the case.
