@@ -9,7 +9,7 @@
 // system, whose agreement is printed.
 //
 // Usage: bench_forced [repeats=5] [stride=20]
-#include "../examples/cpp/06_rotor_model.hpp"
+#include "../tests/cpp/fixtures/compressor_rotor.hpp"
 
 #include <turboflutter/forced.hpp>
 #include <turboflutter/rotor/mistuning.hpp>

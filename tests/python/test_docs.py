@@ -16,8 +16,8 @@ import pytest
 import turboflutter
 
 DOCS = Path(__file__).resolve().parents[2] / "docs"
-# Not documented as API: the command line (docs/case-files.md) and a deprecated alias module.
-NOT_API = {"turboflutter.cli", "turboflutter.plot_flutter"}
+# Not documented as API: the command line (docs/case-files.md).
+NOT_API = {"turboflutter.cli"}
 
 pytestmark = pytest.mark.skipif(not (DOCS / "conf.py").is_file(), reason="docs/ not next to tests/")
 

@@ -1,7 +1,6 @@
 """Tests of turboflutter.plot: every IBPA given is drawn (wrapped, or against the nodal diameter),
 failed roots are marked, acoustic resonances of the strips are marked."""
 
-import importlib
 from types import SimpleNamespace
 
 import matplotlib
@@ -148,10 +147,3 @@ def test_root_locus_and_stability_map_account_for_every_point(tmp_path):
     with pytest.raises(ValueError, match=r"mode must be in \[0, 1\]"):
         plot.stability_map([1.0], [_result(ibpa)], mode=2)
 
-
-def test_plot_flutter_is_a_deprecated_alias():
-    with pytest.warns(DeprecationWarning, match="use turboflutter.plot"):
-        pf = importlib.import_module("turboflutter.plot_flutter")
-        importlib.reload(pf)
-    assert pf.damping_ratio_vs_ibpa is plot.damping_ratio_vs_ibpa
-    assert pf.root_locus is plot.root_locus and pf.stability_map is plot.stability_map
