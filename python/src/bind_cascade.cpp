@@ -48,6 +48,9 @@ void bind_cascade(py::module_& m) {
     m.def("kernel_name", &tc::kernel_name, py::arg("kernel"), "Lower-case name of a kernel.");
     m.def("default_n_points", &tc::default_n_points, py::arg("reduced_frequency"), py::arg("mach") = 0.0,
           "Collocation points of an open cascade: ceil(9 + 1.25 lambda / (1 - M^2)), in [8, 1024].");
+    m.attr("kSolveTimeBound") = tc::kSolveTimeBound;
+    m.def("linsub_cost_estimate", &tc::linsub_cost_estimate, py::arg("params"),
+          "Estimated wall time [s] of linsub(params) on the reference machine.");
     m.def("default_n_points_for", &tc::default_n_points_for, py::arg("params"),
           "Collocation points used when n_points = 0: default_n_points(lambda, M), raised for tight cascades.");
     m.def("wrap_ibpa", &tc::wrap_ibpa, py::arg("sigma"), "Wrap an angle [rad] to (-pi, pi].");
@@ -64,6 +67,8 @@ void bind_cascade(py::module_& m) {
         .def_readwrite("kernel", &tc::CascadeParams::kernel)
         .def_readwrite("series_tol", &tc::CascadeParams::series_tol,
                        "relative summation target of the kernel series, in [1e-13, 1e-6]")
+        .def_readwrite("allow_slow", &tc::CascadeParams::allow_slow,
+                       "accept solves estimated above kSolveTimeBound (see linsub_cost_estimate)")
         .def("validate", &tc::CascadeParams::validate, "Raise ValueError for invalid inputs.")
         .def("__repr__", [](const tc::CascadeParams& p) {
             return py::str("CascadeParams(gap_chord={}, stagger={}, mach={}, reduced_frequency={}, ibpa={}, "

@@ -8,6 +8,7 @@
 #include <pybind11/pybind11.h>
 
 #include <turboflutter/core/error.hpp>
+#include <turboflutter/core/interrupt.hpp>
 #include <turboflutter/core/version.hpp>
 
 #include <exception>
@@ -25,6 +26,19 @@ std::string unit_name(const std::string& name, const char* suffix) {
 }  // namespace turboflutter_py
 
 namespace py = pybind11;
+
+namespace {
+
+// The interrupt hook (core/interrupt.hpp): runs the Python signal handlers on the thread that
+// called into the library; a KeyboardInterrupt (or another exception of a handler) stays set
+// for the translator below.
+bool python_interrupt_hook() {
+    if (!Py_IsInitialized()) return false;
+    py::gil_scoped_acquire gil;
+    return PyErr_CheckSignals() != 0;
+}
+
+}  // namespace
 
 // Declarations of the bind functions.
 #define TURBOFLUTTER_SUBMODULE(name) void bind_##name(py::module_& m);
@@ -64,8 +78,14 @@ PYBIND11_MODULE(_core, m) {
             exc.attr("requirement") = e.requirement();
             exc.attr("value") = e.structured() ? py::cast(value) : py::none();
             PyErr_SetObject(invalid->ptr(), exc.ptr());
+        } catch (const turboflutter::Interrupted&) {
+            // the workers have joined: later calls start afresh; the handler's exception (set by
+            // the hook) is kept, else KeyboardInterrupt
+            turboflutter::clear_interrupt();
+            if (!PyErr_Occurred()) PyErr_SetNone(PyExc_KeyboardInterrupt);
         }
     });
+    turboflutter::set_interrupt_hook(&python_interrupt_hook);
 
     py::list modules;
     // One submodule per bind file: _core.<name>, filled by bind_<name>.

@@ -20,6 +20,7 @@ from .cascade import (
     CascadeResult,
     aero_matrix,
     linsub,
+    linsub_cost_estimate,
     linsub_grid,
     resonance_ibpa_deg,
 )
@@ -43,6 +44,7 @@ __all__ = [
     "CascadeResult",
     "aero_matrix",
     "linsub",
+    "linsub_cost_estimate",
     "linsub_grid",
     "resonance_ibpa_deg",
     "aerodynamic_damping",

@@ -39,8 +39,13 @@ class _CascadeModule(ModuleType):
         pitch_axis: float
         kernel: "_CascadeModule.Kernel"
         series_tol: float
+        allow_slow: bool
         def __init__(self) -> None: ...
         def validate(self) -> None: ...
+
+    kSolveTimeBound: float
+    @staticmethod
+    def linsub_cost_estimate(params: "_CascadeModule.CascadeParams") -> float: ...
 
     class CascadeResult:
         @property

@@ -37,6 +37,7 @@ __all__ = [
     "CascadeResult",
     "linsub",
     "linsub_grid",
+    "linsub_cost_estimate",
     "aero_matrix",
     "resonance_ibpa_deg",
     "KERNELS",
@@ -65,7 +66,7 @@ def _ibpa(ibpa_deg, name: str = "ibpa_deg") -> float:
 
 
 def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel,
-            grid_base=False):
+            grid_base=False, allow_slow=False):
     """CascadeParams from the user-facing arguments (converted only; CascadeParams::validate and
     the solver check them); a grid's base (``grid_base``) leaves the reduced frequency and IBPA
     unset (the grid fills them in)."""
@@ -81,6 +82,7 @@ def _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points,
     p.n_points = _args.n_points(n_points)
     p.pitch_axis = _args.real(pitch_axis, "pitch_axis")
     p.kernel = _c.parse_kernel(_args.text(kernel, "kernel").lower())
+    p.allow_slow = _args.flag(allow_slow, "allow_slow")
     return p
 
 
@@ -101,6 +103,7 @@ def linsub(
     pitch_axis: float = 0.0,
     kernel: str = "auto",
     series_tol: float = 1e-13,
+    allow_slow: bool = False,
 ) -> CascadeResult:
     """Unsteady coefficients of a subsonic flat-plate cascade (LINSUB's 5x5 matrix).
 
@@ -135,6 +138,11 @@ def linsub(
         Relative summation target of Smith's kernel series, in [1e-13, 1e-6].  The default sums
         the collocation entries to about 1e-12; a looser value is faster, the coefficients staying
         within about ``series_tol`` of the default (1e-7, the p-k's: a third fewer operations).
+    allow_slow : bool, optional
+        Solve even when the solve is estimated to take longer than 1 s on the reference machine
+        (Mach number near 1 with a high reduced frequency, wide gaps or many collocation points;
+        see :func:`linsub_cost_estimate`).  False (default) refuses such a solve up front with a
+        ValueError naming ``allow_slow``, the estimate and what to change.
 
     Returns
     -------
@@ -157,7 +165,8 @@ def linsub(
     >>> r.coefficients.shape, r.coefficients.dtype
     ((5, 5), dtype('complex128'))
     """
-    p = _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel)
+    p = _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, pitch_axis, kernel,
+                allow_slow=allow_slow)
     p.series_tol = _args.real(series_tol, "series_tol")
     res = _c.linsub(p)
     return res
@@ -173,6 +182,7 @@ def linsub_grid(
     pitch_axis: float = 0.0,
     kernel: str = "auto",
     threads: Optional[int] = None,
+    allow_slow: bool = False,
 ) -> np.ndarray:
     """LINSUB coefficient matrices over an IBPA x reduced-frequency grid, multi-threaded.
 
@@ -195,6 +205,8 @@ def linsub_grid(
         As in :func:`linsub`.
     threads : int or None, optional
         Number of worker threads (1 to 256); None uses every available core (at most 64).
+    allow_slow : bool, optional
+        As in :func:`linsub`, for every grid point (checked before any work).
 
     Returns
     -------
@@ -217,7 +229,8 @@ def linsub_grid(
     >>> c.shape
     (7, 2, 5, 5)
     """
-    base = _params(gap_chord, stagger_deg, mach, None, None, n_points, pitch_axis, kernel, grid_base=True)
+    base = _params(gap_chord, stagger_deg, mach, None, None, n_points, pitch_axis, kernel, grid_base=True,
+                   allow_slow=allow_slow)
     lam = _args.real_array(reduced_frequency, "reduced_frequency", ndim=(0, 1))
     sig = _args.real_array(ibpa_deg, "ibpa_deg", ndim=(0, 1))
     lam_shape, sig_shape = lam.shape, sig.shape
@@ -292,3 +305,41 @@ def resonance_ibpa_deg(gap_chord: float, stagger_deg: float, mach: float, reduce
     lo, hi = _c.resonance_ibpa(_args.real(gap_chord, "gap_chord"), _args.angle(stagger_deg, "stagger_deg"),
                                _args.real(mach, "mach"), _args.real(reduced_frequency, "reduced_frequency"))
     return (math.degrees(lo), math.degrees(hi))
+
+
+def linsub_cost_estimate(
+    gap_chord: float,
+    stagger_deg: float,
+    mach: float,
+    reduced_frequency: float,
+    ibpa_deg: float = 90.0,
+    n_points: Optional[int] = None,
+    kernel: str = "auto",
+    series_tol: float = 1e-13,
+) -> float:
+    """Estimated wall time of one :func:`linsub` solve, in seconds on the reference machine.
+
+    An upper envelope of measured times on one core of an AMD EPYC 2-vCPU shared VM, from the
+    collocation points and the window of exact acoustic harmonics (which grows like
+    ``mach * reduced_frequency * gap_chord / (1 - mach**2)``).  :func:`linsub` refuses a solve
+    estimated above 1 s unless ``allow_slow=True`` (docs: robustness-cascade).
+
+    Parameters
+    ----------
+    gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, kernel, series_tol
+        As in :func:`linsub` (the IBPA does not change the estimate).
+
+    Returns
+    -------
+    float
+        Estimated seconds.
+
+    Raises
+    ------
+    ValueError
+        As :func:`linsub` for invalid inputs (the time bound excepted).
+    """
+    p = _params(gap_chord, stagger_deg, mach, reduced_frequency, ibpa_deg, n_points, 0.0, kernel, allow_slow=True)
+    p.series_tol = _args.real(series_tol, "series_tol")
+    p.validate()
+    return float(_c.linsub_cost_estimate(p))

@@ -67,7 +67,8 @@ def _mode(mode):
 def _wrap_deg(sig: np.ndarray) -> np.ndarray:
     """Exact wrap to (-180, 180] degrees (sigma + 360 gives bit-identical results; NaN and
     infinities pass to C++, which refuses them)."""
-    w = np.mod(sig, 360.0)
+    with np.errstate(invalid="ignore"):  # np.mod of an infinity: the value is not used
+        w = np.mod(sig, 360.0)
     return np.where(np.isfinite(sig), np.where(w > 180.0, w - 360.0, w), sig)
 
 

@@ -31,9 +31,9 @@ from typing import List
 
 import numpy as np
 
+from . import _args
 from . import flutter as _fl
 from ._core import forced as _c
-from .flutter import _int, _real
 
 __all__ = [
     "ForcedResponse",
@@ -52,6 +52,23 @@ __all__ = [
 ]
 
 _SOLVERS = ("auto", "dense", "sparse")
+
+
+def _real(x, name):
+    return _args.real(x, name)
+
+
+def _npts(x):
+    """Collocation points: None or 0 = the default; else 1..1024."""
+    return 0 if x is None else _int(x, "n_points", 0, 1024)
+
+
+def _int(x, name, lo, hi=2**31 - 1):
+    """An integer argument in [lo, hi] (the range stated in the caller's terms)."""
+    v = _args.integer(x, name)
+    if not lo <= v <= hi:
+        raise ValueError(f"{name} must be in [{lo}, {hi}], got {v}")
+    return v
 
 
 def _model(model):
@@ -222,6 +239,11 @@ class ForcedResponse:
     tuned_eigenvalues : ndarray of complex, shape (P,)
         p-k roots [1/s] of the tuned rotor at the forcing IBPA (the stability check; NaN if skipped).
     tuned_damping_ratio : ndarray, shape (P,)
+    aero_samples : int
+        Largest Chebyshev node count of an interpolated piece of the aerodynamics (0: exact solves).
+    aero_interpolation_error : float
+        Largest checked relative interpolation error.
+    cascade_solves : int
     message : str
     """
 
@@ -246,6 +268,9 @@ class ForcedResponse:
         self.residual = float(core.residual)
         self.tuned_eigenvalues = np.asarray(core.tuned_eigenvalues)
         self.tuned_damping_ratio = np.asarray(core.tuned_damping_ratio)
+        self.aero_samples = int(core.aero_samples)
+        self.aero_interpolation_error = float(core.aero_interpolation_error)
+        self.cascade_solves = int(core.cascade_solves)
         self.message = core.message
 
     def __repr__(self) -> str:
@@ -323,7 +348,8 @@ def response(model, frequency_hz, n_blades, ibpa_deg=None, engine_order=None, vo
     n_points, kernel
         Cascade-solver options (as in :func:`turboflutter.flutter.pk`).
     aero_samples : int, optional
-        Aerodynamic frequency samples per strip (0: exact at every frequency; None: automatic).
+        Chebyshev samples of the aerodynamics per piece of the band, in [4, 256] (0: exact solves at
+        every frequency; None: automatic, exact up to 32 frequencies, else 16).
     interpolation_tol : float
         Checked relative error of the interpolated aerodynamics.
 
@@ -351,9 +377,9 @@ def response(model, frequency_hz, n_blades, ibpa_deg=None, engine_order=None, vo
     blades = _c.mistuned_blades(model._c.structure, n, *eps) if given else []
     samples = -1 if aero_samples is None else _int(aero_samples, "aero_samples", 0)
     core = _c.response(model._c, f, n, ibpa, *waves, blades, coupling_neighbours=k, solver=solver, threads=threads,
-                       check_stability=bool(check_stability), n_points=_int(n_points, "n_points", 0, 1024),
-                       kernel=kernel, aero_samples=samples, interpolation_tol=_real(interpolation_tol,
-                                                                                    "interpolation_tol"))
+                       check_stability=_args.flag(check_stability, "check_stability"), n_points=_npts(n_points),
+                       kernel=_args.text(kernel, "kernel"), aero_samples=samples,
+                       interpolation_tol=_real(interpolation_tol, "interpolation_tol"))
     return ForcedResponse(core, model, eo)
 
 
@@ -464,17 +490,17 @@ def amplification_monte_carlo(model, frequency_hz, n_blades, std_dev, ibpa_deg=N
     ibpa, eo = _forcing_ibpa(n, ibpa_deg, engine_order, rotation, model)
     waves = _excitation(model, vorticity, pressure_upstream, pressure_downstream)
     k, solver, threads = _options(coupling_neighbours, solver, threads, n)
-    sd = np.atleast_1d(np.asarray(std_dev, dtype=float))
-    if sd.ndim != 1 or sd.size == 0:
-        raise ValueError(f"std_dev must be a scalar or have shape (n_std,), got shape {sd.shape}")
-    if distribution not in ("normal", "uniform"):
+    sd = np.atleast_1d(_args.real_array(std_dev, "std_dev", ndim=(0, 1)))
+    if sd.size == 0:
+        raise ValueError("std_dev must be a scalar or have shape (n_std,) with n_std >= 1, got none")
+    if not isinstance(distribution, str) or distribution not in ("normal", "uniform"):
         raise ValueError(f"distribution must be 'normal' or 'uniform', got {distribution!r}")
     ns = _int(n_samples, "n_samples", 1)
     r = _c.amplification_monte_carlo(model._c, f, n, ibpa, *waves, [float(x) for x in sd], n_samples=ns,
-                                     seed=_int(seed, "seed", 0, 2**63 - 1), distribution=distribution,
+                                     seed=_args.seed(seed), distribution=distribution,
                                      threads=threads, coupling_neighbours=k, solver=solver,
-                                     check_stability=bool(check_stability),
-                                     n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel,
+                                     check_stability=_args.flag(check_stability, "check_stability"),
+                                     n_points=_npts(n_points), kernel=_args.text(kernel, "kernel"),
                                      aero_samples=-1 if aero_samples is None else _int(aero_samples, "aero_samples", 0))
     return MonteCarloResult(std_dev=np.asarray(r.std_dev), amplification=np.asarray(r.amplification),
                             mistuning=np.asarray(r.mistuning).reshape(sd.size, ns, n), mean=np.asarray(r.mean),
@@ -578,7 +604,7 @@ def resonance_crossings(blade, rpm, engine_orders, vorticity=None, pressure_upst
     c = _c.resonance_crossings(blade._c, [float(x) for x in r], eos, *waves, rotation=rot,
                                response_points=_int(response_points, "response_points", 3),
                                threads=_int(threads, "threads", 1, 1024),
-                               n_points=_int(n_points, "n_points", 0, 1024), kernel=kernel)
+                               n_points=_npts(n_points), kernel=_args.text(kernel, "kernel"))
     crossings = [Crossing(mode=x.mode, engine_order=x.engine_order, nodal_diameter=x.nodal_diameter,
                           ibpa_deg=float(np.rad2deg(x.ibpa)), rpm=x.rpm, frequency_hz=x.frequency_hz,
                           converged=bool(x.converged), eigenvalue=complex(x.eigenvalue),

@@ -418,7 +418,7 @@ def travelling_wave_coefficients(L: ArrayLike, n_blades: int) -> np.ndarray:
         block-circulant projection otherwise (see :func:`circulant_deviation`).
     """
     n = _args.integer(n_blades, "n_blades")
-    return _unstack(np.asarray(_r.travelling_wave_coefficients(_args.complex_array(L, "L"), n)), n)
+    return _unstack(np.asarray(_r.travelling_wave_coefficients(_args.complex_array(L, "L", ndim=2, what="a complex (N*G, N*G) matrix"), n)), n)
 
 
 def circulant_deviation(L: ArrayLike, n_blades: int) -> float:
@@ -437,7 +437,7 @@ def circulant_deviation(L: ArrayLike, n_blades: int) -> float:
         ``||L - C(L)||_F / ||L||_F`` with ``C(L)`` the block-circulant projection; 0 (to rounding)
         for a tuned rotor's influence matrix.
     """
-    return float(_r.circulant_deviation(_args.complex_array(L, "L"), _args.integer(n_blades, "n_blades")))
+    return float(_r.circulant_deviation(_args.complex_array(L, "L", ndim=2, what="a complex (N*G, N*G) matrix"), _args.integer(n_blades, "n_blades")))
 
 
 # ---------------------------------------------------------------------------------------------
@@ -837,7 +837,7 @@ def predict_centroid(
     """
     Mb = _blade_matrix(mass, "mass")
     Kb = _blade_matrix(stiffness, "stiffness")
-    a = _args.complex_array(aero_self, "aero_self")
+    a = _args.complex_array(aero_self, "aero_self", ndim=(0, 2), what="a complex scalar or (G, G) matrix")
     a = a.reshape(1, 1) if a.ndim == 0 else a
     r = _r.predict_centroid(Mb, Kb, a, _args.real(mean_mistuning, "mean_mistuning"), _kind(kind))
     return CentroidPrediction(

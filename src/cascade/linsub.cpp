@@ -13,10 +13,12 @@
 #include "cascade/collocation.hpp"
 #include "cascade/dispatch.hpp"
 #include "cascade/smith_kernel.hpp"
+#include "cascade/solve_cost.hpp"
 #include "cascade/special.hpp"
 #include "cascade/whitehead_kernel.hpp"
 #include "core/parallel.hpp"
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/interrupt.hpp"
 #include "core/constants.hpp"
 
 namespace turboflutter::cascade {
@@ -76,7 +78,7 @@ int default_n_points(double reduced_frequency, double mach) {
     return static_cast<int>(std::min(static_cast<double>(kMaxDefaultPoints), acoustic_points(reduced_frequency, mach)));
 }
 
-namespace {
+namespace detail {
 // distance d of the nearest neighbouring-blade singularity z = s sin(th) +- i B s cos(th) from
 // the chord [0, 1]
 double neighbour_distance(const CascadeParams& p) {
@@ -91,7 +93,9 @@ bool default_calibrated(const CascadeParams& p) {
     return p.mach <= 0.95 && neighbour_distance(p) >= 0.034 && p.reduced_frequency <= 25.0 &&
            p.reduced_frequency * p.mach <= 15.0;
 }
-}  // namespace
+}  // namespace detail
+using detail::default_calibrated;
+using detail::neighbour_distance;
 
 int default_n_points_for(const CascadeParams& p) {
     const int base = default_n_points(p.reduced_frequency, p.mach);  // (validates lambda, M)
@@ -126,12 +130,14 @@ double wrap_ibpa(double sigma) {
 
 std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, double mach,
                                          double reduced_frequency) {
-    require(std::isfinite(gap_chord) && gap_chord > 0.0, "gap_chord", "finite and > 0", gap_chord);
+    // (the ranges of CascadeParams::validate, so that the result is finite)
+    require(std::isfinite(gap_chord) && gap_chord >= 1e-3 && gap_chord <= 1e4, "gap_chord", "in [1e-3, 1e4]",
+            gap_chord);
     turboflutter::detail::require_angle(std::isfinite(stagger) && std::abs(stagger) < 0.5 * kPi, "stagger",
                                         "finite and in (-90, 90) deg", stagger);
     require(std::isfinite(mach) && mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
-    require(std::isfinite(reduced_frequency) && reduced_frequency >= 0.0, "reduced_frequency", "finite and >= 0",
-            reduced_frequency);
+    require(std::isfinite(reduced_frequency) && reduced_frequency >= 0.0 && reduced_frequency <= 100.0,
+            "reduced_frequency", "in [0, 100]", reduced_frequency);
     const double me = mach * std::sin(stagger);
     const double mx = mach * std::cos(stagger);
     const double f = mach * reduced_frequency * gap_chord / (1.0 - mach * mach);
@@ -142,11 +148,14 @@ std::pair<double, double> resonance_ibpa(double gap_chord, double stagger, doubl
 void CascadeParams::validate() const {
     require_finite(gap_chord, "gap_chord");
     require(gap_chord > 0.0, "gap_chord", "> 0", gap_chord);
+    require(gap_chord >= 1e-3, "gap_chord", ">= 1e-3 (blades closer than a thousandth of a chord)", gap_chord);
     require(gap_chord <= 1e4, "gap_chord", "<= 1e4", gap_chord);
     turboflutter::detail::require_angle(std::isfinite(stagger) && std::abs(stagger) < 0.5 * kPi, "stagger",
                                         "finite and in (-90, 90) deg", stagger);
     require_finite(mach, "mach");
     require(mach >= 0.0 && mach < 1.0, "mach", "in [0, 1)", mach);
+    require(mach == 0.0 || mach >= 2.2250738585072014e-308, "mach",
+            "0 or normal (>= 2.2e-308; a subnormal Mach number: give 0 for incompressible flow)", mach);
     require_finite(reduced_frequency, "reduced_frequency");
     require(reduced_frequency >= 0.0, "reduced_frequency", ">= 0", reduced_frequency);
     require(reduced_frequency <= 100.0, "reduced_frequency", "<= 100", reduced_frequency);
@@ -179,6 +188,7 @@ void CascadeParams::validate() const {
                                   " deg); the coefficients are finite on either side");
         }
     }
+    if (!allow_slow) detail::require_bounded_cost(*this);
 }
 
 namespace {
@@ -203,6 +213,7 @@ TF_KERNEL_INLINE void row_update4(double* __restrict rr, double* __restrict ri, 
 
 TF_KERNEL_INLINE bool lu_solve_split_body(int n, int c0, int w, double* __restrict ar, double* __restrict ai) {
     for (int k = 0; k < n; ++k) {
+        if ((k & 31) == 31) check_interrupt();  // (Ctrl-C: core/interrupt.hpp; n^3 work)
         int p = k;
         double best = ar[k * w + k] * ar[k * w + k] + ai[k * w + k] * ai[k * w + k];
         for (int i = k + 1; i < n; ++i) {

@@ -10,6 +10,7 @@
 #include "cascade/dispatch.hpp"
 #include "cascade/special.hpp"
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/interrupt.hpp"
 #include "core/constants.hpp"
 #include "cascade/smith_common.hpp"
 
@@ -88,6 +89,7 @@ void SmithKernel::values(const double* z, int n, cdouble* out, long& terms) cons
         out[i] = z[i] > 0.0 && wake_factor_ != 0.0 ? wake_factor_ * cdouble(vr[i], vi[i]) : cdouble(0.0);
     for (const Lattice& L : lat_) {
         for (int j = 0; j < L.window; ++j) {
+            if ((j & 15) == 15) check_interrupt();  // (Ctrl-C: core/interrupt.hpp)
             const double beta = beta_r(L.r0 - L.g * j);
             const cdouble q = q_physical(beta);
             const Term t1 = term(beta, q, 1), t2 = term(beta, q, 2);
@@ -176,6 +178,7 @@ void SmithKernel::add_lattice_tail(const Lattice& L, const double* z, int n, cdo
             for (long j = j0; active > 0; ++j) {
                 while (active > 0 && jend[active - 1] <= j) --active;
                 if (active == 0) break;
+                if (((j - j0) & 255) == 255) check_interrupt();
                 cdouble dk = 0.0;
                 int mode = j > j0 ? 2 : 0;  // 0: e as is, 1: e *= es, 2: e *= es exp(dk z)
                 int order = 6;

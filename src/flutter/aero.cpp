@@ -25,6 +25,12 @@ cdouble theodorsen_function(double k) {
         const cdouble kh0(k, -2.0 / kPi * k * L);
         return kh1 / (kh1 + kI * kh0);
     }
+    if (k > 1e3) {
+        // large-argument Hankel asymptotics (H_n ~ sqrt(2 / (pi k)) exp(-i(k - n pi/2 - pi/4))
+        // sum_m (-i)^m a_m(n) k^-m): C = 1/2 + 1/(16 k^2) - i (1/(8 k) - 7/(128 k^3)) + O(k^-4),
+        // more accurate here than the Bessel functions (which return NaN near the double range)
+        return cdouble(0.5 + 0.0625 / (k * k), -(0.125 / k - 0.0546875 / (k * k * k)));
+    }
     const cdouble h0(std::cyl_bessel_j(0.0, k), -std::cyl_neumann(0.0, k));
     const cdouble h1(std::cyl_bessel_j(1.0, k), -std::cyl_neumann(1.0, k));
     return h1 / (h1 + kI * h0);
@@ -49,6 +55,10 @@ Eigen::Matrix2cd theodorsen_coefficients(double lambda, double pitch_axis) {
     const Eigen::Matrix2cd qp = t.transpose() * q * t;
     Eigen::Matrix2cd out;
     out << qp(0, 0) / (kI * lambda), qp(0, 1), qp(1, 0) / (kI * lambda), qp(1, 1);
+    if (!out.allFinite())  // lambda^2 x_p^2 beyond the double range
+        throw InvalidArgument("reduced_frequency and pitch_axis: the Theodorsen coefficients at lambda = " +
+                              turboflutter::detail::to_string_prec(lambda) + ", x_p = " +
+                              turboflutter::detail::to_string_prec(pitch_axis) + " are beyond the double range");
     return out;
 }
 

@@ -47,7 +47,13 @@ double gap_chord_from_radius(double radius, int n_blades, double chord) {
     require(std::isfinite(radius) && radius > 0, "radius", "finite and > 0", radius);
     require(n_blades >= 1, "n_blades", ">= 1", n_blades);
     require(std::isfinite(chord) && chord > 0, "chord", "finite and > 0", chord);
-    return 2.0 * kPi * radius / (n_blades * chord);
+    const double s_c = 2.0 * kPi * radius / (n_blades * chord);
+    if (!(std::isfinite(s_c) && s_c > 0))
+        throw InvalidArgument("radius and chord: s/c = 2 pi radius / (n_blades chord) = " +
+                              turboflutter::detail::to_string_prec(s_c) + " is outside the double range (radius " +
+                              turboflutter::detail::to_string_prec(radius) + ", chord " +
+                              turboflutter::detail::to_string_prec(chord) + ")");
+    return s_c;
 }
 
 void BladeModel::validate() const {
@@ -90,6 +96,11 @@ SectionInertia flat_plate_section(double material_density, double thickness, dou
     const double d = (0.5 - pitch_axis) * chord;
     s.static_moment = s.mass_per_length * d;
     s.inertia = s.mass_per_length * (chord * chord / 12.0 + d * d);
+    if (!(std::isfinite(s.inertia) && std::isfinite(s.static_moment) && s.mass_per_length > 0 && s.inertia > 0))
+        throw InvalidArgument("material_density, thickness and chord: the section's mass " +
+                              turboflutter::detail::to_string_prec(s.mass_per_length) + " kg/m and inertia " +
+                              turboflutter::detail::to_string_prec(s.inertia) +
+                              " kg m are outside the double range");
     return s;
 }
 

@@ -210,3 +210,83 @@ def test_small_lambda_ibpa0_grid():
     for k, x in enumerate(lam):
         one = tf.linsub(gap_chord=0.75, stagger_deg=55.0, mach=0.18, reduced_frequency=x, ibpa_deg=0.0)
         assert np.array_equal(g[0, k], one.coefficients)
+
+
+# --- bounded solve times (issue 19 item 7): refused up front above the bound, allow_slow opts in ---
+_SLOW = [  # issue 19's reproducers: 35 s, > 200 s, and a refusal that came after 47 s
+    dict(gap_chord=0.75, stagger_deg=55.0, mach=0.9998033444360377, reduced_frequency=0.244, ibpa_deg=72.0),
+    dict(gap_chord=0.75, stagger_deg=52.39498201353496, mach=0.9999999999999999, reduced_frequency=0.1,
+         ibpa_deg=10.0, n_points=2),
+    dict(gap_chord=3.0, stagger_deg=55.0, mach=0.9999999999, reduced_frequency=1e-8, ibpa_deg=72.0),
+]
+
+
+@pytest.mark.parametrize("kw", _SLOW)
+def test_slow_solves_are_refused_up_front(kw):
+    from turboflutter import _core
+
+    est = tf.linsub_cost_estimate(**kw)
+    assert est > _core.cascade.kSolveTimeBound == 1.0
+    with pytest.raises(ValueError, match=r"^allow_slow: this cascade solve is estimated to take") as info:
+        tf.linsub(**kw)
+    assert info.value.parameter == "allow_slow" and "allow_slow=True" in str(info.value)
+    # up front: the refusal is the O(1) parameter check (CascadeParams.validate), before any sum
+    p = tf.cascade._params(kw["gap_chord"], kw["stagger_deg"], kw["mach"], kw["reduced_frequency"],
+                           kw["ibpa_deg"], kw.get("n_points"), 0.0, "auto")
+    with pytest.raises(ValueError, match="allow_slow"):
+        p.validate()
+    p.allow_slow = True
+    p.validate()  # the opt-in
+    grid = {k: v for k, v in kw.items() if k not in ("reduced_frequency", "ibpa_deg")}
+    with pytest.raises(ValueError, match="allow_slow"):
+        tf.linsub_grid(reduced_frequency=[0.5 * kw["reduced_frequency"], kw["reduced_frequency"]], ibpa_deg=[kw["ibpa_deg"], 30.0], **grid)
+
+
+def test_allow_slow_is_a_flag_and_reaches_the_solver():
+    with pytest.raises(TypeError, match="allow_slow"):
+        tf.linsub(allow_slow=1, ibpa_deg=72.0, **SC1)
+    with pytest.raises(TypeError, match="allow_slow"):
+        tf.linsub(allow_slow="yes", ibpa_deg=72.0, **SC1)
+    p = tf.cascade._params(0.75, 55.0, 0.18, 0.244, 72.0, None, 0.0, "auto", allow_slow=True)
+    assert p.allow_slow is True
+    # an everyday solve is far inside the bound and gives the same result either way
+    assert tf.linsub_cost_estimate(ibpa_deg=72.0, **SC1) < 0.01
+    a = tf.linsub(ibpa_deg=72.0, **SC1).coefficients
+    b = tf.linsub(ibpa_deg=72.0, allow_slow=True, **SC1).coefficients
+    assert np.array_equal(a, b)
+
+
+def test_cost_estimate_grows_along_the_slow_directions():
+    base = dict(gap_chord=0.75, stagger_deg=55.0, mach=0.5, reduced_frequency=1.0, ibpa_deg=72.0)
+    t0 = tf.linsub_cost_estimate(**base)
+    for k, v in (("mach", 0.99), ("reduced_frequency", 30.0), ("n_points", 300)):
+        assert tf.linsub_cost_estimate(**{**base, k: v}) > t0, k
+    wide = dict(base, reduced_frequency=20.0, mach=0.9)
+    assert tf.linsub_cost_estimate(**dict(wide, gap_chord=30.0)) > tf.linsub_cost_estimate(**dict(wide, gap_chord=3.0))
+    assert tf.linsub_cost_estimate(**dict(base, ibpa_deg=-30.0)) == t0
+    with pytest.raises(ValueError, match="mach"):
+        tf.linsub_cost_estimate(**dict(base, mach=1.0))
+
+
+def test_a_slow_solve_honours_ctrl_c():
+    # a solve of about a minute (allow_slow) stops within moments of SIGINT with KeyboardInterrupt,
+    # and the next call works
+    import os
+    import signal
+    import threading
+    import time
+
+    if threading.current_thread() is not threading.main_thread():
+        pytest.skip("signals reach the main thread only")
+    old = signal.signal(signal.SIGINT, signal.default_int_handler)
+    timer = threading.Timer(0.3, lambda: os.kill(os.getpid(), signal.SIGINT))
+    try:
+        t = time.perf_counter()
+        timer.start()
+        with pytest.raises(KeyboardInterrupt):
+            tf.linsub(allow_slow=True, **_SLOW[2])
+        assert time.perf_counter() - t < 10.0
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, old)
+    assert np.isfinite(tf.linsub(ibpa_deg=72.0, **SC1).coefficients).all()

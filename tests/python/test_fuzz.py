@@ -17,7 +17,7 @@ import textwrap
 
 import pytest
 
-N_CALLS = 400
+N_CALLS = 3000
 SEED = 20261220
 DEADLINE_S = 50.0
 

@@ -253,3 +253,70 @@ def test_args_signature_convention():
     with pytest.raises(ValueError):
         _args.seed(-1)
     assert issubclass(_args.ArgumentTypeError, TypeError) and issubclass(_args.ArgumentTypeError, ValueError)
+
+
+# --------------------------------------------------------------------------- fuzz findings
+def test_derived_quantities_beyond_the_double_range_are_errors():
+    # s/c = 2 pi r / (N c) overflows for a subnormal chord
+    with pytest.raises(ValueError, match="radius and chord: s/c"):
+        fl.gap_chord_from_radius(0.3, 20, 5e-324)
+    # the section inertia grows as chord^3
+    with pytest.raises(ValueError, match="material_density, thickness and chord"):
+        fl.flat_plate_section(7800.0, 0.002, 1e200, 0.4)
+    m, s, i = fl.flat_plate_section(7800.0, 0.002, 0.1, 0.4)
+    assert m == pytest.approx(7800.0 * 0.002 * 0.1, rel=1e-15)
+    # lambda^2 x_p^2 overflows
+    with pytest.raises(ValueError, match="reduced_frequency and pitch_axis"):
+        fl.theodorsen_coefficients(1e200, -1.0)
+
+
+def test_gap_chord_has_a_lower_bound():
+    # a collocation at s/c = 1e-300 was singular ("internal error"); now refused up front
+    with pytest.raises(ValueError, match=r"^gap_chord must be >= 1e-3"):
+        tf.linsub(1e-300, 55.0, 0.18, 0.244, 72.0, n_points=12)
+    with pytest.raises(ValueError, match="gap_chord"):
+        en.aerodynamic_damping(1e-300, 55.0, 0.18, 0.244, 72.0, n_points=12)
+
+
+def test_matrix_arguments_of_the_wrong_dimension_name_the_parameter():
+    for call in (lambda: rot.travelling_wave_coefficients(np.zeros((2, 2, 2)), 2),
+                 lambda: rot.circulant_deviation(np.inf, 8)):
+        with pytest.raises(TypeError, match="^L must be 2-D"):
+            call()
+    with pytest.raises(TypeError, match="aero_self"):
+        rot.predict_centroid(1.0, 1e4, np.zeros((2, 2, 2)), 0.01)
+
+
+def test_infinite_ibpa_is_refused_without_a_numpy_warning():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match="ibpa_deg"):
+            tf.work_per_cycle(0.75, 55.0, 0.18, 0.244, -np.inf, plunge=0.01, pitch=0.02j)
+
+
+def test_fuzz_findings_at_the_ends_of_the_double_range():
+    # a subnormal Mach number made the Smith kernel singular ("internal error"): refused, 0 is the
+    # incompressible value; the smallest normal one gives the incompressible coefficients
+    with pytest.raises(ValueError, match="^mach must be 0 or normal"):
+        tf.linsub(0.75, 55.0, 5e-324, 0.244, 72.0, n_points=12)
+    c0 = tf.linsub(0.75, 55.0, 0.0, 0.244, 72.0, n_points=12).coefficients
+    c1 = tf.linsub(0.75, 55.0, 1e-300, 0.244, 72.0, n_points=12).coefficients
+    assert np.abs(c1 - c0).max() <= 1e-12 * np.abs(c0).max()
+    # resonance IBPAs of a gap beyond the cascade's range overflowed to inf: refused
+    with pytest.raises(ValueError, match="^gap_chord must be in"):
+        tf.resonance_ibpa_deg(1e308, 55.0, 0.5, 0.244)
+    # Theodorsen's function at huge k: the Bessel functions returned NaN; from k = 1e3 on the
+    # large-argument form C(k) = 1/2 + 1/(16 k^2) - i (1/(8 k) - 7/(128 k^3)) + O(k^-4) (Hankel
+    # asymptotics, three terms): the limit 1/2 at 1e308; the Bessel form agrees with it to O(k^-4)
+    # at k = 100 and joins it continuously at 1e3
+    for k in (1e308, 1e12):
+        c = fl.theodorsen_function(k)
+        assert np.isfinite(c) and abs(c - (0.5 - 0.125j / k)) <= 1e-15
+    def form(k):
+        return 0.5 + 0.0625 / k**2 - 1j * (0.125 / k - 7.0 / 128.0 / k**3)
+
+    assert abs(fl.theodorsen_function(100.0) - form(100.0)) <= 0.2 / 100.0**4
+    for k in (0.9999999e3, 1.0000001e3):  # the Bessel form below 1e3, the large-k form above
+        assert abs(fl.theodorsen_function(k) - form(k)) <= 1e-12

@@ -71,7 +71,7 @@ int default_n_points_for(const CascadeParams& params);
 
 /// Inputs of one cascade solve.  Angles in radians.
 struct CascadeParams {
-    double gap_chord = 1.0;          ///< s/c, in (0, 1e4]
+    double gap_chord = 1.0;          ///< s/c, in [1e-3, 1e4]
     double stagger = 0.0;            ///< theta [rad], |theta| < pi/2
     double mach = 0.0;               ///< 0 <= M < 1
     double reduced_frequency = 0.0;  ///< lambda = w c / U, in [0, 100]
@@ -88,11 +88,28 @@ struct CascadeParams {
     /// IBPA sweeps that share tail tables (linsub_ibpa_sweep, linsub_grid per reduced frequency,
     /// from kSweepTableMin IBPAs on): they sum at the default.
     double series_tol = kDefaultSeriesTol;
+    /// Accept a solve whose estimated time (linsub_cost_estimate) exceeds kSolveTimeBound; by
+    /// default such a solve is refused up front (InvalidArgument naming allow_slow).
+    bool allow_slow = false;
 
     /// Throws InvalidArgument naming the parameter and the allowed range.
-    /// Also rejects lambda = sigma = 0 (actuator-disc limit) and an exact acoustic resonance.
+    /// Also rejects lambda = sigma = 0 (actuator-disc limit), an exact acoustic resonance and,
+    /// unless allow_slow, a solve estimated to take longer than kSolveTimeBound.
     void validate() const;
 };
+
+/// Solve-time bound [s] of the bounded domain: without allow_slow, linsub (and every solve of a
+/// sweep, grid or p-k) refuses up front an input whose linsub_cost_estimate exceeds it.
+inline constexpr double kSolveTimeBound = 1.0;
+
+/// Estimated time [s] of linsub(params) on one core of the reference machine (AMD EPYC 2-vCPU
+/// shared VM): c3 n^3 + c2 n^2 + cw n^2 W + ct n J + c0, times the default's verification solve
+/// outside its calibrated range, with n the collocation points, W the exact acoustic harmonics
+/// per point (~ mach * reduced_frequency * gap_chord / (1 - mach^2)) and J the term-by-term tail
+/// terms (~ 1 / sqrt(1 - mach^2)); an upper envelope of measured times (docs/robustness-cascade.md).
+/// O(1).  The inputs must be valid (validate() without the time check); throws InvalidArgument
+/// for n_points the default cannot provide.
+double linsub_cost_estimate(const CascadeParams& params);
 
 /// Result of one cascade solve.
 struct CascadeResult {

@@ -12,6 +12,7 @@
 #include "reference_data.hpp"
 #include "turboflutter/cascade/linsub.hpp"
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/interrupt.hpp"
 
 using namespace turboflutter::cascade;
 using cd = std::complex<double>;
@@ -254,6 +255,7 @@ TEST_CASE("default n_points beyond its calibrated range: tight cascades converge
     CHECK(d.n_points > 400);
     CascadeParams q = p;
     q.n_points = 3 * d.n_points / 2;
+    q.allow_slow = true;  // (the reference: estimated above the 1 s bound)
     const Coeff5 fine = linsub(q).coefficients;
     CHECK(maxdiff(d.coefficients, fine) <= 1e-11 * fine.cwiseAbs().maxCoeff());
     // images closer than the 1024-point default can resolve: refused before any work
@@ -609,4 +611,76 @@ TEST_CASE("seeded fuzz: finite results or InvalidArgument only", "[cascade][fuzz
         }
     }
     CHECK(solved > 1800);
+}
+
+TEST_CASE("solves estimated above the time bound are refused up front; allow_slow opts in",
+          "[cascade][errors][cost]") {
+    // issue 19's slow reproducers (35 s, > 200 s, and a refusal after 47 s before the bound)
+    CascadeParams a = sc1(72.0);
+    a.mach = 0.9998033444360377;
+    CascadeParams b = sc1(10.0, 2);
+    b.stagger = 52.39498201353496 * kDeg;
+    b.mach = 0.9999999999999999;
+    b.reduced_frequency = 0.1;
+    CascadeParams c = sc1(72.0);
+    c.gap_chord = 3.0;
+    c.mach = 0.9999999999;
+    c.reduced_frequency = 1e-8;
+    for (const CascadeParams& p : {a, b, c}) {
+        INFO("M=" << p.mach << " n_points=" << p.n_points);
+        CHECK(linsub_cost_estimate(p) > kSolveTimeBound);
+        // validate() (O(1), no kernel sum) refuses: the refusal comes before any work
+        REQUIRE_THROWS_AS(p.validate(), turboflutter::InvalidArgument);
+        REQUIRE_THROWS_WITH(p.validate(), Catch::StartsWith("allow_slow: this cascade solve is estimated to take") &&
+                                              Catch::Contains("allow_slow=True"));
+        try {
+            p.validate();
+        } catch (const turboflutter::InvalidArgument& e) {
+            CHECK(e.parameter() == "allow_slow");
+        }
+        REQUIRE_THROWS_WITH(linsub(p), Catch::Contains("allow_slow"));
+        CascadeParams q = p;
+        q.allow_slow = true;  // the opt-in: valid (solving it is what the bound avoids)
+        CHECK_NOTHROW(q.validate());
+    }
+    // a grid is refused before its first solve when any point is over the bound
+    CascadeParams g = sc1(0.0);
+    g.mach = 0.9998033444360377;
+    REQUIRE_THROWS_WITH(linsub_grid(g, {1.0, 1.2}, {1e-3, 0.244}, 1), Catch::Contains("allow_slow"));
+    // the estimate: independent of the IBPA, growing with the Mach number, the reduced frequency,
+    // the gap and the collocation points; the everyday cases far inside the bound
+    CascadeParams e = sc1(72.0);
+    CHECK(linsub_cost_estimate(e) < 1e-2 * kSolveTimeBound);
+    double prev = 0.0;
+    for (double M : {0.18, 0.5, 0.9, 0.99, 0.999}) {
+        e.mach = M;
+        const double t = linsub_cost_estimate(e);
+        CHECK(t > prev);
+        prev = t;
+        CascadeParams f = e;
+        f.ibpa = -30.0 * kDeg;
+        CHECK(linsub_cost_estimate(f) == t);
+    }
+    e = sc1(72.0);
+    CascadeParams f = e;
+    f.reduced_frequency = 20.0;
+    CHECK(linsub_cost_estimate(f) > linsub_cost_estimate(e));
+    f = e;
+    f.gap_chord = 30.0;
+    f.reduced_frequency = 20.0;
+    CascadeParams h = f;
+    h.gap_chord = 3.0;
+    CHECK(linsub_cost_estimate(f) > linsub_cost_estimate(h));
+    f = e;
+    f.n_points = 200;
+    CHECK(linsub_cost_estimate(f) > linsub_cost_estimate(e));
+}
+
+TEST_CASE("a cascade solve stops on an interruption request", "[cascade][interrupt]") {
+    CascadeParams p = sc1(72.0, 96);  // 96 points: the LU checks every 32 rows
+    turboflutter::request_interrupt();
+    REQUIRE_THROWS_AS(linsub(p), turboflutter::Interrupted);
+    turboflutter::clear_interrupt();
+    const CascadeResult r = linsub(p);
+    CHECK(r.coefficients.allFinite());
 }
