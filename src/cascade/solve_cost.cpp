@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "core/constants.hpp"
@@ -13,7 +14,6 @@ namespace turboflutter::cascade {
 
 namespace {
 using ::turboflutter::detail::kTwoPi;
-using ::turboflutter::detail::to_string_prec;
 
 // calibrated coefficients [s]: 1.5 times the tightest linear envelope of the measured CPU times
 // of 520 random solves on one core of the reference machine (docs/robustness-cascade.md)
@@ -32,6 +32,12 @@ double acoustic_radius(const CascadeParams& p) {
     const double beta_c = p.mach * p.mach * lam * sn / b2;
     const double delta = p.mach * lam * std::sqrt(1.0 - mx2) / b2;
     return std::max(delta, std::hypot(beta_c + lam * sn, lam * cs));
+}
+// three significant digits (the estimate is an envelope, not a measurement)
+std::string g3(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.3g", x);
+    return buf;
 }
 double window_radii(const CascadeParams& p) { return p.series_tol >= 1e-11 ? 10.0 : 16.0; }
 }  // namespace
@@ -79,14 +85,13 @@ void require_bounded_cost(const CascadeParams& p) {
     if (t <= kSolveTimeBound) return;
     const int n = p.n_points != 0 ? p.n_points : default_n_points_for(p);
     throw InvalidArgument(
-        "allow_slow: this cascade solve is estimated to take " + to_string_prec(t) + " s (bound " +
-        to_string_prec(kSolveTimeBound) + " s on one core of the reference machine; " + std::to_string(n) +
-        " collocation points, " + to_string_prec(window_harmonics(p)) + " exact acoustic harmonics, " +
-        to_string_prec(direct_tail_terms(p)) +
-        " slowly decaying tail terms). The cost grows like n_points^2 (n_points ~ reduced_frequency / "
-        "(1 - mach^2)) times mach * reduced_frequency * gap_chord / (1 - mach^2), and like 1 / sqrt(1 - mach^2) "
-        "near mach = 1: lower mach, reduced_frequency, gap_chord or n_points, loosen series_tol, or pass "
-        "allow_slow=True to solve anyway");
+        "allow_slow: this cascade solve is estimated to take " + g3(t) + " s (bound " + g3(kSolveTimeBound) +
+        " s on one core of the reference machine; " + std::to_string(n) + " collocation points, " +
+        g3(window_harmonics(p)) + " exact acoustic harmonics per point, " + g3(direct_tail_terms(p)) +
+        " term-by-term tail terms). The cost grows like n_points^2 (n_points ~ reduced_frequency / (1 - mach^2)) "
+        "times mach * reduced_frequency * gap_chord / (1 - mach^2), and like 1 / sqrt(1 - mach^2) near mach = 1: "
+        "lower mach, reduced_frequency, gap_chord or n_points, loosen series_tol, or pass allow_slow=True to "
+        "solve anyway");
 }
 }  // namespace detail
 
