@@ -59,7 +59,24 @@ __all__ = [
     "mac",
     "mac_matrix",
     "track_sweep",
+    "MistunedMonteCarloResult",
+    "mistuned_monte_carlo",
+    "rotor_aero_matrix",
+    "frequency_to_stiffness_mistuning",
 ]
+
+
+def _real(x, name):
+    """A real scalar (:func:`_args.real`); kept for turboflutter.forced, which imports it."""
+    return _args.real(x, name)
+
+
+def _int(x, name, lo, hi=2**31 - 1):
+    """An integer in [lo, hi] (:func:`_args.integer`); kept for turboflutter.forced, which imports it."""
+    v = _args.integer(x, name)
+    if not lo <= v <= hi:
+        raise ValueError(f"{name} must be in [{lo}, {hi}], got {v}")
+    return v
 
 
 def _ibpa_rad(ibpa_deg):
@@ -353,7 +370,8 @@ AeroSpec = Union[None, str, Callable[[int, float, float], np.ndarray]]
 
 def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threads: int = 1,
        secant: bool = True, track: bool = True, selection: str = "frequency", aero: AeroSpec = None,
-       n_points: Optional[int] = None, kernel: str = "auto", start_frequency_hz=None) -> PkResult:
+       n_points: Optional[int] = None, kernel: str = "auto", start_frequency_hz=None, scan: str = "resonance",
+       scan_width: float = 0.03) -> PkResult:
     """p-k flutter eigenvalues for every requested IBPA and mode (eq. 6.7-6.12).
 
     For each IBPA and mode the frequency ``w`` is iterated (each strip at its own
@@ -402,6 +420,15 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
         before ``max_iter`` (a root went real, an aerodynamic error) is run again from the
         structural root; one that uses up ``max_iter`` is reported as not converged.  The
         convergence test is unchanged.
+    scan : {'resonance', 'always', 'off'}
+        Fixed-point scan of the converged branches: the residual ``Im s(w) - w`` of the branch
+        is sampled over ``w (1 -/+ scan_width)`` around its root (finer near each strip's
+        acoustic resonances) and every sign change refined.  A branch with several fixed points
+        returns the least stable one and lists all (``multiplicity``, ``fixed_points``,
+        ``non_unique``; docs/flutter.md, "Non-unique p-k roots").  'resonance' scans the branches
+        with an acoustic resonance of some strip inside the bracket, 'always' every branch.
+    scan_width : float
+        Relative half-width of the scan bracket, in (0, 0.5).
 
     Returns
     -------
@@ -426,7 +453,7 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
                  threads=_args.integer(threads, "threads"), secant=_args.flag(secant, "secant"),
                  track=_args.flag(track, "track"), selection=_args.text(selection, "selection"),
                  aero=_args.aero(aero), n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel"),
-                 start_frequency=start)
+                 start_frequency=start, scan=_args.text(scan, "scan"), scan_width=_args.real(scan_width, "scan_width"))
 
 
 #: A zero crossing of ``Re s`` (bound C++ class, read-only).
@@ -518,8 +545,10 @@ for _cls in (PkResult, Crossing, BoundaryResult, MistunedPkResult):
 
 
 def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mistuning=None, blades=None,
-                tol: float = 1e-8, max_iter: int = 50, threads: int = 1, aero: AeroSpec = None, n_points: Optional[int] = None,
-                kernel: str = "auto") -> MistunedPkResult:
+                tol: float = 1e-8, max_iter: int = 50, threads: int = 1, aero: AeroSpec = None,
+                n_points: Optional[int] = None, kernel: str = "auto", frequency_mistuning=None,
+                blade_frequency_hz=None, frequency_mode: int = 0, scan: str = "resonance",
+                scan_width: float = 0.03) -> MistunedPkResult:
     """p-k of a (mistuned) rotor in individual-blade coordinates; each root iterates its own frequency.
 
     The blades share ``model``'s strips and mode shapes.  IBPAs are ``sigma_n = 360 n / N`` deg
@@ -537,9 +566,19 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
         Blade j has ``K_j = (1 + eps_j) K`` (``eps_j > -1``), the nominal mass and damping.
     blades : sequence of tuples, optional
         N ``(mass, stiffness)`` or ``(mass, stiffness, damping)`` tuples, each (P, P).
-        Give exactly one of ``n_blades``, ``stiffness_mistuning`` and ``blades``.
-    tol, max_iter, threads, aero, n_points, kernel
-        As in :func:`pk`.
+        Give exactly one of ``n_blades``, ``stiffness_mistuning``, ``blades``,
+        ``frequency_mistuning`` and ``blade_frequency_hz``.
+    tol, max_iter, threads, aero, n_points, kernel, scan, scan_width
+        As in :func:`pk` (the scan follows each branch's eigenvalue by continuation).
+    frequency_mistuning : array_like, shape (N,), optional
+        Every blade-alone frequency of blade j is ``(1 + delta_j)`` times the nominal one
+        (``delta_j > -1``): ``K_j = (1 + delta_j)**2 K`` (see
+        :func:`frequency_to_stiffness_mistuning`).
+    blade_frequency_hz : array_like, shape (N,), optional
+        Measured blade-alone frequencies [Hz] of structural mode ``frequency_mode`` (e.g. from a
+        ping test), one per blade: ``delta_j = f_j / f_nominal - 1``, then as ``frequency_mistuning``.
+    frequency_mode : int
+        The nominal blade's structural mode (0-based, by frequency) that ``blade_frequency_hz`` measures.
 
     Returns
     -------
@@ -549,13 +588,25 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
     Raises
     ------
     ValueError
-        Not exactly one of the three rotor descriptions, mistuning ``<= -1`` or non-finite, an
+        Not exactly one of the five rotor descriptions, mistuning ``<= -1`` or non-finite, an
         invalid blade structure (the message names ``blades[j]``), or invalid options.
     """
     _args.instance(model, "model", BladeModel)
-    given = sum(x is not None for x in (n_blades, stiffness_mistuning, blades))
+    given = sum(x is not None for x in (n_blades, stiffness_mistuning, blades, frequency_mistuning,
+                                         blade_frequency_hz))
     if given != 1:
-        raise ValueError("give exactly one of n_blades, stiffness_mistuning, blades")
+        raise ValueError("give exactly one of n_blades, stiffness_mistuning, blades, frequency_mistuning, "
+                         "blade_frequency_hz")
+    if blade_frequency_hz is not None:
+        frequency_mistuning = _c.measured_frequency_mistuning(
+            model._c, list(_args.real_array(blade_frequency_hz, "blade_frequency_hz", ndim=(0, 1)).reshape(-1)),
+            _args.integer(frequency_mode, "frequency_mode"))
+    if frequency_mistuning is not None:
+        delta = _args.real_array(frequency_mistuning, "frequency_mistuning", ndim=(0, 1)).reshape(-1)
+        bad = np.flatnonzero(~(np.isfinite(delta) & (delta > -1)))
+        if bad.size:
+            raise ValueError(f"frequency_mistuning[{bad[0]}] must be finite and > -1, got {delta[bad[0]]}")
+        stiffness_mistuning = (1.0 + delta) ** 2 - 1.0
     m0, k0 = model.mass, model.stiffness
     d0 = model.damping if model._c.structure.damping.size else np.zeros((0, 0))
     if n_blades is not None:
@@ -586,7 +637,8 @@ def mistuned_pk(model: BladeModel, n_blades: Optional[int] = None, stiffness_mis
             raise ValueError(f"blades[{j}]: {e}") from None
     return _c.mistuned_pk(core, model._c.strips, tol=_args.real(tol, "tol"),
                           max_iter=_args.integer(max_iter, "max_iter"), threads=_args.integer(threads, "threads"),
-                          aero=_args.aero(aero), n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel"))
+                          aero=_args.aero(aero), n_points=_args.n_points(n_points), kernel=_args.text(kernel, "kernel"),
+                          scan=_args.text(scan, "scan"), scan_width=_args.real(scan_width, "scan_width"))
 
 
 def structural_roots(mass, stiffness, damping=None):
@@ -856,3 +908,134 @@ def track_sweep(results: Sequence[PkResult]) -> List[PkResult]:
         The results do not share the same IBPAs and number of modes.
     """
     return _c.track_sweep(_args.instances(results, "results", PkResult))
+
+
+def frequency_to_stiffness_mistuning(delta: float) -> float:
+    """Stiffness mistuning that scales every natural frequency of a blade by ``1 + delta``.
+
+    Parameters
+    ----------
+    delta : float
+        Relative blade-alone frequency deviation, ``> -1``.
+
+    Returns
+    -------
+    float
+        ``eps = (1 + delta)**2 - 1`` (``K_j = (1 + eps) K``, mass unchanged).
+
+    Raises
+    ------
+    ValueError
+        ``delta <= -1`` or not finite.
+    """
+    return _c.frequency_to_stiffness_mistuning(_args.real(delta, "delta"))
+
+
+def rotor_aero_matrix(model: BladeModel, n_blades: int, omega: float, aero: AeroSpec = None,
+                      n_points: Optional[int] = None, kernel: str = "auto", threads: int = 1) -> np.ndarray:
+    """Whole-rotor aerodynamic matrix in blade coordinates at a frozen frequency.
+
+    ``L = E diag(A_n(omega)) E^*`` with ``A_n`` the generalized aerodynamic force of :func:`pk` at
+    IBPA ``360 n / N`` deg: the load on blade j's modes for unit motion of blade l's modes
+    (blade-major, entry ``j*P + p``), the ``aero_stiffness`` of
+    :func:`turboflutter.rotor.monte_carlo` for a rotor of these blades.
+
+    Parameters
+    ----------
+    model : BladeModel
+        The blade (strips and mode shapes; the structure is not used).
+    n_blades : int
+        Number of blades N >= 1.
+    omega : float
+        Angular frequency [rad/s], > 0.
+    aero, n_points, kernel
+        As in :func:`pk`.
+    threads : int
+        Worker threads over the N travelling waves.
+
+    Returns
+    -------
+    ndarray of complex, shape (N*P, N*P)
+
+    Raises
+    ------
+    ValueError
+        Invalid ``n_blades``, ``omega`` or options.
+    """
+    _args.instance(model, "model", BladeModel)
+    return _c.rotor_aero_matrix(model._c, _args.integer(n_blades, "n_blades"), _args.real(omega, "omega"),
+                                aero=_args.aero(aero), n_points=_args.n_points(n_points),
+                                kernel=_args.text(kernel, "kernel"), threads=_args.integer(threads, "threads"))
+
+
+#: Mistuned Monte Carlo result (bound C++ class, read-only).
+MistunedMonteCarloResult = _c.MistunedMonteCarloResult
+MistunedMonteCarloResult.__module__ = __name__
+
+
+def mistuned_monte_carlo(model: BladeModel, n_blades: int, frequency_std: Optional[float] = None,
+                         stiffness_std: Optional[float] = None, samples: int = 100, seed: int = 0, threads: int = 1,
+                         stiffness_mistuning=None, keep_roots: bool = False, tol: float = 1e-8, max_iter: int = 50,
+                         aero: AeroSpec = None, n_points: Optional[int] = None, kernel: str = "auto",
+                         scan: str = "resonance", scan_width: float = 0.03) -> MistunedMonteCarloResult:
+    """Monte Carlo of the mistuned p-k: the least stable root of random mistuned rotors.
+
+    Sample s gives blade j the stiffness ``K_j = (1 + delta_j)**2 (1 + eps_j) K`` with
+    ``delta ~ N(0, frequency_std)`` (blade-alone frequency factor ``1 + delta_j``) and
+    ``eps ~ N(0, stiffness_std)``, drawn from seeds depending only on ``seed`` and s, so the samples
+    do not depend on ``threads``.  The tuned reference p-k and the aerodynamic tables are computed
+    once and shared by the samples (docs/flutter.md, "Mistuned rotors").
+
+    Parameters
+    ----------
+    model : BladeModel
+        The nominal blade.
+    n_blades : int
+        Number of blades N >= 2.
+    frequency_std : float, optional
+        Standard deviation of ``delta`` in [0, 0.2] (None: 0).
+    stiffness_std : float, optional
+        Standard deviation of ``eps`` in [0, 0.4] (None: 0).
+    samples : int
+        Number of rotors >= 1.
+    seed : int
+        Seed of the draws, in [0, 2**64).
+    threads : int
+        Worker threads over the samples.
+    stiffness_mistuning : array_like, shape (S, N), optional
+        Explicit patterns ``eps`` instead of draws (row s: sample s, entries > -1); ``samples``,
+        the standard deviations and ``seed`` are then not used.
+    keep_roots : bool
+        Keep every sample's :class:`MistunedPkResult` (``result.roots``).
+    tol, max_iter, aero, n_points, kernel, scan, scan_width
+        As in :func:`pk`.
+
+    Returns
+    -------
+    MistunedMonteCarloResult
+        Per sample: ``least_damping_ratio``, ``mode`` (the mode family of that root),
+        ``ibpa_content`` (S, N) (energy fraction per travelling wave, IBPA ``360 n / N`` deg),
+        ``eigenvalue``, ``eigenvector`` (S, N*P, blade-major), ``stiffness_mistuning`` (the
+        applied ``K_j / K - 1``), ``converged``, ``messages``; ``tuned_least_damping_ratio`` and
+        ``tuned_mode``; ``roots`` when kept.
+
+    Raises
+    ------
+    ValueError
+        A standard deviation out of range, ``n_blades < 2``, a pattern entry ``<= -1`` or a
+        pattern of the wrong shape, or invalid options (the message names the parameter).
+    """
+    _args.instance(model, "model", BladeModel)
+    pattern = np.zeros((0, 0))
+    if stiffness_mistuning is not None:
+        pattern = np.atleast_2d(_args.real_array(stiffness_mistuning, "stiffness_mistuning", ndim=(1, 2),
+                                                 what="an (S, N) array of stiffness deviations"))
+    return _c.mistuned_monte_carlo(
+        model._c, _args.integer(n_blades, "n_blades"),
+        frequency_std=_args.optional_real(frequency_std, "frequency_std", 0.0),
+        stiffness_std=_args.optional_real(stiffness_std, "stiffness_std", 0.0),
+        samples=_args.integer(samples, "samples"), seed=_args.seed(seed), threads=_args.integer(threads, "threads"),
+        keep_roots=_args.flag(keep_roots, "keep_roots"), stiffness_mistuning=pattern, tol=_args.real(tol, "tol"),
+        max_iter=_args.integer(max_iter, "max_iter"), aero=_args.aero(aero), n_points=_args.n_points(n_points),
+        kernel=_args.text(kernel, "kernel"), scan=_args.text(scan, "scan"),
+        scan_width=_args.real(scan_width, "scan_width"))
