@@ -16,23 +16,12 @@
 /// so that at s = i w the aerodynamic force is L[A_n] q (the frozen-frequency influence
 /// coefficients of eq. 2.32) and a tuned rotor reproduces the per-IBPA p-k roots.
 ///
-/// Branches: one per (wave n, mode k).  The tuned reference rotor (every blade the mean of the
-/// blades' M, K, C) is solved by pk() at the N IBPAs; branch (n, k) starts from that root (its
-/// frequency, eigenvalue and travelling-wave vector x_j = q exp(i j sigma_n) / sqrt(N)) and
-/// follows its eigenvalue by nonlinear inverse iteration (Newton on det(s^2 M + s C_w + K_w),
-/// one LU of the N P x N P matrix per step, no dense eigen-decomposition) while the frequency
-/// iterates as in pk (eq. 6.12 with the same safeguarded secant steps).  A tuned rotor thus
-/// returns the tuned roots, one per (IBPA, mode), by construction of the start and of the
-/// continuation.  Two branches that end on the same root (same eigenvalue to 1e-7 and MAC > 0.9)
-/// are a collision: the later ones restart from the free roots of a dense eigen-decomposition at
-/// their frequency (assigned one-to-one by MAC to their start vectors); a collision that remains
-/// is reported (converged = false, a message naming the other branch).
-/// Aerodynamics: A_n(w) is interpolated per strip and IBPA from a Chebyshev table over each mode
-/// family's frequency interval (9 nodes, one IBPA sweep per strip and node), except for the
-/// (strip, IBPA) pairs with an acoustic resonance inside the interval or whose table fails its
-/// accuracy check (evaluated exactly at every w), and for any w outside the tables (all exact).
-/// Fixed-point scan: as pk (PkOptions::scan) on each branch's residual Im s(w) - w, the
-/// eigenvalue followed by continuation.
+/// One branch per (wave n, mode k), started from the tuned reference rotor's p-k root (every blade
+/// the mean of the blades' M, K, C) and followed by continuation: a tuned rotor returns the tuned
+/// roots, one per (IBPA, mode).  A branch that ends on another's root is restarted; a collision that
+/// remains is reported (converged = false, a message naming the other branch).  Cost per iteration
+/// and root: one LU factorisation of the N P x N P matrix and N * (strips) aerodynamic evaluations
+/// (interpolated from per-strip tables where they pass their accuracy check).
 
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/strip.hpp"
