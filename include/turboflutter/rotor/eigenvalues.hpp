@@ -15,12 +15,9 @@
 /// every Re s < 0.  Of the 2 N G roots the N G "physical" ones with Im s > 0 are returned (a
 /// statically divergent pair, Im s = 0, gives its root with Re s > 0).
 ///
-/// Undamped rotors (C absent or zero) are solved through the eigenvalues mu of M^{-1}(K - A),
-/// s = i sqrt(mu) (principal square root); damped ones through the 2NG x 2NG companion form,
-/// keeping the NG roots of largest Im s (a message is set when fewer than NG have Im s > 0; among
-/// zero-frequency roots the one of larger Re s, the less stable, is kept).
-/// Dense O((NG)^3); a complex eigensolver (LAPACK zgeev when the library is built with
-/// TURBOFLUTTER_HAVE_LAPACK, Eigen's otherwise) after diagonal balancing.
+/// Damped rotors: a message is set when fewer than NG roots have Im s > 0 (among zero-frequency
+/// roots the one of larger Re s, the less stable, is kept).  Dense, O((NG)^3); the solution
+/// route (undamped through M^{-1}(K - A), damped through the companion form): docs/rotor.md.
 
 #include <Eigen/Core>
 
