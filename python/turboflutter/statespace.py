@@ -100,7 +100,19 @@ def roger_fit(reduced_frequency, samples, n_lags: int = 2, lags: Optional[Sequen
 
 
 def strip_transfer(linsub_block, reduced_frequency: float) -> np.ndarray:
-    """``H = [[i lambda C00, C01], [i lambda C10, C11]]`` from a LINSUB 2 x 2 block."""
+    """``H = [[i lambda C00, C01], [i lambda C10, C11]]`` from a LINSUB 2 x 2 block.
+
+    Parameters
+    ----------
+    linsub_block : array_like of complex, shape (2, 2)
+        The lift and moment rows, plunge-velocity and pitch columns of the LINSUB coefficients.
+    reduced_frequency : float
+        ``lambda = w c / V`` of the block.
+
+    Returns
+    -------
+    ndarray of complex, shape (2, 2)
+    """
     return np.asarray(_c.strip_transfer(_args.complex_array(linsub_block, "linsub_block", shape=(2, 2)),
                                         _args.real(reduced_frequency, "reduced_frequency")))
 
@@ -162,7 +174,19 @@ StateSpaceRoots.__module__ = __name__
 
 def eigenvalues(model: StateSpaceModel) -> StateSpaceRoots:
     """Eigenvalues of the state matrix; the ``P`` aeroelastic roots assigned one-to-one to the
-    structural modes (MAC of the modal part weighted by closeness to the structural root)."""
+    structural modes (MAC of the modal part weighted by closeness to the structural root).
+
+    Parameters
+    ----------
+    model : StateSpaceModel
+        From :func:`state_space`.
+
+    Returns
+    -------
+    StateSpaceRoots
+        ``eigenvalues`` (all), ``aeroelastic`` (P, by structural mode), their ``damping_ratio`` and
+        ``frequency_hz``, ``modal_vectors``, ``complete`` and ``message``.
+    """
     return _c.state_space_roots(_args.instance(model, "model", StateSpaceModel))
 
 
@@ -172,10 +196,15 @@ def free_response(model: StateSpaceModel, z0, times) -> np.ndarray:
     Parameters
     ----------
     model : StateSpaceModel
+        From :func:`state_space`.
     z0 : array_like, shape (n_states,)
         Initial state ``[q; q'; aerodynamic states]``.
     times : array_like
         Times [s], finite and >= 0.
+
+    Returns
+    -------
+    ndarray of float, shape (P, len(times))
     """
     return np.asarray(_c.free_response(_args.instance(model, "model", StateSpaceModel),
                                        _args.real_array(z0, "z0", ndim=(0, 1)).reshape(-1),
