@@ -66,19 +66,6 @@ __all__ = [
 ]
 
 
-def _real(x, name):
-    """A real scalar (:func:`_args.real`); kept for turboflutter.forced, which imports it."""
-    return _args.real(x, name)
-
-
-def _int(x, name, lo, hi=2**31 - 1):
-    """An integer in [lo, hi] (:func:`_args.integer`); kept for turboflutter.forced, which imports it."""
-    v = _args.integer(x, name)
-    if not lo <= v <= hi:
-        raise ValueError(f"{name} must be in [{lo}, {hi}], got {v}")
-    return v
-
-
 def _ibpa_rad(ibpa_deg):
     """IBPAs [deg], a scalar or a sequence, as a list of radians (C++ checks each is finite)."""
     if ibpa_deg is None:
