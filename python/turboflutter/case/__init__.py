@@ -102,10 +102,13 @@ class Case:
         return f"Case({self.source!r}, analysis={a!r}, N={self.spec.n_blades}, M={self.spec.n_strips})"
 
     def __getstate__(self):
-        return dict(data=self.data, source=self.source, text=self.text, base_dir=self.base_dir, sha256=self.sha256)
+        # the validated spec travels with the data (plain arrays): a worker neither validates
+        # again nor reads the files the case names (FE mode shapes), which it may not have
+        return dict(data=self.data, source=self.source, text=self.text, base_dir=self.base_dir, sha256=self.sha256,
+                    spec=self.spec)
 
     def __setstate__(self, state):
-        self.__init__(state["data"], state["source"], state["text"], state["base_dir"], state["sha256"])
+        self.__dict__.update(state)
 
     def run(self, threads: int = 1, progress: Optional[bool] = None, client=None):
         """Compute the case.
@@ -117,7 +120,9 @@ class Case:
         progress : bool or None
             A progress bar on stderr: True always, False never, None only on a terminal.
         client : dask.distributed.Client, optional
-            Run the chunks as tasks on a Dask cluster (see docs/dask.md); same results.
+            Run the work as tasks on a Dask cluster (p-k groups, Monte-Carlo samples, a
+            boundary's continuation chains and then its crossings; see docs/dask.md): the
+            same Dataset, bit for bit.
 
         Returns
         -------
