@@ -34,8 +34,9 @@ tf::ModelBuilder make_builder(const py::function& f) {
         try {
             return (*fn)(p).cast<tf::BladeModel>();
         } catch (py::error_already_set& e) {
+            turboflutter_py::rethrow_interrupt(e);
             // a ValueError (e.g. the library's own check of the model it built) stays a ValueError
-            if (e.matches(PyExc_ValueError)) throw turboflutter::InvalidArgument(std::string("model builder raised: ") + e.what());
+            if (e.matches(PyExc_ValueError)) throw turboflutter::InvalidArgument(std::string("model builder raised: ") + turboflutter_py::error_line(e));
             throw std::runtime_error(std::string("model builder raised: ") + e.what());
         } catch (py::cast_error&) {
             throw turboflutter::InvalidArgument("model builder must return a turboflutter._core.flutter.BladeModel");
@@ -142,7 +143,9 @@ Attributes
 ibpa_deg : ndarray, shape (n_ibpa,)
     IBPAs [deg] in the order requested (``ibpa``: the same in radians).
 eigenvalues : ndarray of complex, shape (n_ibpa, P)
-    ``s`` [1/s], ``Im s > 0`` (NaN where a root failed; see ``converged``/``messages``).
+    ``s`` [1/s], ``Im s > 0``.  A root that did not converge (``converged`` False) is NaN here
+    and in ``damping_ratio``, ``frequency_hz``, ``reduced_frequency`` and ``eigenvectors``; its
+    ``messages`` entry says why and keeps the last iterate.
 damping_ratio, frequency_hz : ndarray, shape (n_ibpa, P)
     ``-Re s / |s|`` and ``Im s / (2 pi)``.
 reduced_frequency : ndarray, shape (n_ibpa, P, M)
@@ -232,8 +235,9 @@ ibpa_deg : float
 mode : int
     Tracked mode label (column of the sweep results).
 eigenvalue : complex
-    Root at the critical value (``Re s ~ 0``).
+    Root at the critical value (``Re s ~ 0``); NaN unless ``converged``.
 frequency_hz : float
+    ``Im s / (2 pi)``; NaN unless ``converged``.
 direction : int
     +1: becomes unstable with increasing parameter, -1: becomes stable.
 bracket : tuple of float
@@ -241,7 +245,10 @@ bracket : tuple of float
 iterations : int
     p-k solves in the refinement.
 converged : bool
+    Refined to ``xtol``.  False: the refinement stopped (reason in ``message``) and ``parameter``
+    is the linear interpolation of ``Re s`` inside the final ``bracket`` (never a bracket end).
 message : str
+    Why the refinement stopped (empty when converged).
 )doc")
         .def_property_readonly("parameter", [](const C& c) { return c.parameter; })
         .def_property_readonly("ibpa", [](const C& c) { return c.ibpa; })
@@ -273,13 +280,32 @@ crossings : list of Crossing
     Sorted by parameter.
 critical_parameter : float
     Lowest value at which a root becomes unstable (NaN if none).
+critical_converged : bool
+    True when the crossing giving ``critical_parameter`` is refined to ``xtol``; False when it is
+    an estimate inside its bracket (that crossing's ``message`` says why) or there is none.
 converged : bool
+    No failed point, every root of the sweep and every crossing converged.
 message : str
+    At most ten lines per kind of problem (failed points, points with unconverged roots,
+    unrefined crossings), then the count of the others.
+point_failed : ndarray of bool, shape (n_values,)
+    True where the point could not be computed (the model is invalid there, e.g. a station at
+    ``M >= 1`` or an rpm outside the structural table, or its p-k raised); its roots are NaN and
+    not converged.  The other points are computed.
+point_messages : list of str
+    Per value, why it failed (one line; empty when fine).
 )doc")
         .def_property_readonly("parameter", [](const B& b) { return to_array(b.parameter); })
         .def_property_readonly("sweep", [](const B& b) { return b.sweep; })
         .def_property_readonly("crossings", [](const B& b) { return b.crossings; })
         .def_property_readonly("critical_parameter", &B::critical_parameter)
+        .def_property_readonly("critical_converged", &B::critical_converged)
+        .def_property_readonly("point_failed", [](const B& b) {
+            py::array_t<bool> a(static_cast<py::ssize_t>(b.point_failed.size()));
+            for (size_t j = 0; j < b.point_failed.size(); ++j) a.mutable_data()[j] = b.point_failed[j];
+            return a;
+        })
+        .def_property_readonly("point_messages", [](const B& b) { return b.point_messages; })
         .def_property_readonly("converged", [](const B& b) { return b.converged; })
         .def_property_readonly("message", [](const B& b) { return b.message; })
         .def(

@@ -66,19 +66,6 @@ __all__ = [
 ]
 
 
-def _real(x, name):
-    """A real scalar (:func:`_args.real`); kept for turboflutter.forced, which imports it."""
-    return _args.real(x, name)
-
-
-def _int(x, name, lo, hi=2**31 - 1):
-    """An integer in [lo, hi] (:func:`_args.integer`); kept for turboflutter.forced, which imports it."""
-    v = _args.integer(x, name)
-    if not lo <= v <= hi:
-        raise ValueError(f"{name} must be in [{lo}, {hi}], got {v}")
-    return v
-
-
 def _ibpa_rad(ibpa_deg):
     """IBPAs [deg], a scalar or a sequence, as a list of radians (C++ checks each is finite)."""
     if ibpa_deg is None:
@@ -438,7 +425,7 @@ def pk(model: BladeModel, ibpa_deg, tol: float = 1e-8, max_iter: int = 50, threa
     ------
     ValueError
         For invalid input.  A root that does not converge is reported in ``converged`` and
-        ``messages``, never silently.
+        ``messages``, never silently: its eigenvalue and other per-root values are NaN.
     """
     _args.instance(model, "model", BladeModel)
     ib = _ibpa_rad(ibpa_deg)
@@ -501,12 +488,21 @@ def flutter_boundary(model, values, ibpa_deg, parameter: Optional[str] = None, t
     -------
     BoundaryResult
 
+    Notes
+    -----
+    The sweep keeps going: every model is built before the p-k work; a value where the model is
+    invalid (the message names the value, the strip and the field; also when a callable
+    ``model`` raises ValueError), or whose p-k fails, is flagged in ``point_failed`` with its
+    ``point_messages`` and the other values are computed.  A crossing is bracketed between the
+    nearest converged roots of a mode on either side of failed or unconverged points.  Ctrl-C
+    stops the work promptly (KeyboardInterrupt).
+
     Raises
     ------
     ValueError
-        Invalid values, IBPAs, options or parameter name; a model that is invalid at some value
-        (the message names the value, the strip and the field), also when a callable ``model``
-        builds it or raises ValueError itself, or returns something that is not a BladeModel.
+        Invalid values (more than 100000 of them), IBPAs, options or parameter name; a model that is
+        invalid at every value; models with different numbers of modes; a callable ``model`` that
+        returns something that is not a BladeModel.
     RuntimeError
         Any other exception raised by a callable ``model``.
     """

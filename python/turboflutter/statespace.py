@@ -76,7 +76,7 @@ def roger_fit(reduced_frequency, samples, n_lags: int = 2, lags: Optional[Sequen
         Optimise the lags (Levenberg-Marquardt on log p, the coefficients re-solved by linear least
         squares at every step); False keeps the given lags.
     zero_weight : float
-        Weight (>= 1) of the real part of a ``lambda = 0`` sample (forces the static value).
+        Weight, in [1, 1e6], of the real part of a ``lambda = 0`` sample (forces the static value).
     tol, max_iter
         Stop when an accepted step lowers the residual by less than ``tol`` (relative); at most
         ``max_iter`` steps.

@@ -1,6 +1,7 @@
 #include "turboflutter/flutter/pk.hpp"
 
 #include "turboflutter/core/error.hpp"
+#include "turboflutter/core/interrupt.hpp"
 #include "flutter/common.hpp"
 #include "turboflutter/flutter/tracking.hpp"
 #include "core/constants.hpp"
@@ -59,7 +60,12 @@ void frozen_roots(const StructuralModel& structure, const Eigen::MatrixXcd& aero
     // [[0, I], [-M^-1 K, -M^-1 C]] (K and C here include the aerodynamic parts), to near machine
     // precision also for kHz modes with disparate modal masses
     const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(structure.mass).matrixL();
-    Eigen::EigenSolver<Eigen::MatrixXd> es(detail::balanced_state_matrix(lower, k_ae, c_ae), true);
+    const Eigen::MatrixXd state = detail::balanced_state_matrix(lower, k_ae, c_ae);
+    // overflowed products (e.g. a stiffness of 1e300 over a mass of 1e-10) never reach the solver
+    if (!state.allFinite() || !(state.cwiseAbs().maxCoeff() <= 1e300))
+        throw std::runtime_error("the state matrix M^-1 (K - Re A), M^-1 (C - Im A / w) overflows (entries beyond "
+                                 "1e300 or non-finite at w = " + to_string_prec(omega) + " rad/s): rescale the model");
+    Eigen::EigenSolver<Eigen::MatrixXd> es(state, true);
     if (es.info() != Eigen::Success) throw std::runtime_error("eigenvalue solver of the state matrix failed");
     eigenvalues = es.eigenvalues();
     eigenvectors.resize(p, 2 * p);
@@ -73,7 +79,12 @@ void structural_roots(const StructuralModel& structure, Eigen::VectorXcd& eigenv
     const int p = structure.n_modes();
     Eigen::VectorXcd ev;
     Eigen::MatrixXcd vec;
-    frozen_roots(structure, Eigen::MatrixXcd(), 1.0, ev, vec);
+    try {
+        frozen_roots(structure, Eigen::MatrixXcd(), 1.0, ev, vec);
+    } catch (const std::runtime_error&) {
+        throw InvalidArgument("structure: mass^-1 stiffness (and mass^-1 damping) must stay within 1e300 (the "
+                              "squared structural frequencies overflow): rescale mass, stiffness and damping");
+    }
     std::vector<int> idx;
     for (int j = 0; j < ev.size(); ++j)
         if (ev(j).imag() > 1e-12 * std::abs(ev(j))) idx.push_back(j);
@@ -115,11 +126,10 @@ void check_branch(const BladeModel& model, int branch, const Eigen::VectorXcd& s
         throw InvalidArgument("pk_root: branch must be in [0, P) and the structural roots must have P entries");
 }
 
-// The p-k iteration of branch `branch` from the frequency `start_omega`, at most `max_iter`
-// eigen-solves; *omega_out receives the frequency of the last solve when it converged (else NAN).
-PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
-                    const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
-                    double* omega_out, const AeroProvider* start_aero = nullptr) {
+// iterate_root without the last step: an unconverged root still holds its last iterate
+PkRoot iterate_root_last(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
+                         const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
+                         double* omega_out, const AeroProvider* start_aero) {
     const int p = model.n_modes();
     if (omega_out) *omega_out = NAN;
     PkRoot root;
@@ -145,6 +155,7 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     // when it fails (an error, or no root for this branch) that solve is redone with `aero`
     bool use_start = start_aero != nullptr && *start_aero;
     for (int it = 1; it <= max_iter; ++it) {
+        check_interrupt();
         const bool coarse = it == 1 && use_start;
         try {
             const Eigen::MatrixXcd a = generalized_aero_force(model, omega, ibpa, coarse ? *start_aero : aero);
@@ -212,6 +223,25 @@ PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eige
     root.message = "p-k iteration not converged after max_iter = " + std::to_string(options.max_iter) +
                    " eigen-solves (relative frequency residual " + to_string_prec(root.residual) + ", tol " +
                    to_string_prec(options.tol) + ")";
+    return root;
+}
+
+// The p-k iteration of branch `branch` from the frequency `start_omega`, at most `max_iter`
+// eigen-solves; *omega_out receives the frequency of the last solve when it converged (else NAN).
+// A root that does not converge has NaN values and no vectors (PkRoot); its message keeps the
+// last iterate.
+PkRoot iterate_root(const BladeModel& model, double ibpa, int branch, const Eigen::MatrixXcd& v0,
+                    const PkOptions& options, const AeroProvider& aero, double start_omega, int max_iter,
+                    double* omega_out, const AeroProvider* start_aero = nullptr) {
+    PkRoot root = iterate_root_last(model, ibpa, branch, v0, options, aero, start_omega, max_iter, omega_out,
+                                    start_aero);
+    if (root.converged || std::isnan(root.eigenvalue.real())) return root;
+    root.message += " (last iterate s = " + to_string_prec(root.eigenvalue.real()) + " + " +
+                    to_string_prec(root.eigenvalue.imag()) + "i 1/s, not returned)";
+    root.eigenvalue = {NAN, NAN};
+    root.damping_ratio = root.frequency_hz = NAN;
+    root.reduced_frequency.resize(0);
+    root.eigenvector.resize(0);
     return root;
 }
 

@@ -4,6 +4,7 @@
 #include "rotor/eigensolve.hpp"
 #include "turboflutter/rotor/eigenvalues.hpp"
 #include "core/constants.hpp"
+#include "core/parallel.hpp"
 
 #include <Eigen/Eigenvalues>
 
@@ -154,6 +155,10 @@ CentroidPrediction predict_centroid(const Eigen::Ref<const Eigen::MatrixXd>& mas
     return out;
 }
 
+namespace {
+constexpr double kMaxPatternEntries = 1e8;  // largest n_samples * n_blades of monte_carlo
+}
+
 void MonteCarloParams::validate() const {
     detail::check_structure(mass_blade, stiffness_blade, damping_blade, "_blade");
     const Index g = mass_blade.rows();
@@ -168,6 +173,11 @@ void MonteCarloParams::validate() const {
         throw InvalidArgument("n_samples must be in [1, 100000000], got " + std::to_string(n_samples));
     if (threads < 1 || threads > 1024)
         throw InvalidArgument("threads must be in [1, 1024], got " + std::to_string(threads));
+    // the result stores every sample's pattern (n_samples x N doubles)
+    if (double(n_samples) * double(n_blades) > kMaxPatternEntries)
+        throw InvalidArgument("n_samples * n_blades must be <= 1e8 (the result holds every sample's mistuning "
+                              "pattern, 8 bytes each), got n_samples = " + std::to_string(n_samples) +
+                              " with n_blades = " + std::to_string(n_blades) + ": run fewer samples per call");
 }
 
 std::uint64_t sample_seed(std::uint64_t seed, std::uint64_t sample) { return splitmix64(seed ^ splitmix64(sample)); }
@@ -191,7 +201,7 @@ MonteCarloResult monte_carlo(const MonteCarloParams& p) {
         const Eigen::MatrixXd M = mass ? block_diagonal(mistune(p.mass_blade, eps)) : M_tuned;
         const Eigen::MatrixXd K = mass ? K_tuned : block_diagonal(mistune(p.stiffness_blade, eps));
         const Eigen::MatrixXcd F = K.cast<cdouble>() - p.aero_stiffness;
-        const detail::QuadraticRoots r = detail::quadratic_roots(M, C, F, false, "mass_blade");
+        const detail::QuadraticRoots r = detail::quadratic_roots(M, C, F, false, "mass_blade", "stiffness_blade - aero_stiffness", "damping_blade");
         converged = r.converged;
         Index best = 0;
         for (Index k = 1; k < n; ++k)
@@ -202,34 +212,21 @@ MonteCarloResult monte_carlo(const MonteCarloParams& p) {
     bool tuned_ok = true;
     out.tuned_least_stable = least_stable(Eigen::VectorXd::Zero(p.n_blades), tuned_ok);
 
-    std::atomic<int> next{0};
+    // one sample per task (its own seed and result slot: independent of the thread count); the
+    // loop checks for an interruption before every sample (core/interrupt.hpp)
     std::atomic<bool> all_converged{tuned_ok};
-    std::exception_ptr error;
-    std::mutex error_mutex;
-    auto worker = [&]() {
-        try {
-            for (int j = next.fetch_add(1); j < p.n_samples; j = next.fetch_add(1)) {
-                const Eigen::VectorXd eps = random_mistuning(p.n_blades, p.std_dev, sample_seed(p.seed, std::uint64_t(j)),
-                                                             p.distribution);
-                bool ok = true;
-                const cdouble s = least_stable(eps, ok);
-                if (!ok) all_converged = false;
-                out.mistuning.row(j) = eps.transpose();
-                out.least_stable(j) = s;
-                out.max_real(j) = s.real();
-            }
-        } catch (...) {
-            std::lock_guard<std::mutex> lock(error_mutex);
-            if (!error) error = std::current_exception();
-            next = p.n_samples;
-        }
-    };
     const int threads = std::min(p.threads, p.n_samples);
-    std::vector<std::thread> pool;
-    for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
-    worker();
-    for (auto& t : pool) t.join();
-    if (error) std::rethrow_exception(error);
+    turboflutter::detail::parallel_for(static_cast<std::size_t>(p.n_samples), threads, [&](std::size_t sample) {
+        const int j = static_cast<int>(sample);
+        const Eigen::VectorXd eps =
+            random_mistuning(p.n_blades, p.std_dev, sample_seed(p.seed, std::uint64_t(j)), p.distribution);
+        bool ok = true;
+        const cdouble s = least_stable(eps, ok);
+        if (!ok) all_converged = false;
+        out.mistuning.row(j) = eps.transpose();
+        out.least_stable(j) = s;
+        out.max_real(j) = s.real();
+    });
 
     out.threads_used = threads;
     out.converged = all_converged;

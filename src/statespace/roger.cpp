@@ -15,6 +15,7 @@ using cdouble = std::complex<double>;
 
 namespace {
 constexpr double kSep = 1.5;  // smallest ratio of two neighbouring lags
+constexpr double kMaxZeroWeight = 1e6;  // largest RogerOptions::zero_weight
 }
 
 void RogerOptions::validate() const {
@@ -26,7 +27,10 @@ void RogerOptions::validate() const {
             require(std::isfinite(lags[j]) && lags[j] > 0.0, "lags[" + std::to_string(j) + "]", "> 0 and finite",
                     lags[j]);
     }
-    require(std::isfinite(zero_weight) && zero_weight >= 1.0, "zero_weight", ">= 1", zero_weight);
+    // beyond kMaxZeroWeight the weighted rows' squares swamp (or overflow) the least-squares
+    // norms: the fit loses every other sample's digits
+    require(std::isfinite(zero_weight) && zero_weight >= 1.0 && zero_weight <= kMaxZeroWeight, "zero_weight",
+            "in [1, 1e6]", zero_weight);
     require(std::isfinite(tol) && tol > 0.0 && tol < 1.0, "tol", "in (0, 1)", tol);
     require(max_iter >= 1, "max_iter", ">= 1", max_iter);
 }
@@ -259,6 +263,15 @@ RogerFit roger_fit(const Eigen::Ref<const Eigen::VectorXd>& reduced_frequency,
     }
     fit.residual = ref2 > 0.0 ? std::sqrt(sum2 / ref2) : std::sqrt(sum2);
     fit.max_error = hmax > 0.0 ? emax / hmax : emax;
+    // never a non-finite fit flagged converged (e.g. samples whose squares overflow)
+    bool finite = std::isfinite(fit.residual) && std::isfinite(fit.max_error) && fit.D0.allFinite() &&
+                  fit.D1.allFinite() && fit.D2.allFinite() && fit.lags.allFinite();
+    for (const auto& a : fit.A) finite = finite && a.allFinite();
+    if (!finite) {
+        fit.converged = false;
+        fit.message = "the fit is not finite (residual " + turboflutter::detail::to_string_prec(fit.residual) +
+                      "): rescale the samples";
+    }
     return fit;
 }
 

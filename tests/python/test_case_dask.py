@@ -38,7 +38,7 @@ def client():
         yield c
 
 
-# a boundary of 6 continuation chains and 3 crossings (one of them not converged)
+# a boundary of 6 continuation chains with crossings (some not converged)
 LONG_BOUNDARY = edit(CROSSING, "num = 17", "num = 48")
 
 
@@ -47,7 +47,10 @@ def test_monte_carlo_and_boundary_on_dask_equal_local(client):
         case = tf.case.loads(text)
         _equal(case.run(client=client, progress=False), case.run(progress=False))
     ds = tf.case.loads(CROSSING).run(client=client, progress=False)
-    assert ds.sizes["crossing"] == 3 and not ds.crossing_converged.values.all()
+    # the case has crossings and at least one whose refinement stops (a root goes non-oscillatory
+    # inside its bracket): that one is an estimate inside the bracket, with no root
+    assert ds.sizes["crossing"] >= 3 and not ds.crossing_converged.values.all()
+    assert np.all(np.isnan(ds.crossing_growth_rate.values[~ds.crossing_converged.values]))
     # samples whose draw is invalid (a stiffness deviation <= -100 %) are failed points, as locally
     case = tf.case.loads(edit(MC, "frequency_std = 0.02", "stiffness_std = 0.6"))
     ds = case.run(client=client, progress=False)

@@ -8,6 +8,15 @@
 /// (tracking.hpp); every sign change of Re s between two neighbouring converged points is refined
 /// to a Crossing (regula falsi to `xtol`, at most `max_refine` p-k solves).  The results do not
 /// depend on `threads`.  Cost: one p-k solve per value and IBPA, plus the refinement per crossing.
+///
+/// Sweeps keep going (docs/robustness.md): a value where the builder refuses (InvalidArgument) or
+/// whose p-k throws is a failed point (BoundaryResult::point_failed, point_messages; NaN roots),
+/// the other values are computed; a crossing is bracketed across failed or unconverged points.
+/// Only a model invalid at every value, models with different numbers of modes, or invalid
+/// arguments throw.  An unrefined crossing has converged = false, a NaN eigenvalue and, as
+/// parameter, the linear interpolation of Re s inside its last bracket (never a bracket end).
+/// The work checks for an interruption (core/interrupt.hpp) before every model, p-k task and
+/// eigen-solve.
 
 #include "turboflutter/flutter/pk.hpp"
 #include "turboflutter/flutter/strip.hpp"
@@ -59,31 +68,41 @@ struct BoundaryOptions {
 
 /// One zero crossing of Re s.
 struct Crossing {
-    double parameter = NAN;          ///< critical parameter value
+    double parameter = NAN;          ///< critical parameter value (converged false: an estimate inside the bracket)
     double ibpa = NAN;               ///< sigma [rad]
     int ibpa_index = -1;
     int mode = -1;                   ///< tracked mode label (column of the sweep results)
-    std::complex<double> eigenvalue{NAN, NAN};  ///< root at the critical value (Re s ~ 0)
-    double frequency_hz = NAN;
+    std::complex<double> eigenvalue{NAN, NAN};  ///< root at the critical value (Re s ~ 0); NaN unless converged
+    double frequency_hz = NAN;                  ///< Im s / (2 pi); NaN unless converged
     int direction = 0;               ///< +1: becomes unstable with increasing p, -1: becomes stable
     double bracket_low = NAN, bracket_high = NAN;  ///< final bracket
     int iterations = 0;              ///< p-k solves in the refinement
-    bool converged = false;
-    std::string message;
+    bool converged = false;          ///< refined to xtol (else see message)
+    std::string message;             ///< why the refinement stopped (empty when converged)
 };
 
 /// Sweep result.
 struct BoundaryResult {
     std::vector<double> parameter;   ///< swept values as given
-    std::vector<PkResult> sweep;     ///< tracked p-k result at every value
+    std::vector<PkResult> sweep;     ///< tracked p-k result at every value (failed points: NaN roots)
     std::vector<Crossing> crossings; ///< sorted by parameter
-    bool converged = false;          ///< every sweep root and every crossing converged
-    std::string message;
+    /// Per value: true when the point could not be computed (the builder refused it, or its p-k
+    /// threw); a point that was computed but has unconverged roots is not failed (see sweep[j]).
+    std::vector<bool> point_failed;
+    std::vector<std::string> point_messages;  ///< per value: why it failed (one line; empty when fine)
+    bool converged = false;          ///< no failed point, every sweep root and every crossing converged
+    std::string message;             ///< at most ten lines per kind of problem, then counts
     /// Lowest parameter value at which some root becomes unstable (NaN if none).
     double critical_parameter() const;
+    /// True when the crossing that gives critical_parameter() is refined to xtol (false: an
+    /// estimate inside its bracket, see that crossing's message; also false when there is none).
+    bool critical_converged() const;
 };
 
-/// Sweep `values` (strictly monotone, >= 2 values) and locate every zero crossing.
+/// Largest number of sweep values accepted by flutter_boundary (each is a p-k solve).
+inline constexpr size_t kMaxSweepPoints = 100000;
+
+/// Sweep `values` (strictly monotone, 2 .. kMaxSweepPoints values) and locate every zero crossing.
 BoundaryResult flutter_boundary(const ModelBuilder& builder, const std::vector<double>& values,
                                 const std::vector<double>& ibpa, const BoundaryOptions& options = {},
                                 const AeroProvider& aero = AeroProvider());

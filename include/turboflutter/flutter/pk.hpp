@@ -63,7 +63,10 @@ struct PkOptions {
     void validate() const;
 };
 
-/// One converged (or not) p-k root.
+/// One converged (or not) p-k root.  A root that did not converge (converged = false) has a NaN
+/// eigenvalue, damping ratio and frequency and empty reduced_frequency and eigenvector; its
+/// iterations, residual (of the last eigen-solve, NaN when none gave the branch a root) and
+/// message (why, and the last iterate when there was one) are kept.
 struct PkRoot {
     std::complex<double> eigenvalue{NAN, NAN};  ///< s [1/s], Im s > 0
     double damping_ratio = NAN;    ///< -Re s / |s|

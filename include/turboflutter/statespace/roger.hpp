@@ -26,7 +26,7 @@ struct RogerOptions {
     std::vector<double> lags;    ///< starting lags (> 0, n_lags of them); empty: spread
                                  ///< geometrically over the sampled reduced frequencies
     bool fit_lags = true;        ///< optimise the lags (false: keep the starting lags)
-    double zero_weight = 10.0;   ///< weight of the real part of a lambda = 0 sample, >= 1
+    double zero_weight = 10.0;   ///< weight of the real part of a lambda = 0 sample, in [1, 1e6]
     double tol = 1e-10;          ///< relative change of the residual norm that stops the lag iteration
     int max_iter = 200;          ///< lag iterations, >= 1
     void validate() const;

@@ -186,23 +186,40 @@ def track(sweep: List[dict]) -> None:
             r["messages"][i] = [r["messages"][i][q] for q in perm]
 
 
+def _vectors(rows, fallback) -> np.ndarray:
+    """boundary.cpp's root_vectors: column k is rows[k] (a root's eigenvector) where it is finite,
+    else column k of ``fallback`` (an unconverged root has a NaN vector)."""
+    out = np.array(fallback, dtype=complex)
+    for k in range(out.shape[1]):
+        v = np.asarray(rows[k])
+        if v.shape == (out.shape[0],) and np.all(np.isfinite(v)):
+            out[:, k] = v
+    return out
+
+
 def crossing_jobs(sweep: List[dict], values: List[float]) -> List[dict]:
-    """The sign changes of Re s between neighbouring points (both roots converged), in the order
-    of boundary.cpp (IBPA, mode, point), each with what its refinement needs."""
+    """The sign changes of Re s between consecutive converged roots of a tracked mode (a point
+    where the root did not converge in between is skipped: the bracket spans it), in the order of
+    boundary.cpp (IBPA, mode, point), each with what its refinement needs."""
     jobs = []
     n_ib, p = sweep[0]["eigenvalues"].shape
     for i in range(n_ib):
         for k in range(p):
-            for j in range(len(sweep) - 1):
-                a, b = sweep[j], sweep[j + 1]
-                if not (a["converged"][i, k] and b["converged"][i, k]):
+            last = None  # latest point with a converged root
+            for j in range(len(sweep)):
+                b = sweep[j]
+                if not b["converged"][i, k]:
                     continue
-                fa, fb = float(a["eigenvalues"][i, k].real), float(b["eigenvalues"][i, k].real)
-                if (fa < 0 and fb >= 0) or (fa > 0 and fb <= 0):
-                    jobs.append(dict(ibpa_index=i, mode=k, a=values[j], b=values[j + 1],
-                                     ra=(complex(a["eigenvalues"][i, k]), float(a["frequency_hz"][i, k])),
-                                     rb=(complex(b["eigenvalues"][i, k]), float(b["frequency_hz"][i, k])),
-                                     ref=np.array(a["eigenvectors"][i].T), mass_factor=a["mass_factor"]))
+                if last is not None:
+                    a = sweep[last]
+                    fa, fb = float(a["eigenvalues"][i, k].real), float(b["eigenvalues"][i, k].real)
+                    if (fa < 0 and fb >= 0) or (fa > 0 and fb <= 0):
+                        jobs.append(dict(ibpa_index=i, mode=k, a=values[last], b=values[j],
+                                         ra=(complex(a["eigenvalues"][i, k]), float(a["frequency_hz"][i, k])),
+                                         rb=(complex(b["eigenvalues"][i, k]), float(b["frequency_hz"][i, k])),
+                                         ref=_vectors(a["eigenvectors"][i], np.eye(p, dtype=complex)),
+                                         mass_factor=a["mass_factor"]))
+                last = j
     return jobs
 
 
@@ -249,9 +266,9 @@ def refine(case, group, ibpa_index: Sequence[int], job: dict, threads: int = 1) 
             perm = list(fl._c.assign_max(fl._c.mac_matrix(ref_w, _weighted(mf, cand))))
             q = perm[mode]
             if not bool(r.converged[0, q]):
-                message = f"p-k not converged at parameter = {_prec(x)}: {r.messages[0][q]}"
+                message = f"refinement stopped: p-k not converged at parameter = {_prec(x)}: {r.messages[0][q]}"
                 break
-            ref = np.array([vec[perm[k]] for k in range(p)]).T
+            ref = _vectors(np.array([vec[perm[k]] for k in range(p)]), ref)
             ref_w = _weighted(mf, ref)
             ex = complex(r.eigenvalues[0, q])
             fx = ex.real
@@ -270,8 +287,17 @@ def refine(case, group, ibpa_index: Sequence[int], job: dict, threads: int = 1) 
             if abs(b - a) <= xtol * width0 or abs(fx) <= 1e-12 * abs(ex):
                 converged = True
             it += 1
+        lo, hi = min(a, b), max(a, b)
         if not converged and not message:
             message = f"bracket not reduced to xtol within max_refine = {max_refine} p-k solves"
+        if not converged:
+            # boundary.cpp: the crossing lies in the last bracket (Re s of opposite signs at its
+            # ends): the linear interpolation of Re s there, flagged, and no root
+            with np.errstate(all="ignore"):
+                xi = a - fa * (b - a) / (fb - fa) if fb != fa else math.nan
+            xbest = xi if math.isfinite(xi) and lo <= xi <= hi else 0.5 * (lo + hi)
+            best = (complex(math.nan, math.nan), math.nan)
+            message += f" (parameter: the linear interpolation of Re s in the bracket [{_prec(lo)}, {_prec(hi)}])"
         return dict(error="", crossing=dict(parameter=float(xbest), ibpa_deg=float(ibpa * _KDEG), mode=int(mode),
                                             growth_rate=float(best[0].real), frequency_hz=float(best[1]),
                                             direction=int(direction), converged=bool(converged),
