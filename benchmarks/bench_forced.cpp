@@ -11,6 +11,8 @@
 // Usage: bench_forced [repeats=5] [stride=20]
 #include "../tests/cpp/fixtures/compressor_rotor.hpp"
 
+#include "bench_machine.hpp"
+
 #include <turboflutter/forced.hpp>
 #include <turboflutter/rotor/mistuning.hpp>
 
@@ -32,20 +34,6 @@ namespace fl = turboflutter::flutter;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-std::string machine() {
-    char host[256] = "?";
-    gethostname(host, sizeof host - 1);
-    std::string cpu = "unknown CPU";
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind("model name", 0) == 0) {
-            cpu = line.substr(line.find(':') + 2);
-            break;
-        }
-    return std::string(host) + ", " + cpu + ", " + std::to_string(std::thread::hardware_concurrency()) +
-           " hardware threads";
-}
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 

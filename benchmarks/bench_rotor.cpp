@@ -7,6 +7,8 @@
 // influence coefficients decaying with blade distance, 3 % random stiffness mistuning.
 //
 // Usage: bench_rotor [repeats_small=200] [repeats_large=3] [mc_samples=1000] [threads=2]
+#include "bench_machine.hpp"
+
 #include <turboflutter/rotor.hpp>
 
 #include <algorithm>
@@ -27,20 +29,6 @@ using cd = std::complex<double>;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-std::string machine() {
-    char host[256] = "?";
-    gethostname(host, sizeof host - 1);
-    std::string cpu = "unknown CPU";
-    std::ifstream in("/proc/cpuinfo");
-    for (std::string line; std::getline(in, line);)
-        if (line.rfind("model name", 0) == 0) {
-            cpu = line.substr(line.find(':') + 2);
-            break;
-        }
-    return std::string(host) + ", " + cpu + ", " + std::to_string(std::thread::hardware_concurrency()) +
-           " hardware threads";
-}
 
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
