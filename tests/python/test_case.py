@@ -76,9 +76,10 @@ def test_dumps_loads_round_trip_of_the_examples(path):
 
 
 def test_round_trip_keeps_every_float_bit():
-    vals = [0.1 + 0.2, 1e-300, 5e-324, 1.0 / 3.0, 123456789.123456789, 2.0**-40]
+    # IBPAs within rounding of nodal diameters (multiples of 18 deg), with full-precision bits
+    vals = [0.1 + 0.2 - 0.3, 1e-300, 5e-324, 18.0 + 2.0**-40, 36.0 * (1.0 + 1e-12), -90.0 + 1e-13]
     text = edit(SMALL, "frequency_hz = [300.0, 900.0]", f"frequency_hz = [300.0, 900.0]\ndamping_ratio = "
-                f"[{vals[0]!r}, {vals[3]!r}]")
+                f"[{0.1 + 0.2!r}, {1.0 / 3.0!r}]")
     c = tf.case.loads(text)
     c.data["title"] = "quote \" and \\ and unicode \u00e9 \t tab"
     c.data["analysis"]["ibpa_deg"] = vals
@@ -147,6 +148,8 @@ MALFORMED = [
       "type = \"boundary\"\nparameter = \"rpm\"\nvalues = [1.0, 3.0, 2.0]"), "analysis.values",
      "expected strictly monotone", "values ="),
     (("[analysis]", "[analysis]\nsamples = 4"), "analysis.samples", "not used by analysis type \"pk\"", "samples"),
+    (("ibpa_deg = [0.0, 18.0, -90.0, 180.0]", "ibpa_deg = [0.0, 30.0]"), "analysis.ibpa_deg[1]",  # not 360 n / 20
+     "expected a multiple of 360/N = 18 deg", "ibpa_deg ="),
 ]
 
 

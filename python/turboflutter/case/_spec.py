@@ -343,6 +343,14 @@ def build_spec(data: dict, base_dir=None):
             c.add("analysis.ibpa_deg", "expected at least one IBPA")
         if kind == "mistuned":
             c.add("analysis.ibpa_deg", "not used by analysis type \"mistuned\" (every nodal diameter is included)")
+        elif ib.size and np.all(np.isfinite(ib)):
+            # a rotor's travelling waves are its nodal diameters: IBPA = 360 n / N
+            steps = ib * n_blades / 360.0
+            off = np.flatnonzero(np.abs(steps - np.round(steps)) > 1e-9)
+            if off.size:
+                c.add(f"analysis.ibpa_deg[{off[0]}]", f"expected a multiple of 360/N = {360.0 / n_blades:g} deg "
+                                                       f"(a nodal diameter of the {n_blades}-blade rotor), got "
+                                                       f"{ib[off[0]]:g}")
     else:
         ib = 360.0 * np.arange(n_blades) / n_blades
     values = None
@@ -388,10 +396,7 @@ def build_spec(data: dict, base_dir=None):
     if (None not in structure and structure) or (None not in shapes and shapes):
         steps = ib * n_blades / 360.0
         off = np.flatnonzero(np.abs(steps - np.round(steps)) > 1e-9)
-        if off.size:
-            c.add(f"analysis.ibpa_deg[{off[0]}]", f"expected a multiple of 360/N = {360.0 / n_blades:g} deg with "
-                                                   f"disk-coupled modes, got {ib[off[0]]:g}")
-        else:
+        if not off.size:  # (an IBPA off the nodal diameters is reported above)
             for n in sorted(set(np.mod(np.round(steps), n_blades).astype(int))):
                 h = int(min(n, n_blades - n)) if n else 0
                 for name, dd in (("structure", structure), ("modes", shapes)):
