@@ -150,6 +150,7 @@ def test_ctrl_c_cancels_and_closes_the_cluster_the_command_started(tmp_path):
     args = [sys.executable, "-m", "turboflutter", "run", str(f), "-o", str(tmp_path / "out"), "--dask", "local:2"]
     pid, fd = pty.fork()
     if pid == 0:  # child: a terminal, as when a user presses Ctrl-C
+        signal.signal(signal.SIGINT, signal.SIG_DFL)  # a test runner started in the background ignores SIGINT
         os.execve(sys.executable, args, _env())
     out, seen, t0 = b"", set(), time.monotonic()
     while time.monotonic() - t0 < 120 and not re.search(rb"\(dask\).*\d+/400", out):
