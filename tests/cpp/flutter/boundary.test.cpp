@@ -8,10 +8,9 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
-#include <chrono>
+#include <atomic>
 #include <cmath>
 #include <complex>
-#include <thread>
 #include <vector>
 
 using namespace turboflutter::flutter;
@@ -194,23 +193,26 @@ TEST_CASE("interruption: a requested interrupt stops p-k and boundary work with 
                                      theodorsen_aero()),
                     turboflutter::Interrupted);
     turboflutter::clear_interrupt();
-    // requested from another thread while a long multi-threaded sweep runs: it returns promptly
+    // requested inside the call, by the model builder at the last sweep point (the models are built
+    // first, then the p-k runs on two threads), so that it falls before the multi-threaded work
+    // whatever the machine's speed: that work stops with Interrupted
     std::vector<double> values;
     for (int j = 0; j < 4000; ++j) values.push_back(1.0 + 1e-3 * j);
     BoundaryOptions o;
     o.threads = 2;
-    std::thread stopper([] {
-        std::this_thread::sleep_for(std::chrono::milliseconds(200));
-        turboflutter::request_interrupt();
-    });
+    const ModelBuilder scale = sweep_builder(m, SweepParameter::DensityScale);
+    std::atomic<int> built{0};
+    const ModelBuilder builder = [&](double v) {
+        if (++built == 4000) turboflutter::request_interrupt();
+        return scale(v);
+    };
     bool interrupted = false;
     try {
-        flutter_boundary(sweep_builder(m, SweepParameter::DensityScale), values, {0.0, 1.0, 2.0}, o,
-                         theodorsen_aero());
+        flutter_boundary(builder, values, {0.0, 1.0, 2.0}, o, theodorsen_aero());
     } catch (const turboflutter::Interrupted&) {
         interrupted = true;
     }
-    stopper.join();
+    CHECK(built.load() == 4000);
     CHECK(interrupted);
     CHECK(turboflutter::interrupt_requested());
     turboflutter::clear_interrupt();
