@@ -254,7 +254,10 @@ INTERRUPT_BODY = {
 @pytest.mark.parametrize("threads", [1, 2])
 def test_sigint_interrupts_long_work_promptly(work, threads):
     body = textwrap.dedent(INTERRUPT_BODY[work].format(threads=threads)) + textwrap.dedent("""
-        import sys, time
+        import signal, sys, time
+        # Ctrl-C as on a terminal (a test runner started in the background ignores SIGINT, and a child
+        # process inherits that)
+        signal.signal(signal.SIGINT, signal.default_int_handler)
         print("START", flush=True)
         t0 = time.monotonic()
         try:
