@@ -6,6 +6,7 @@
 //  2. a 50-point rpm flutter boundary (12000..22000 rpm) on two threads (target: <= 3 s).
 //
 // Usage: bench_flutter [repetitions=3] [boundary_points=50]   (boundary_points 0 skips part 2)
+#include "bench_machine.hpp"
 #include "../tests/cpp/fixtures/compressor_rotor.hpp"
 
 #include <algorithm>
@@ -21,17 +22,6 @@
 namespace {
 
 namespace tf = turboflutter::flutter;
-
-std::string cpu_name() {
-    std::ifstream f("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(f, line))
-        if (line.rfind("model name", 0) == 0) {
-            const auto pos = line.find(':');
-            return pos == std::string::npos ? line : line.substr(pos + 2);
-        }
-    return "unknown CPU";
-}
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

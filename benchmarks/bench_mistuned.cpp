@@ -10,6 +10,8 @@
 // Usage: bench_mistuned [repetitions=2] [samples=4]   (samples 0 skips the Monte Carlo)
 #include "../tests/cpp/fixtures/compressor_rotor.hpp"
 
+#include "bench_machine.hpp"
+
 #include <turboflutter/rotor/mistuning.hpp>
 
 #include <algorithm>
@@ -25,17 +27,6 @@
 namespace {
 
 namespace tf = turboflutter::flutter;
-
-std::string cpu_name() {
-    std::ifstream f("/proc/cpuinfo");
-    std::string line;
-    while (std::getline(f, line))
-        if (line.rfind("model name", 0) == 0) {
-            const auto pos = line.find(':');
-            return pos == std::string::npos ? line : line.substr(pos + 2);
-        }
-    return "unknown CPU";
-}
 
 template <class F>
 double min_seconds(int reps, F&& f) {

@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include "turboflutter/flutter.hpp"
+#include "../fixtures/small_blade.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -10,30 +11,10 @@
 
 using namespace turboflutter::flutter;
 using cd = std::complex<double>;
+using small_blade_fixture::small_blade;
+using small_blade_fixture::wave_aero;
 
 namespace {
-
-BladeModel small_blade() {
-    BladeModel m;
-    m.structure = modal_structure(Eigen::Vector2d(0.05, 0.002), Eigen::Vector2d(300.0, 750.0));
-    m.structure.mass(0, 1) = m.structure.mass(1, 0) = 0.001;
-    for (int j = 0; j < 2; ++j) {
-        Strip s;
-        s.chord = 0.05 + 0.01 * j; s.span = 0.03; s.gap_chord = 0.9 + 0.2 * j; s.stagger = 0.6; s.mach = 0.4;
-        s.velocity = 130.0 + 30 * j; s.density = 1.1; s.pitch_axis = 0.4;
-        s.mode_shape = Eigen::Matrix2d{{0.4 + 0.5 * j, 0.02}, {0.01, 0.3 + 0.4 * j}};
-        m.strips.push_back(s);
-    }
-    return m;
-}
-
-// synthetic IBPA-dependent aerodynamics (a smooth function of sigma and lambda)
-AeroProvider wave_aero() {
-    return [](const Strip& s, int, double lambda, double sigma) {
-        const cd f = 1.0 + 0.4 * std::exp(cd(0, sigma)) + 0.15 * std::exp(cd(0, -2.0 * sigma));
-        return Eigen::Matrix2cd(theodorsen_coefficients(lambda, s.pitch_axis) * f * (1.0 + 0.2 * s.gap_chord));
-    };
-}
 
 std::vector<cd> sorted(std::vector<cd> v) {
     std::sort(v.begin(), v.end(), [](cd a, cd b) { return a.imag() < b.imag(); });
