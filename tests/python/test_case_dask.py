@@ -143,7 +143,7 @@ def test_ctrl_c_cancels_and_closes_the_cluster_the_command_started(tmp_path):
     import re
     import select
 
-    from test_cli import _env
+    from test_cli import _env, _read_all
 
     f = tmp_path / "mc.toml"
     f.write_text(edit(MC, "samples = 24", "samples = 400"))
@@ -163,16 +163,8 @@ def test_ctrl_c_cancels_and_closes_the_cluster_the_command_started(tmp_path):
     assert re.search(rb"\(dask\).*\d+/400", out), out  # the cluster's progress, counted in tasks
     assert len(seen) >= 2, seen  # the worker processes
     os.killpg(pid, signal.SIGINT)  # Ctrl-C: SIGINT to the terminal's foreground process group
-    while select.select([fd], [], [], 60)[0]:
-        try:
-            chunk = os.read(fd, 4096)
-        except OSError:
-            break
-        if not chunk:
-            break
-        out += chunk
+    text = out.decode(errors="replace") + _read_all(fd, timeout=60.0)
     _, status = os.waitpid(pid, 0)
-    text = out.decode(errors="replace")
     assert os.waitstatus_to_exitcode(status) == 1, text
     assert "turboflutter: interrupted" in text and "Traceback" not in text, text
     assert not (tmp_path / "out" / "results.nc").exists()

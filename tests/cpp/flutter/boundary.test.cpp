@@ -5,6 +5,7 @@
 #include "turboflutter/core/error.hpp"
 #include "turboflutter/core/interrupt.hpp"
 #include "turboflutter/flutter.hpp"
+#include "../fixtures/robust_blade.hpp"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -20,25 +21,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The blade of the robustness reproducers: one (or n) strip(s) at M 0.5, modes at 80 and 250 Hz
-// with modal masses 2500 apart; over a density scale of 1..100 its bending root goes
-// non-oscillatory (a pair of real roots) on the way, where the boundary lives.
-BladeModel robust_blade(double rho = 1.2, int n = 1) {
-    Strip s;
-    s.chord = 0.1;
-    s.span = 0.05;
-    s.stagger = 40.0 * kPi / 180.0;
-    s.mach = 0.5;
-    s.velocity = 170.0;
-    s.density = rho;
-    s.mode_shape = Eigen::Matrix2d::Identity();
-    s.gap_chord = 0.9;
-    s.pitch_axis = 0.5;
-    BladeModel m;
-    m.structure = modal_structure(Eigen::Vector2d(0.5, 2e-4), Eigen::Vector2d(80.0, 250.0));
-    m.strips.assign(static_cast<size_t>(n), s);
-    return m;
-}
+using robust_blade_fixture::robust_blade;
 
 // Every root of the result is either converged with a finite eigenvalue, or flagged (not
 // converged, with a message); every converged crossing has Re s ~ 0 at its parameter inside its

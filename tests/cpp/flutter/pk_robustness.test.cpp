@@ -2,37 +2,22 @@
 #include <catch2/catch.hpp>
 
 #include "turboflutter/flutter.hpp"
+#include "../fixtures/robust_blade.hpp"
 
 #include <Eigen/Dense>
 #include <cmath>
 #include <string>
 
 using namespace turboflutter::flutter;
+using robust_blade_fixture::robust_blade;
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-
-BladeModel reproducer_blade() {
-    Strip s;
-    s.chord = 0.1;
-    s.span = 0.05;
-    s.stagger = 40.0 * kPi / 180.0;
-    s.mach = 0.5;
-    s.velocity = 170.0;
-    s.density = 1.2;
-    s.mode_shape = Eigen::Matrix2d::Identity();
-    s.gap_chord = 0.9;
-    s.pitch_axis = 0.5;
-    BladeModel m;
-    m.structure = modal_structure(Eigen::Vector2d(0.5, 2e-4), Eigen::Vector2d(80.0, 250.0));
-    m.strips = {s};
-    return m;
-}
 }  // namespace
 
 TEST_CASE("unconverged p-k roots: NaN values and vectors, iterations and residual kept, the last iterate in the message",
           "[flutter][pk][robustness]") {
-    const BladeModel m = reproducer_blade();
+    const BladeModel m = robust_blade();
     PkOptions o;
     o.max_iter = 1;  // one eigen-solve measures the distance from the structural start only
     const PkResult r = pk(m, {0.0, kPi / 2}, o, theodorsen_aero());
