@@ -345,8 +345,7 @@ def build_spec(data: dict, base_dir=None):
             c.add("analysis.ibpa_deg", "not used by analysis type \"mistuned\" (every nodal diameter is included)")
         elif ib.size and np.all(np.isfinite(ib)):
             # a rotor's travelling waves are its nodal diameters: IBPA = 360 n / N
-            steps = ib * n_blades / 360.0
-            off = np.flatnonzero(np.abs(steps - np.round(steps)) > 1e-9)
+            off = _off_nodal_diameters(ib, n_blades)
             if off.size:
                 c.add(f"analysis.ibpa_deg[{off[0]}]", f"expected a multiple of 360/N = {360.0 / n_blades:g} deg "
                                                        f"(a nodal diameter of the {n_blades}-blade rotor), got "
@@ -394,10 +393,8 @@ def build_spec(data: dict, base_dir=None):
 
     # disk-coupled: every IBPA is a nodal diameter and has its data
     if (None not in structure and structure) or (None not in shapes and shapes):
-        steps = ib * n_blades / 360.0
-        off = np.flatnonzero(np.abs(steps - np.round(steps)) > 1e-9)
-        if not off.size:  # (an IBPA off the nodal diameters is reported above)
-            for n in sorted(set(np.mod(np.round(steps), n_blades).astype(int))):
+        if not _off_nodal_diameters(ib, n_blades).size:  # (an IBPA off them is reported above)
+            for n in sorted(set(np.mod(np.round(ib * n_blades / 360.0), n_blades).astype(int))):
                 h = int(min(n, n_blades - n)) if n else 0
                 for name, dd in (("structure", structure), ("modes", shapes)):
                     if dd and None not in dd and h not in dd:
@@ -512,6 +509,12 @@ def check_operating_point(spec: Spec) -> List[Problem]:
         except ValueError as e:
             out.append(Problem(path, str(e)))
     return out
+
+
+def _off_nodal_diameters(ibpa_deg: np.ndarray, n_blades: int) -> np.ndarray:
+    """Indices of the IBPAs [deg] that are not multiples of 360 / n_blades (to 1e-9 of a step)."""
+    steps = ibpa_deg * n_blades / 360.0
+    return np.flatnonzero(np.abs(steps - np.round(steps)) > 1e-9)
 
 
 def _strip_error_key(msg: str) -> str:
