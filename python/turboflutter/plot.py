@@ -808,10 +808,16 @@ def stability_map(parameter, results, ax=None, path: Optional[str] = None, mode:
     finite = zz[np.isfinite(zz)]
     vmax = max(float(finite.max()) if finite.size else 1.0, 1e-3)
     vmin = min(float(finite.min()) if finite.size else -1.0, -0.25 * vmax)
-    mesh = ax.pcolormesh(x, yy, zz.T, shading="nearest", cmap="RdYlGn",
+    ym, zm = yy, zz
+    if axis.range is not None and yy.size >= 2:
+        # a wrapped axis is periodic: the first and last IBPAs' cells continue past the range's ends
+        period = 360.0 if axis.xaxis == "ibpa" else float(axis.n_blades)
+        ym = np.concatenate([[yy[-1] - period], yy, [yy[0] + period]])
+        zm = np.concatenate([zz[:, -1:], zz, zz[:, :1]], axis=1)
+    mesh = ax.pcolormesh(x, ym, zm.T, shading="nearest", cmap="RdYlGn",
                          norm=TwoSlopeNorm(vmin=vmin, vcenter=0.0, vmax=vmax))
-    if x.size >= 2 and yy.size >= 2 and finite.size:
-        ax.contour(x, yy, zz.T, levels=[0.0], colors="k", linewidths=1.2)
+    if x.size >= 2 and ym.size >= 2 and finite.size:
+        ax.contour(x, ym, zm.T, levels=[0.0], colors="k", linewidths=1.2)
     bad = np.argwhere(~np.isfinite(zz))
     if bad.size:
         ax.plot(x[bad[:, 0]], yy[bad[:, 1]], "x", color=_FAILED, ms=6, label=f"failed ({len(bad)})")

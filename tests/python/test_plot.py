@@ -147,3 +147,17 @@ def test_root_locus_and_stability_map_account_for_every_point(tmp_path):
     with pytest.raises(ValueError, match=r"mode must be in \[0, 1\]"):
         plot.stability_map([1.0], [_result(ibpa)], mode=2)
 
+
+
+def test_stability_map_cells_fill_the_wrapped_ibpa_axis():
+    # 0..315 deg wraps to -135..180: the 180 deg cell also covers the axis just above -180 (periodic),
+    # so no band of the map is left blank
+    ibpa = np.arange(0.0, 360.0, 45.0)
+    fig = plot.stability_map([1.0, 2.0], [_result(ibpa), _result(ibpa)])
+    ax = fig.axes[0]
+    mesh = [c for c in ax.collections if hasattr(c, "get_coordinates")][0]
+    ys = mesh.get_coordinates()[:, 0, 1]  # cell edges along the IBPA axis
+    assert ys.min() <= -180.0 and ys.max() >= 180.0
+    assert ax.get_ylim() == (-180.0, 180.0)
+    z = np.asarray(mesh.get_array()).reshape(len(ys) - 1, 2)
+    np.testing.assert_array_equal(z[0], z[-2])  # the copy below -135 deg is the 180 deg row
