@@ -256,6 +256,13 @@ def test_allow_slow_is_a_flag_and_reaches_the_solver():
     assert np.array_equal(a, b)
 
 
+def test_cost_estimate_refuses_invalid_cascades_by_name():
+    base = dict(gap_chord=0.75, stagger_deg=55.0, mach=0.5, reduced_frequency=1.0, ibpa_deg=72.0)
+    for k, v, what in (("gap_chord", -1.0, "> 0"), ("stagger_deg", 95.0, "deg"), ("mach", 1.2, r"\[0, 1\)")):
+        with pytest.raises(ValueError, match=rf"{k}.*{what}"):
+            tf.linsub_cost_estimate(**dict(base, **{k: v}))
+
+
 def test_cost_estimate_grows_along_the_slow_directions():
     base = dict(gap_chord=0.75, stagger_deg=55.0, mach=0.5, reduced_frequency=1.0, ibpa_deg=72.0)
     t0 = tf.linsub_cost_estimate(**base)
