@@ -7,7 +7,8 @@
 // mistuned_monte_carlo of `samples` such rotors (its tuned reference and tables computed once). LINSUB
 // aerodynamics (the library's defaults), one thread; the minimum over the repetitions.
 //
-// Usage: bench_mistuned [repetitions=2] [samples=4]   (samples 0 skips the Monte Carlo)
+// Usage: bench_mistuned [repetitions=2] [samples=4] [rotor ...]   (samples 0 skips the Monte Carlo;
+//        rotors: table61 fan8 fan16, all by default)
 #include "../tests/cpp/fixtures/compressor_rotor.hpp"
 
 #include "bench_machine.hpp"
@@ -134,8 +135,14 @@ int main(int argc, char** argv) {
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // a line at a time, also into a pipe
     std::printf("bench_mistuned: %s, %u hardware threads, %d repetitions (minimum)\n", cpu_name().c_str(),
                 std::thread::hardware_concurrency(), reps);
-    run("Table 6.1 rotor", table61::model(), table61::kBlades, reps, samples);
-    run("30-blade fan, 8 strips", fan(8), 30, reps, samples);
-    run("30-blade fan, 16 strips", fan(16), 30, reps, samples);
+    auto wanted = [&](const char* name) {
+        if (argc <= 3) return true;
+        for (int a = 3; a < argc; ++a)
+            if (std::string(argv[a]) == name) return true;
+        return false;
+    };
+    if (wanted("table61")) run("Table 6.1 rotor", table61::model(), table61::kBlades, reps, samples);
+    if (wanted("fan8")) run("30-blade fan, 8 strips", fan(8), 30, reps, samples);
+    if (wanted("fan16")) run("30-blade fan, 16 strips", fan(16), 30, reps, samples);
     return 0;
 }

@@ -32,6 +32,15 @@ using ::turboflutter::detail::kPi;
 // error is then of the order of its square (docs/flutter.md, "Mistuned rotors")
 constexpr int kTableNodes = 9;
 constexpr double kTableCheck = 1e-5;
+// a (strip, wave) pair with acoustic resonances inside the interval is tabulated piecewise between
+// them, in phi with w = a + (b - a) sin^2 phi (which removes the square-root branch points at the
+// pieces' ends): kPieceNodes Chebyshev nodes of the first kind in phi (none at a resonance),
+// checked against exact solves at kPieceChecks points to kPieceCheck (relative to the block's
+// size); a failed piece is halved at most kPieceDepth times, then the pair is evaluated exactly
+constexpr int kPieceNodes = 12;
+constexpr int kPieceChecks = 2;
+constexpr double kPieceCheck = 3e-7;
+constexpr int kPieceDepth = 6;
 // a (strip, wave) pair whose table is not trusted (resonance inside the interval, failed check) is
 // still interpolated for a root whose energy fraction in that wave is below kContentCut (the
 // eigenvalue's first-order sensitivity to A_n is proportional to that fraction); the fixed-point
@@ -114,8 +123,10 @@ public:
                 failed[t] = 1;
             }
         });
+        std::vector<std::pair<size_t, size_t>> piecewise;  // (interval, pair)
         for (size_t i = 0; i < iv_.size(); ++i) {
             Interval& x = iv_[i];
+            x.pieces.assign(ns * nw, {});
             for (size_t m = 0; m < ns; ++m)
                 for (size_t n = 0; n < nw; ++n) {
                     char& ex = x.exact[m * nw + n];
@@ -125,6 +136,7 @@ public:
                     if (!res.empty()) {
                         ex = std::max<char>(ex, 1);
                         wave_res_[n].insert(wave_res_[n].end(), res.begin(), res.end());
+                        if (ex == 1) piecewise.push_back({i, m * nw + n});
                     }
                     if (ex) continue;
                     // the 5-node interpolant (even nodes) checked at the odd nodes
@@ -134,10 +146,31 @@ public:
                         const Eigen::Matrix2cd c = interpolate(x, m * nw + n, x.nodes[j], 2);
                         err = std::max(err, (c - x.values[(m * nw + n) * nn + j]).cwiseAbs().maxCoeff());
                     }
-                    if (!(err <= kTableCheck * size)) ex = 1;
+                    if (!(err <= kTableCheck * size)) {
+                        ex = 1;
+                        piecewise.push_back({i, m * nw + n});
+                    }
                 }
-            for (char e : x.exact) n_exact_ += e != 0;
         }
+        // the pairs with resonances inside their interval: piecewise tables between the resonances
+        detail::parallel_for(piecewise.size(), threads, [&](size_t t) {
+            Interval& x = iv_[piecewise[t].first];
+            const size_t pair = piecewise[t].second, m = pair / nw, n = pair % nw;
+            std::vector<double> ends{x.lo};
+            for (double r : detail::resonance_frequencies(strips_[m], sigma_[n], x.lo, x.hi))
+                if (r - ends.back() > 1e-12 * r) ends.push_back(r);
+            if (x.hi - ends.back() > 1e-12 * x.hi) ends.push_back(x.hi);
+            else ends.back() = x.hi;
+            std::vector<Piece> pieces;
+            bool ok = true;
+            for (size_t q = 0; q + 1 < ends.size() && ok; ++q) ok = build_pieces(m, n, ends[q], ends[q + 1], 0, pieces);
+            if (ok) {
+                x.pieces[pair] = std::move(pieces);
+                x.exact[pair] = 3;
+            }
+        });
+        for (const Interval& x : iv_)
+            for (char e : x.exact) n_exact_ += e == 1 || e == 2;
         for (auto& r : wave_res_) std::sort(r.begin(), r.end());
     }
 
@@ -156,9 +189,9 @@ public:
             for (size_t n = 0; n < nw; ++n) {
                 const char ex = x ? x->exact[m * nw + n] : 2;
                 const bool table = ex == 0 || (ex == 1 && content && (*content)(static_cast<Eigen::Index>(n)) < kContentCut);
-                const Eigen::Matrix2cd cb = table
-                                                ? interpolate(*x, m * nw + n, w, 1)
-                                                : Eigen::Matrix2cd(aero_(s, static_cast<int>(m), lambda, sigma_[n]));
+                const Eigen::Matrix2cd cb = ex == 3 ? interpolate_pieces(x->pieces[m * nw + n], w)
+                                            : table ? interpolate(*x, m * nw + n, w, 1)
+                                                    : Eigen::Matrix2cd(aero_(s, static_cast<int>(m), lambda, sigma_[n]));
                 if (!cb.allFinite())
                     throw std::runtime_error("aerodynamic provider returned non-finite coefficients for strip " +
                                              std::to_string(m) + " at lambda = " + to_string_prec(lambda));
@@ -175,12 +208,84 @@ public:
     const std::vector<double>& ibpa() const { return sigma_; }
 
 private:
+    // one piece [a, b] of a piecewise table: values at the kPieceNodes nodes in phi
+    struct Piece {
+        double a = 0, b = 0;
+        std::vector<Eigen::Matrix2cd> values;
+    };
     struct Interval {
         double lo = 0, hi = 0;
         std::vector<double> nodes;
         std::vector<Eigen::Matrix2cd> values;  // ((m * N + n) * nodes + j)
-        std::vector<char> exact;               // (m * N + n): 0 trusted, 1 not trusted, 2 not usable
+        std::vector<char> exact;  // (m * N + n): 0 trusted, 1 not trusted, 2 not usable, 3 piecewise
+        std::vector<std::vector<Piece>> pieces;  // (m * N + n): the pieces of a piecewise pair, by a
     };
+    // x in [-1, 1] of w in [a, b] (phi = asin sqrt((w - a) / (b - a)) in [0, pi / 2] mapped to x)
+    static double piece_x(double a, double b, double w) {
+        const double t = std::min(1.0, std::max(0.0, (w - a) / (b - a)));
+        return 4.0 / kPi * std::asin(std::sqrt(t)) - 1.0;
+    }
+    static double piece_node(int j) { return std::cos(kPi * (2.0 * j + 1.0) / (2.0 * kPieceNodes)); }
+    static double piece_w(double a, double b, double xv) {
+        const double sp = std::sin(0.25 * kPi * (xv + 1.0));
+        return a + (b - a) * sp * sp;
+    }
+    // barycentric interpolation on the first-kind nodes of one piece
+    static Eigen::Matrix2cd interpolate_piece(const Piece& pc, double w) {
+        const double xv = piece_x(pc.a, pc.b, w);
+        Eigen::Matrix2cd num = Eigen::Matrix2cd::Zero();
+        double den = 0.0;
+        for (int j = 0; j < kPieceNodes; ++j) {
+            const double d = xv - piece_node(j);
+            if (d == 0.0) return pc.values[static_cast<size_t>(j)];
+            const double wt = ((j % 2 == 0) ? 1.0 : -1.0) * std::sin(kPi * (2.0 * j + 1.0) / (2.0 * kPieceNodes)) / d;
+            num += wt * pc.values[static_cast<size_t>(j)];
+            den += wt;
+        }
+        return num / den;
+    }
+    static Eigen::Matrix2cd interpolate_pieces(const std::vector<Piece>& pcs, double w) {
+        size_t q = 0;
+        while (q + 1 < pcs.size() && w > pcs[q].b) ++q;
+        return interpolate_piece(pcs[q], w);
+    }
+    // pieces of pair (m, n) over [a, b] (appended by a): checked, halved on failure up to kPieceDepth;
+    // false when the provider fails or the depth is exhausted
+    bool build_pieces(size_t m, size_t n, double a, double b, int depth, std::vector<Piece>& out) const {
+        const Strip& s = strips_[m];
+        auto exact = [&](double w, Eigen::Matrix2cd& v) {
+            try {
+                v = aero_(s, static_cast<int>(m), w * s.chord / s.velocity, sigma_[n]);
+            } catch (const std::exception&) {
+                return false;
+            }
+            return v.allFinite();
+        };
+        Piece pc;
+        pc.a = a, pc.b = b;
+        pc.values.resize(kPieceNodes);
+        double size = 0.0;
+        for (int j = 0; j < kPieceNodes; ++j) {
+            if (!exact(piece_w(a, b, piece_node(j)), pc.values[static_cast<size_t>(j)])) return false;
+            size = std::max(size, pc.values[static_cast<size_t>(j)].cwiseAbs().maxCoeff());
+        }
+        double err = 0.0;
+        for (int c = 0; c < kPieceChecks; ++c) {
+            // between the nodes: x = +-0.5 (never a first-kind node of an even count)
+            const double xc = c % 2 == 0 ? -0.5 : 0.5, wc = piece_w(a, b, xc);
+            Eigen::Matrix2cd v;
+            if (!exact(wc, v)) return false;
+            size = std::max(size, v.cwiseAbs().maxCoeff());
+            err = std::max(err, (interpolate_piece(pc, wc) - v).cwiseAbs().maxCoeff());
+        }
+        if (err <= kPieceCheck * size) {
+            out.push_back(std::move(pc));
+            return true;
+        }
+        if (depth >= kPieceDepth) return false;
+        const double mid = 0.5 * (a + b);
+        return build_pieces(m, n, a, mid, depth + 1, out) && build_pieces(m, n, mid, b, depth + 1, out);
+    }
     // barycentric Chebyshev (second kind) interpolation over every `step`-th node
     static Eigen::Matrix2cd interpolate(const Interval& x, size_t pair, double w, size_t step) {
         const size_t nn = x.nodes.size();
@@ -271,8 +376,8 @@ struct Pair {
 };
 
 // Newton's (nonlinear inverse) iteration on T(s) = s^2 M + s C_w + K_w from `e`: at most 30 steps,
-// until |ds| <= 1e-13 |s|
-bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e) {
+// until |ds| <= tol |s| (the scan, which needs only the sign of Im s - w, asks 1e-10)
+bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e, double tol = 1e-13) {
     const Eigen::MatrixXcd mc = r.m.cast<cdouble>();
     Eigen::VectorXcd v = e.x / e.x.norm();
     Eigen::VectorXcd x = v;
@@ -287,7 +392,7 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
         s -= ds;
         x = u / den;
         if (!std::isfinite(s.real()) || !std::isfinite(s.imag())) return false;
-        if (std::abs(ds) <= 1e-13 * std::abs(s)) {
+        if (std::abs(ds) <= tol * std::abs(s)) {
             e.s = s;
             e.x = detail::normalise(x);
             return true;
@@ -545,7 +650,7 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
                 } catch (const std::exception&) {
                     return false;
                 }
-                if (!follow(mats, kw, cw, e) || !(e.s.imag() > 0)) return false;
+                if (!follow(mats, kw, cw, e, 1e-10) || !(e.s.imag() > 0)) return false;
                 g = e.s.imag();
                 return true;
             };

@@ -369,3 +369,43 @@ TEST_CASE("mistuned_monte_carlo: zero spread gives the tuned least stable root; 
     prm.frequency_std = 0.5;
     REQUIRE_THROWS_WITH(mistuned_monte_carlo(prm, aero), Catch::Contains("frequency_std"));
 }
+
+TEST_CASE("Table 6.1 rotor, 1 % frequency mistuning: every mistuned root is a p-k fixed point of the exact "
+          "LINSUB aerodynamics", "[flutter][mistuned][table61]") {
+    // the roots come from the tabulated travelling-wave forces (piecewise between the strips'
+    // acoustic resonances); here each is checked against A_n(w) solved exactly at its frequency
+    const BladeModel blade = table61::model();
+    const int nb = table61::kBlades, p = blade.n_modes(), n = nb * p;
+    const Eigen::VectorXd d = turboflutter::rotor::random_mistuning(nb, 0.01, 2026);
+    const MistunedRotor rotor = frequency_mistuned_rotor(blade, std::vector<double>(d.data(), d.data() + nb));
+    PkOptions o;
+    o.threads = 2;
+    const MistunedPkResult mr = mistuned_pk(rotor, o);
+    INFO(mr.message);
+    REQUIRE(mr.converged);
+    REQUIRE(mr.roots.size() == static_cast<size_t>(n));
+    const Strip& s0 = blade.strips[0];
+    const AeroProvider aero = linsub_aero();
+    Eigen::MatrixXd m = Eigen::MatrixXd::Zero(n, n), k = m, c = m;
+    for (int j = 0; j < nb; ++j) {
+        m.block(j * p, j * p, p, p) = rotor.blades[static_cast<size_t>(j)].mass;
+        k.block(j * p, j * p, p, p) = rotor.blades[static_cast<size_t>(j)].stiffness;
+        c.block(j * p, j * p, p, p) = rotor.blades[static_cast<size_t>(j)].damping_or_zero();
+    }
+    for (size_t i = 0; i < mr.roots.size(); i += 3) {  // every third root: 16 exact rotor assemblies
+        const PkRoot& r = mr.roots[i];
+        const double w = r.reduced_frequency(0) * s0.velocity / s0.chord;
+        INFO("root " << i << " w " << w);
+        CHECK(std::abs(r.eigenvalue.imag() - w) <= o.tol * w);
+        Eigen::MatrixXcd l(n, p);
+        for (int q = 0; q < nb; ++q) l.middleRows(q * p, p) = generalized_aero_force(blade, w, 2 * M_PI * q / nb, aero);
+        const Eigen::MatrixXcd kw = k.cast<cd>() - turboflutter::rotor::influence_coefficients(l.real().cast<cd>());
+        const Eigen::MatrixXcd cw =
+            c.cast<cd>() - turboflutter::rotor::influence_coefficients(l.imag().cast<cd>()) / w;
+        const cd s = r.eigenvalue;
+        const Eigen::VectorXcd res = (s * s * m.cast<cd>() + s * cw + kw) * r.eigenvector;
+        // relative to the structural terms' size (the residual of exact forces is ~1e-10 of it; a
+        // table error of 1e-4 of a block would exceed the bound)
+        CHECK(res.norm() <= 1e-9 * (k.norm() * r.eigenvector.norm()));
+    }
+}
