@@ -370,14 +370,23 @@ std::unique_ptr<Reference> make_reference(const BladeModel& mean, int nb, const 
 }
 
 // the state followed along a branch: eigenvalue and vector (N P, unit 2-norm)
+// A factorization kept along a branch for residual inverse iteration: the LU of T(sigma) at an
+// earlier point of the branch, its normalisation vector v and y = T(sigma)^-H v.
+struct ShiftLU {
+    Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
+    Eigen::VectorXcd v, y;
+};
+
 struct Pair {
     cdouble s;
     Eigen::VectorXcd x;
+    std::shared_ptr<const ShiftLU> shift;  // null until a Newton solve along the branch left one
 };
 
 // Newton's (nonlinear inverse) iteration on T(s) = s^2 M + s C_w + K_w from `e`: at most 30 steps,
-// until |ds| <= tol |s| (the scan, which needs only the sign of Im s - w, asks 1e-10)
-bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e, double tol = 1e-13) {
+// until |ds| <= tol |s|; one LU of T (N P x N P) per step.  On success e.shift is the LU of the last
+// step (for follow_cached).
+bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e, double tol) {
     const Eigen::MatrixXcd mc = r.m.cast<cdouble>();
     Eigen::VectorXcd v = e.x / e.x.norm();
     Eigen::VectorXcd x = v;
@@ -385,7 +394,8 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
     for (int it = 0; it < 30; ++it) {
         const Eigen::MatrixXcd t = s * s * mc + s * cw + kw;
         const Eigen::VectorXcd rhs = (2.0 * s * mc + cw) * x;
-        const Eigen::VectorXcd u = t.partialPivLu().solve(rhs);
+        Eigen::PartialPivLU<Eigen::MatrixXcd> lu(t);
+        const Eigen::VectorXcd u = lu.solve(rhs);
         const cdouble den = v.dot(u);
         if (!(std::abs(den) > 0) || !u.allFinite()) return false;
         const cdouble ds = v.dot(x) / den;
@@ -395,10 +405,58 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
         if (std::abs(ds) <= tol * std::abs(s)) {
             e.s = s;
             e.x = detail::normalise(x);
+            auto c = std::make_shared<ShiftLU>();
+            c->v = e.x;
+            c->y = lu.adjoint().solve(c->v);
+            c->lu = std::move(lu);
+            e.shift = c->y.allFinite() ? std::move(c) : nullptr;
             return true;
         }
     }
     return false;
+}
+
+// The eigenpair of T(s) = s^2 M + s C_w + K_w next to `e` (tolerance as follow, on s): Neumaier's
+// residual inverse iteration with e.shift (s from y^H T(s) x = 0, x <- x - T(sigma)^-1 T(s) x,
+// O((N P)^2) a step) while |ds| shrinks by at least 2 a step, within 8 steps; otherwise Newton
+// (follow), which renews e.shift.
+bool follow_cached(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e,
+                   double tol) {
+    if (e.shift) {
+        const ShiftLU& c = *e.shift;
+        const cdouble vx = c.v.dot(e.x);
+        if (std::abs(vx) > 0.5 * e.x.norm()) {
+            Eigen::VectorXcd x = e.x / vx;  // v^H x = 1
+            cdouble s = e.s;
+            double prev = INFINITY;
+            for (int it = 0; it < 8; ++it) {
+                const Eigen::VectorXcd mx = r.m * x, cx = cw * x, kx = kw * x;
+                const cdouble a = c.y.dot(mx), b = c.y.dot(cx), q0 = c.y.dot(kx);
+                // the root of a s^2 + b s + q0 nearest s (the stable pair of formulas)
+                const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
+                const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
+                if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) break;
+                const cdouble r1 = qp / a, r2 = q0 / qp;
+                const cdouble sn = std::abs(r1 - s) <= std::abs(r2 - s) ? r1 : r2;
+                const Eigen::VectorXcd d = c.lu.solve(sn * sn * mx + sn * cx + kx);
+                if (!d.allFinite() || !std::isfinite(sn.real()) || !std::isfinite(sn.imag())) break;
+                x -= d;
+                const cdouble nx = c.v.dot(x);
+                if (!(std::abs(nx) > 0)) break;
+                x /= nx;
+                const double ds = std::abs(sn - s);
+                s = sn;
+                if (ds <= tol * std::abs(s)) {
+                    e.s = s;
+                    e.x = detail::normalise(x);
+                    return true;
+                }
+                if (it > 0 && ds > 0.5 * prev) break;  // contracting too slowly: refactorize
+                prev = ds;
+            }
+        }
+    }
+    return follow(r, kw, cw, e, tol);
 }
 
 // energy fraction of the blade-major vector v (N P) per travelling wave n (sigma_n = 2 pi n / N):
@@ -438,7 +496,7 @@ void dense_roots(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen
     for (Eigen::Index j = 0; j < 2 * n; ++j) {
         const cdouble s = es.eigenvalues()(j);
         if (s.imag() > 1e-12 * std::abs(s))
-            out.push_back(Pair{s, detail::modal_from_balanced(lower, es.eigenvectors().col(j).head(n))});
+            out.push_back(Pair{s, detail::modal_from_balanced(lower, es.eigenvectors().col(j).head(n)), nullptr});
     }
     std::sort(out.begin(), out.end(), [](const Pair& a, const Pair& b) { return a.s.imag() < b.s.imag(); });
 }
@@ -467,7 +525,7 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
                            to_string_prec(w) + " rad/s): " + ex.what();
             return b;
         }
-        if (!follow(r, kw, cw, e) || !(e.s.imag() > 0)) {
+        if (!follow(r, kw, cw, e, 1e-13) || !(e.s.imag() > 0)) {
             root.message = "inverse iteration lost the branch's eigenvalue at iteration " + std::to_string(it) +
                            " (w = " + to_string_prec(w) + " rad/s)";
             return b;
@@ -512,6 +570,10 @@ std::vector<size_t> problems(const std::vector<Branch>& br) {
 }
 int n_problems(const std::vector<Branch>& br) { return static_cast<int>(problems(br).size()); }
 
+// a restart takes the dense roots computed for another branch of the same pass within this relative
+// distance of its frequency (they are starts only: the branch then iterates at its own frequency)
+constexpr double kDenseReuse = 2e-3;
+
 // restart of the problem branches (two passes): branch b takes, of the dense roots at its frequency,
 // those not nearest to another converged branch's eigenvalue (assigned greedily by distance), the one
 // with the best MAC with its start vector less its relative distance from its start eigenvalue, and
@@ -524,16 +586,25 @@ int restart_collisions(std::vector<Branch>& br, const RotorMatrices& mats, const
         if (bad.empty()) break;
         std::vector<char> is_bad(br.size(), 0);
         for (size_t b : bad) is_bad[b] = 1;
+        std::vector<std::pair<double, std::vector<Pair>>> solved;  // dense roots by frequency, this pass
         for (size_t b : bad) {
             if (!std::isfinite(br[b].w)) br[b].w = ref.w0[b];
-            std::vector<Pair> dense;
-            Eigen::MatrixXcd kw, cw;
-            try {
-                frozen_matrices(mats, aero, br[b].w, kw, cw);
-                dense_roots(mats, kw, cw, dense);
-            } catch (const std::exception&) {
-                continue;
+            const std::vector<Pair>* found = nullptr;
+            for (const auto& d : solved)
+                if (std::abs(d.first - br[b].w) <= kDenseReuse * d.first) found = &d.second;
+            if (!found) {
+                std::vector<Pair> d;
+                Eigen::MatrixXcd kw, cw;
+                try {
+                    frozen_matrices(mats, aero, br[b].w, kw, cw);
+                    dense_roots(mats, kw, cw, d);
+                } catch (const std::exception&) {
+                    continue;
+                }
+                solved.push_back({br[b].w, std::move(d)});
+                found = &solved.back().second;
             }
+            const std::vector<Pair> dense = *found;
             std::vector<char> used(dense.size(), 0);
             std::vector<std::pair<double, size_t>> others;  // (distance to nearest dense root, branch)
             for (size_t a = 0; a < br.size(); ++a)
@@ -587,7 +658,7 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     const RotorMatrices mats = assemble(rotor);
     const RotorAero& aero = *ref.table;
     std::vector<Pair> e0(static_cast<size_t>(n));
-    for (size_t b = 0; b < e0.size(); ++b) e0[b] = Pair{ref.s0[b], ref.x0[b]};
+    for (size_t b = 0; b < e0.size(); ++b) e0[b] = Pair{ref.s0[b], ref.x0[b], nullptr};
     std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, ref.w0, e0, p);
     MistunedPkResult res;
     res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref);
@@ -650,7 +721,10 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
                 } catch (const std::exception&) {
                     return false;
                 }
-                if (!follow(mats, kw, cw, e, 1e-10) || !(e.s.imag() > 0)) return false;
+                // the residual iteration's s is good to about 1e-8 of |s| in a cluster of roots: enough
+                // for the sign of Im s - w away from a fixed point; Newton near one
+                if (!follow_cached(mats, kw, cw, e, 1e-10) || !(e.s.imag() > 0)) return false;
+                if (std::abs(e.s.imag() - w) <= 1e2 * options.tol * w && !follow(mats, kw, cw, e, 1e-13)) return false;
                 g = e.s.imag();
                 return true;
             };

@@ -34,6 +34,7 @@ std::vector<double> waves(int n) {
 void require_tuned_equal(const BladeModel& blade, int nb, const AeroProvider& aero, double tol) {
     PkOptions o;
     o.selection = RootSelection::Frequency;
+    o.tol = 1e-3 * tol;  // both iterations well inside the comparison's tolerance
     const PkResult tw = pk(blade, waves(nb), o, aero);
     REQUIRE(tw.converged);
     const MistunedPkResult mr = mistuned_pk(tuned_rotor(blade, nb), o, aero);
@@ -169,7 +170,9 @@ TEST_CASE("Table 6.1 rotor: the tuned rotor through mistuned_pk gives pk's roots
           "bending has three fixed points", "[flutter][mistuned][table61]") {
     const BladeModel blade = table61::model();
     const AeroProvider aero = linsub_aero();
-    require_tuned_equal(blade, table61::kBlades, aero, 1e-8);
+    // 3e-8: the tables of the waves crossing a resonance are checked to 3e-7 of a block (about the
+    // LINSUB series tolerance 1e-7 of the solves there); pk solves those waves exactly
+    require_tuned_equal(blade, table61::kBlades, aero, 3e-8);
     // the branch at IBPA 75 deg (n = 5) crosses a strip's acoustic resonance (sign change of
     // resonance IBPA - sigma over its bracket on some strip), and has three fixed points
     PkOptions o;
