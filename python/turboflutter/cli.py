@@ -87,16 +87,28 @@ def _run(args) -> int:
     out = Path(args.output) if args.output else Path(args.case).with_suffix("")
     t0 = time.perf_counter()
     progress = False if args.quiet else None
-    if args.dask:
-        from .case import _dask
+    strips = case.strips() if case.spec.analysis["type"] == "pk" and not args.no_plots else None
+    from .case._plotter import Plotter
 
-        ds = _dask.run_cli(case, args.dask, threads=args.threads, progress=progress)
-    else:
-        ds = case.run(threads=args.threads, progress=progress)
-    from .case._output import write_all
+    plotter = Plotter(strips) if not args.no_plots else None
+    try:
+        if args.dask:
+            from .case import _dask
 
-    strips = case.strips() if ds.attrs["analysis"] == "pk" and not args.no_plots else None
-    files = write_all(ds, out, plots=not args.no_plots, strips=strips)
+            ds = _dask.run_cli(case, args.dask, threads=args.threads, progress=progress)
+        else:
+            ds = case.run(threads=args.threads, progress=progress)
+        from .case._output import write_all, write_plots
+
+        out.mkdir(parents=True, exist_ok=True)
+        sent = plotter is not None and plotter.send(ds, out)
+        files = write_all(ds, out, plots=not args.no_plots and not sent, strips=strips)
+        if sent:
+            plots = plotter.receive()
+            files += plots if plots is not None else write_plots(ds, out, strips=strips)
+    finally:
+        if plotter is not None:
+            plotter.close()
     for w in _warnings(ds):
         print(f"turboflutter: warning: {w}", file=sys.stderr)
     if not args.quiet:

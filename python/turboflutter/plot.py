@@ -148,6 +148,31 @@ def _mark_resonances(ax, axis: "_IbpaAxis", values, x: np.ndarray, color=_RESONA
     return drawn
 
 
+def _periodic_spline(x: np.ndarray, y: np.ndarray, period: float, t: np.ndarray) -> np.ndarray:
+    """Periodic cubic spline through (x, y), x strictly increasing within one period, at t.
+
+    The second derivatives solve the cyclic system
+    h[i-1] m[i-1] + 2 (h[i-1] + h[i]) m[i] + h[i] m[i+1] = 6 (d[i] - d[i-1]), d[i] = (y[i+1] - y[i]) / h[i],
+    indices modulo n; dense solve, O(n^3) for the n <= a few hundred IBPAs of a plot."""
+    x = np.asarray(x, dtype=np.float64)
+    y = np.asarray(y, dtype=np.float64)
+    n = x.size
+    h = np.diff(np.append(x, x[0] + period))
+    d = (np.roll(y, -1) - y) / h
+    a = np.zeros((n, n))
+    i = np.arange(n)
+    a[i, (i - 1) % n] += h[(i - 1) % n]
+    a[i, i] += 2.0 * (h[(i - 1) % n] + h)
+    a[i, (i + 1) % n] += h
+    m = np.linalg.solve(a, 6.0 * (d - np.roll(d, 1)))
+    u = x[0] + np.mod(np.asarray(t, dtype=np.float64) - x[0], period)
+    k = np.clip(np.searchsorted(x, u, side="right") - 1, 0, n - 1)
+    hk, s0, s1 = h[k], u - x[k], x[k] + h[k] - u
+    m0, m1 = m[k], m[(k + 1) % n]
+    y0, y1 = y[k], y[(k + 1) % n]
+    return (m0 * s1 ** 3 + m1 * s0 ** 3) / (6.0 * hk) + (y0 / hk - m0 * hk / 6.0) * s1 + (y1 / hk - m1 * hk / 6.0) * s0
+
+
 def _mark_failed(ax, x: np.ndarray, color, label) -> None:
     """Mark x positions of failed (NaN) points on the bottom of the axes."""
     if x.size:
@@ -617,16 +642,9 @@ def damping_ratio_vs_ibpa(result, ax=None, path: Optional[str] = None, mode_labe
             xs, ys = x[good], zeta[good, k]
             if np.all(np.diff(xs) > 0):
                 period = 360.0 if axis.xaxis == "ibpa" else float(axis.n_blades)
-                try:
-                    from scipy.interpolate import CubicSpline
-
-                    xx = np.append(xs, xs[0] + period)
-                    cs = CubicSpline(xx, np.append(ys, ys[0]), bc_type="periodic")
-                    lo, hi = axis.limits(x)
-                    grid = np.linspace(lo, hi, 400)
-                    ax.plot(grid, 100.0 * cs(xs[0] + np.mod(grid - xs[0], period)), "-", color=col, lw=1)
-                except ImportError:  # pragma: no cover
-                    ax.plot(xs, 100.0 * ys, "-", color=col, lw=1)
+                lo, hi = axis.limits(x)
+                grid = np.linspace(lo, hi, 400)
+                ax.plot(grid, 100.0 * _periodic_spline(xs, ys, period, grid), "-", color=col, lw=1)
         if res_by_mode is not None:
             _mark_resonances(ax, axis, res_by_mode[k], x, color=col, lw=0.8, alpha=0.6,
                              label=f"{labels[k]}: acoustic resonances of the strips")

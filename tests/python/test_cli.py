@@ -102,6 +102,52 @@ def test_run_writes_results_equal_to_the_library(tmp_path):
     assert f"{r.ibpa_deg[i]:9.3f}" in marked[0] and f"{2 * r.damping_ratio[i, k]:13.5E}" in marked[0]
 
 
+def test_plotting_process_draws_the_in_process_plots_and_reports_their_errors(tmp_path):
+    # the command draws its plots in a forked process (case/_plotter.py): the PNG files are those
+    # write_plots draws in process, an error of the plotting reaches the caller as itself, and
+    # close() ends a process that is still drawing
+    import time
+
+    from turboflutter.case._output import write_plots
+    from turboflutter.case._plotter import Plotter
+
+    f = tmp_path / "case.toml"
+    f.write_text(SMALL)
+    case = tf.case.load(f)
+    ds = case.run(progress=False)
+    strips = case.strips()
+    here, there = tmp_path / "here", tmp_path / "there"
+    here.mkdir()
+    there.mkdir()
+    ref = write_plots(ds, here, strips=strips)
+    pl = Plotter(strips)
+    if not pl.active:
+        pytest.skip("no plotting process on this platform (one CPU or not Linux)")
+    try:
+        assert pl.send(ds, there)
+        got = pl.receive()
+    finally:
+        pl.close()
+    assert [p.name for p in got] == [p.name for p in ref]
+    for a, b in zip(ref, got):
+        assert a.read_bytes() == b.read_bytes(), a.name
+    pl = Plotter(strips)
+    try:
+        assert pl.send(ds.drop_vars("growth_rate"), there)
+        with pytest.raises(Exception) as err:
+            pl.receive()
+    finally:
+        pl.close()
+    with pytest.raises(type(err.value)):
+        write_plots(ds.drop_vars("growth_rate"), here, strips=strips)
+    pl = Plotter(strips)
+    proc = pl._proc
+    assert pl.send(ds, there)
+    t0 = time.perf_counter()
+    pl.close()
+    assert not proc.is_alive() and time.perf_counter() - t0 < 5.0
+
+
 def test_boundary_run_writes_results_equal_to_flutter_boundary(tmp_path):
     import xarray as xr
 

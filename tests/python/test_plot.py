@@ -161,3 +161,25 @@ def test_stability_map_cells_fill_the_wrapped_ibpa_axis():
     assert ax.get_ylim() == (-180.0, 180.0)
     z = np.asarray(mesh.get_array()).reshape(len(ys) - 1, 2)
     np.testing.assert_array_equal(z[0], z[-2])  # the copy below -135 deg is the 180 deg row
+
+
+def test_periodic_spline_interpolates_and_converges_at_fourth_order():
+    # a periodic cubic spline through samples of a smooth periodic function: exact at the nodes,
+    # and its error falls by about 2^4 when the spacing halves (uneven nodes, one period of 360)
+    from turboflutter.plot import _periodic_spline
+
+    f = lambda t: np.sin(np.radians(t)) + 0.3 * np.cos(np.radians(2 * t) + 0.5)
+    t = np.linspace(-180.0, 540.0, 2001)
+    errs = []
+    for n in (12, 24, 48):
+        x = (np.arange(n) + 0.2 * np.sin(np.arange(n))) * 360.0 / n
+        got = _periodic_spline(x, f(x), 360.0, x)
+        assert np.allclose(got, f(x), rtol=0, atol=1e-12)
+        errs.append(np.abs(_periodic_spline(x, f(x), 360.0, t) - f(t)).max())
+    assert 12 < errs[0] / errs[1] < 20 and 12 < errs[1] / errs[2] < 20
+    # periodic: the value and slope at the end of the period are those at its start
+    x = np.arange(10) * 36.0
+    y = np.cos(np.radians(x))
+    e = 1e-6
+    v = _periodic_spline(x, y, 360.0, np.array([-e, 0.0, e, 360.0 - e, 360.0, 360.0 + e]))
+    assert np.allclose(v[:3], v[3:], atol=1e-12)
