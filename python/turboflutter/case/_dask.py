@@ -88,15 +88,23 @@ def _result(fut):
 def _local_cluster(dd, n: int):
     """A LocalCluster of n single-threaded worker processes that ignore SIGINT: Ctrl-C on a
     terminal reaches the whole process group, and only this process should act on it (cancel the
-    tasks, close the cluster); the workers inherit the ignored signal from the process that spawns
-    them."""
+    tasks, close the cluster); the workers inherit the ignored signal from the process that starts
+    them.  On Linux the workers are forked from this process (Dask's
+    ``distributed.worker.multiprocessing-method = "fork"``), which has imported Dask and the library
+    already: they start in a fraction of the time of fresh interpreters (benchmarks/README.md)."""
     import logging
     import signal
 
+    import dask
+
+    method = "fork" if sys.platform.startswith("linux") else dask.config.get(
+        "distributed.worker.multiprocessing-method", "spawn")
+
     def start():  # Dask's own log lines: errors only (its warnings are about its internals); no
         # dashboard, and the scheduler's HTTP endpoint on a free port (8787 may be taken)
-        return dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
-                               scheduler_kwargs={"dashboard_address": ":0"}, silence_logs=logging.ERROR)
+        with dask.config.set({"distributed.worker.multiprocessing-method": method}):
+            return dd.LocalCluster(n_workers=n, threads_per_worker=1, processes=True, dashboard_address=None,
+                                   scheduler_kwargs={"dashboard_address": ":0"}, silence_logs=logging.ERROR)
 
     try:
         previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
