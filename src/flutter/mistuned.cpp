@@ -459,6 +459,28 @@ bool follow_cached(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eig
     return follow(r, kw, cw, e, tol);
 }
 
+// The scan's cheap step: from the previous point's pair e (with e.shift), s of y^H T(s) x = 0 for
+// x = e.x (the first step of follow_cached without its back-substitution, O((N P)^2)) and the
+// first-order bound |ds| <~ |y| |T(s) x| / |y^H T'(s) x| of its error.  True (s set) when
+// |Im s - w| exceeds 10 times that bound plus `margin`: the sign of the residual is then decided
+// without a factorization.
+bool decisive_estimate(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, const Pair& e,
+                       double w, double margin, cdouble& s) {
+    if (!e.shift) return false;
+    const ShiftLU& c = *e.shift;
+    const Eigen::VectorXcd mx = r.m * e.x, cx = cw * e.x, kx = kw * e.x;
+    const cdouble a = c.y.dot(mx), b = c.y.dot(cx), q0 = c.y.dot(kx);
+    const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
+    const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
+    if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) return false;
+    const cdouble r1 = qp / a, r2 = q0 / qp;
+    s = std::abs(r1 - e.s) <= std::abs(r2 - e.s) ? r1 : r2;
+    const double den = std::abs(c.y.dot(2.0 * s * mx + cx));
+    if (!(den > 0) || !std::isfinite(s.real()) || !std::isfinite(s.imag())) return false;
+    const double bound = c.y.norm() * (s * s * mx + s * cx + kx).norm() / (den * e.x.norm());
+    return std::isfinite(bound) && std::abs(s.imag() - w) > 10.0 * bound + margin;
+}
+
 // energy fraction of the blade-major vector v (N P) per travelling wave n (sigma_n = 2 pi n / N):
 // sum_p |sum_j v_{j p} exp(-i j sigma_n)|^2 / (N |v|^2); O(N^2 P)
 Eigen::VectorXd wave_content(const Eigen::VectorXcd& v, int nb, int p) {
@@ -721,8 +743,15 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
                 } catch (const std::exception&) {
                     return false;
                 }
-                // the residual iteration's s is good to about 1e-8 of |s| in a cluster of roots: enough
-                // for the sign of Im s - w away from a fixed point; Newton near one
+                // far from a fixed point the sign of Im s - w is decided by the estimate (e keeps its
+                // vector); else the residual iteration, whose s is good to about 1e-8 of |s| in a
+                // cluster of roots; Newton near a fixed point
+                cdouble se;
+                if (decisive_estimate(mats, kw, cw, e, w, 1e2 * options.tol * w, se) && se.imag() > 0) {
+                    e.s = se;
+                    g = se.imag();
+                    return true;
+                }
                 if (!follow_cached(mats, kw, cw, e, 1e-10) || !(e.s.imag() > 0)) return false;
                 if (std::abs(e.s.imag() - w) <= 1e2 * options.tol * w && !follow(mats, kw, cw, e, 1e-13)) return false;
                 g = e.s.imag();
