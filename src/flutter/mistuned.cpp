@@ -37,7 +37,7 @@ constexpr double kTableCheck = 1e-5;
 // pieces' ends): kPieceNodes Chebyshev nodes of the first kind in phi (none at a resonance),
 // checked against exact solves at kPieceChecks points to kPieceCheck (relative to the block's
 // size); a failed piece is halved at most kPieceDepth times, then the pair is evaluated exactly
-constexpr int kPieceNodes = 12;
+constexpr int kPieceNodes = 16;
 constexpr int kPieceChecks = 2;
 constexpr double kPieceCheck = 3e-7;
 constexpr int kPieceDepth = 6;
