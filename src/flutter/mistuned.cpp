@@ -384,13 +384,15 @@ struct Pair {
 };
 
 // Newton's (nonlinear inverse) iteration on T(s) = s^2 M + s C_w + K_w from `e`: at most 30 steps,
-// until |ds| <= tol |s|; one LU of T (N P x N P) per step.  On success e.shift is the LU of the last
+// until |ds| <= tol |s| or the error left by a step of quadratic convergence is below tol |s| / 10;
+// one LU of T (N P x N P) per step.  On success e.shift is the LU of the last
 // step (for follow_cached).
 bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e, double tol) {
     const Eigen::MatrixXcd mc = r.m.cast<cdouble>();
     Eigen::VectorXcd v = e.x / e.x.norm();
     Eigen::VectorXcd x = v;
     cdouble s = e.s;
+    double prev = 0.0;
     for (int it = 0; it < 30; ++it) {
         const Eigen::MatrixXcd t = s * s * mc + s * cw + kw;
         const Eigen::VectorXcd rhs = (2.0 * s * mc + cw) * x;
@@ -402,7 +404,12 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
         s -= ds;
         x = u / den;
         if (!std::isfinite(s.real()) || !std::isfinite(s.imag())) return false;
-        if (std::abs(ds) <= tol * std::abs(s)) {
+        // converged: this step below tol, or (quadratic convergence, e_k+1 ~ e_k^2 / e_k-1 with the
+        // steps as errors) the error left after it, |ds|^3 / prev^2, below tol / 10
+        const double d = std::abs(ds);
+        const bool quadratic = prev > 0 && d <= 1e-2 * prev && d * d * d <= 0.1 * tol * std::abs(s) * prev * prev;
+        prev = d;
+        if (d <= tol * std::abs(s) || quadratic) {
             e.s = s;
             e.x = detail::normalise(x);
             auto c = std::make_shared<ShiftLU>();
