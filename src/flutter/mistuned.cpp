@@ -494,11 +494,16 @@ Eigen::VectorXd wave_content(const Eigen::VectorXcd& v, int nb, int p) {
     Eigen::VectorXd out = Eigen::VectorXd::Zero(nb);
     const double tot = v.squaredNorm();
     if (!(tot > 0)) return out;
+    thread_local std::vector<cdouble> twiddle;  // exp(-2 pi i k / N), k = 0 .. N - 1
+    if (twiddle.size() != static_cast<size_t>(nb)) {
+        twiddle.resize(static_cast<size_t>(nb));
+        for (int k = 0; k < nb; ++k) twiddle[static_cast<size_t>(k)] = std::polar(1.0, -2.0 * kPi * k / nb);
+    }
     for (int w = 0; w < nb; ++w) {
         double e = 0;
         for (int q = 0; q < p; ++q) {
             cdouble acc = 0;
-            for (int j = 0; j < nb; ++j) acc += v(j * p + q) * std::polar(1.0, -2.0 * kPi * double((long(j) * w) % nb) / nb);
+            for (int j = 0; j < nb; ++j) acc += v(j * p + q) * twiddle[static_cast<size_t>((long(j) * w) % nb)];
             e += std::norm(acc);
         }
         out(w) = e / (nb * tot);
@@ -601,7 +606,7 @@ int n_problems(const std::vector<Branch>& br) { return static_cast<int>(problems
 
 // a restart takes the dense roots computed for another branch of the same pass within this relative
 // distance of its frequency (they are starts only: the branch then iterates at its own frequency)
-constexpr double kDenseReuse = 2e-3;
+constexpr double kDenseReuse = 1e-2;
 
 // restart of the problem branches (two passes): branch b takes, of the dense roots at its frequency,
 // those not nearest to another converged branch's eigenvalue (assigned greedily by distance), the one
