@@ -541,6 +541,10 @@ struct Branch {
     Pair e;
 };
 
+// MAC below which a branch's eigenvector is taken to have jumped to another root between two
+// frequencies of its iteration
+constexpr double kJumpMac = 0.8;
+
 // the p-k iteration of one branch from (w, e), at most max_iter solves
 Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::vector<Strip>& strips,
                       const PkOptions& options, double w, Pair e, int max_iter) {
@@ -549,21 +553,52 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
     detail::FrequencyIteration step(options.secant);
     Eigen::MatrixXcd kw, cw;
     const int nb = static_cast<int>(aero.ibpa().size()), p = static_cast<int>(e.x.size()) / nb;
+    std::string failure;
+    // the branch's eigenpair at frozen wq from x: 0 found, 1 aerodynamics failed, 2 lost
+    auto at = [&](double wq, Pair& x) {
+        try {
+            const Eigen::VectorXd content = wave_content(x.x, nb, p);
+            frozen_matrices(r, aero, wq, kw, cw, &content);
+        } catch (const std::exception& ex) {
+            failure = ex.what();
+            return 1;
+        }
+        return follow(r, kw, cw, x, 1e-13) && x.s.imag() > 0 ? 0 : 2;
+    };
+    double w_prev = w;
     for (int it = 1; it <= max_iter; ++it) {
         root.iterations = it;
-        try {
-            const Eigen::VectorXd content = wave_content(e.x, nb, p);
-            frozen_matrices(r, aero, w, kw, cw, &content);
-        } catch (const std::exception& ex) {
+        Pair trial = e;
+        const int st = at(w, trial);
+        if (st == 1) {
             root.message = std::string("aerodynamics failed at iteration ") + std::to_string(it) + " (w = " +
-                           to_string_prec(w) + " rad/s): " + ex.what();
+                           to_string_prec(w) + " rad/s): " + failure;
             return b;
         }
-        if (!follow(r, kw, cw, e, 1e-13) || !(e.s.imag() > 0)) {
+        if (st == 2) {
             root.message = "inverse iteration lost the branch's eigenvalue at iteration " + std::to_string(it) +
                            " (w = " + to_string_prec(w) + " rad/s)";
             return b;
         }
+        // a jump to a neighbouring root of a cluster (the vector changed, MAC < kJumpMac): the step
+        // from w_prev to w again in 2, 4, 8 substeps, each keeping MAC >= kJumpMac
+        if (w != w_prev && mac(trial.x, e.x) < kJumpMac)
+            for (int d = 1; d <= 3; ++d) {
+                const int m = 1 << d;
+                Pair q = e;
+                bool ok = true;
+                for (int j = 1; j <= m && ok; ++j) {
+                    Pair q2 = q;
+                    ok = at(w_prev + (w - w_prev) * j / m, q2) == 0 && mac(q2.x, q.x) >= kJumpMac;
+                    if (ok) q = std::move(q2);
+                }
+                if (ok) {
+                    trial = std::move(q);
+                    break;
+                }
+            }
+        e = std::move(trial);
+        w_prev = w;
         const double g = e.s.imag(), res_w = g - w;
         root.eigenvalue = e.s;
         root.damping_ratio = -e.s.real() / std::abs(e.s);
@@ -610,10 +645,11 @@ constexpr double kDenseReuse = 1e-2;
 
 // restart of the problem branches (two passes): branch b takes, of the dense roots at its frequency,
 // those not nearest to another converged branch's eigenvalue (assigned greedily by distance), the one
-// with the best MAC with its start vector less its relative distance from its start eigenvalue, and
+// with the best MAC with its start vector (starts[b]) less its relative distance from its start eigenvalue, and
 // iterates from there.  Returns the number of restarts.
 int restart_collisions(std::vector<Branch>& br, const RotorMatrices& mats, const RotorAero& aero,
-                       const std::vector<Strip>& strips, const PkOptions& options, const Reference& ref) {
+                       const std::vector<Strip>& strips, const PkOptions& options, const Reference& ref,
+                       const std::vector<Pair>& starts) {
     int count = 0;
     for (int pass = 0; pass < 2; ++pass) {
         const std::vector<size_t> bad = problems(br);
@@ -656,7 +692,7 @@ int restart_collisions(std::vector<Branch>& br, const RotorMatrices& mats, const
             double qbest = -INFINITY;
             for (size_t c = 0; c < dense.size(); ++c) {
                 if (used[c]) continue;
-                const double q = mac(ref.x0[b], dense[c].x) - std::abs(dense[c].s - ref.s0[b]) / std::abs(ref.s0[b]);
+                const double q = mac(starts[b].x, dense[c].x) - std::abs(dense[c].s - starts[b].s) / std::abs(starts[b].s);
                 if (q > qbest) qbest = q, best = static_cast<int>(c);
             }
             if (best < 0) continue;
@@ -673,7 +709,50 @@ int restart_collisions(std::vector<Branch>& br, const RotorMatrices& mats, const
     return count;
 }
 
-// the mistuned p-k of `rotor` from the reference (threads over branches)
+bool is_tuned(const MistunedRotor& r) {
+    for (const auto& b : r.blades)
+        if (b.mass != r.blades[0].mass || b.stiffness != r.blades[0].stiffness ||
+            b.damping_or_zero() != r.blades[0].damping_or_zero())
+            return false;
+    return true;
+}
+
+// Starts of a mistuned rotor's branches: per mode family k, the dense roots of the rotor at the
+// family's mean tuned frequency, N of them assigned one-to-one to the family's branches (MAC with
+// the tuned start vector less ten times the relative distance from its eigenvalue).  A branch
+// whose family's dense solve fails keeps its tuned start.
+void dense_starts(const RotorMatrices& mats, const RotorAero& aero, const Reference& ref, int nb, int p,
+                  std::vector<double>& w, std::vector<Pair>& e) {
+    for (int k = 0; k < p; ++k) {
+        double wk = 0.0;
+        for (int q = 0; q < nb; ++q) wk += ref.w0[static_cast<size_t>(q * p + k)] / nb;
+        std::vector<Pair> dense;
+        try {
+            Eigen::MatrixXcd kw, cw;
+            frozen_matrices(mats, aero, wk, kw, cw);
+            dense_roots(mats, kw, cw, dense);
+        } catch (const std::exception&) {
+            continue;
+        }
+        const int nc = static_cast<int>(dense.size());
+        if (nc < nb) continue;
+        Eigen::MatrixXd score = Eigen::MatrixXd::Constant(nc, nc, -1e3);  // rows past nb: no branch
+        for (int q = 0; q < nb; ++q) {
+            const size_t b = static_cast<size_t>(q * p + k);
+            for (int c = 0; c < nc; ++c)
+                score(q, c) = mac(ref.x0[b], dense[static_cast<size_t>(c)].x) -
+                              10.0 * std::abs(dense[static_cast<size_t>(c)].s - ref.s0[b]) / std::abs(ref.s0[b]);
+        }
+        score.bottomRows(nc - nb).setZero();
+        const std::vector<int> perm = assign_max(score);
+        for (int q = 0; q < nb; ++q) {
+            const size_t b = static_cast<size_t>(q * p + k);
+            w[b] = wk;
+            e[b] = dense[static_cast<size_t>(perm[static_cast<size_t>(q)])];
+        }
+    }
+}
+
 // every branch's p-k iteration on the rotor `r` from (w[b], e[b])
 std::vector<Branch> run_branches(const RotorMatrices& r, const RotorAero& aero, const std::vector<Strip>& strips,
                                  const PkOptions& options, int threads, const std::vector<double>& w,
@@ -693,9 +772,12 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     const RotorAero& aero = *ref.table;
     std::vector<Pair> e0(static_cast<size_t>(n));
     for (size_t b = 0; b < e0.size(); ++b) e0[b] = Pair{ref.s0[b], ref.x0[b], nullptr};
-    std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, ref.w0, e0, p);
+    std::vector<double> w_start = ref.w0;
+    std::vector<Pair> e_start = e0;
+    if (!is_tuned(rotor)) dense_starts(mats, aero, ref, nb, p, w_start, e_start);
+    std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, w_start, e_start, p);
     MistunedPkResult res;
-    res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref);
+    res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref, e_start);
     // still a branch lost or two on one root: continuation in the mistuning, M, K, C = R0 + t (R - R0)
     // from the tuned reference R0 (t = 0) to the rotor (t = 1) in 4 equal steps, each step's roots the
     // next step's starts, then the restarts again; kept if it leaves fewer problems (docs/flutter.md, "Mistuned rotors")
@@ -716,7 +798,7 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
             }
         }
         for (size_t b = 0; b < h.size(); ++b) h[b].root.iterations = its[b] + br[b].root.iterations;
-        const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref);
+        const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref, e0);
         if (n_problems(h) < n_problems(br)) {
             br = std::move(h);
             res.collisions += c;
