@@ -185,7 +185,8 @@ public:
         for (size_t m = 0; m < strips_.size(); ++m) {
             const Strip& s = strips_[m];
             const double lambda = w * s.chord / s.velocity;
-            const Eigen::MatrixXcd u = s.mode_shape.cast<cdouble>();
+            const Eigen::MatrixXd& u = s.mode_shape;
+            Eigen::MatrixXcd qu(2, p_);
             for (size_t n = 0; n < nw; ++n) {
                 const char ex = x ? x->exact[m * nw + n] : 2;
                 const bool table = ex == 0 || (ex == 1 && content && (*content)(static_cast<Eigen::Index>(n)) < kContentCut);
@@ -196,7 +197,8 @@ public:
                     throw std::runtime_error("aerodynamic provider returned non-finite coefficients for strip " +
                                              std::to_string(m) + " at lambda = " + to_string_prec(lambda));
                 const Eigen::Matrix2cd q = strip_force_matrix(s, cb, lambda);
-                f.middleRows(static_cast<Eigen::Index>(n) * p_, p_).noalias() += s.span * (u.transpose() * q * u);
+                qu.noalias() = q * u;
+                f.middleRows(static_cast<Eigen::Index>(n) * p_, p_).noalias() += s.span * (u.transpose() * qu);
             }
         }
         return f;
@@ -225,7 +227,22 @@ private:
         const double t = std::min(1.0, std::max(0.0, (w - a) / (b - a)));
         return 4.0 / kPi * std::asin(std::sqrt(t)) - 1.0;
     }
-    static double piece_node(int j) { return std::cos(kPi * (2.0 * j + 1.0) / (2.0 * kPieceNodes)); }
+    // first-kind nodes x_j = cos((2 j + 1) pi / (2 n)) and barycentric weights (-1)^j sin(...)
+    struct PieceNodes {
+        double x[kPieceNodes], wt[kPieceNodes];
+        PieceNodes() {
+            for (int j = 0; j < kPieceNodes; ++j) {
+                const double a = kPi * (2.0 * j + 1.0) / (2.0 * kPieceNodes);
+                x[j] = std::cos(a);
+                wt[j] = ((j % 2 == 0) ? 1.0 : -1.0) * std::sin(a);
+            }
+        }
+    };
+    static const PieceNodes& piece_nodes() {
+        static const PieceNodes nodes;
+        return nodes;
+    }
+    static double piece_node(int j) { return piece_nodes().x[j]; }
     static double piece_w(double a, double b, double xv) {
         const double sp = std::sin(0.25 * kPi * (xv + 1.0));
         return a + (b - a) * sp * sp;
@@ -235,10 +252,11 @@ private:
         const double xv = piece_x(pc.a, pc.b, w);
         Eigen::Matrix2cd num = Eigen::Matrix2cd::Zero();
         double den = 0.0;
+        const PieceNodes& nd = piece_nodes();
         for (int j = 0; j < kPieceNodes; ++j) {
-            const double d = xv - piece_node(j);
+            const double d = xv - nd.x[j];
             if (d == 0.0) return pc.values[static_cast<size_t>(j)];
-            const double wt = ((j % 2 == 0) ? 1.0 : -1.0) * std::sin(kPi * (2.0 * j + 1.0) / (2.0 * kPieceNodes)) / d;
+            const double wt = nd.wt[j] / d;
             num += wt * pc.values[static_cast<size_t>(j)];
             den += wt;
         }
@@ -388,14 +406,17 @@ struct Pair {
 // one LU of T (N P x N P) per step.  On success e.shift is the LU of the last
 // step (for follow_cached).
 bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e, double tol) {
-    const Eigen::MatrixXcd mc = r.m.cast<cdouble>();
     Eigen::VectorXcd v = e.x / e.x.norm();
     Eigen::VectorXcd x = v;
     cdouble s = e.s;
     double prev = 0.0;
+    Eigen::MatrixXcd t(kw.rows(), kw.cols());
     for (int it = 0; it < 30; ++it) {
-        const Eigen::MatrixXcd t = s * s * mc + s * cw + kw;
-        const Eigen::VectorXcd rhs = (2.0 * s * mc + cw) * x;
+        const cdouble s2 = s * s;
+        t = kw + s * cw;
+        t.real() += s2.real() * r.m;  // + s^2 M with M real
+        t.imag() += s2.imag() * r.m;
+        const Eigen::VectorXcd rhs = 2.0 * s * (r.m * x) + cw * x;
         Eigen::PartialPivLU<Eigen::MatrixXcd> lu(t);
         const Eigen::VectorXcd u = lu.solve(rhs);
         const cdouble den = v.dot(u);
