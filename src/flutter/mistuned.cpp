@@ -488,11 +488,11 @@ bool follow_cached(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eig
 }
 
 // The scan's cheap step: from the previous point's pair e (with e.shift), s of y^H T(s) x = 0 for
-// x = e.x (the first step of follow_cached without its back-substitution, O((N P)^2)) and the
-// first-order bound |ds| <~ |y| |T(s) x| / |y^H T'(s) x| of its error.  True (s set) when
-// |Im s - w| exceeds 10 times that bound plus `margin`: the sign of the residual is then decided
-// without a factorization.
-bool decisive_estimate(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, const Pair& e,
+// x = e.x (the first step of follow_cached, O((N P)^2)) and the first-order bound
+// |ds| <~ |y| |T(s) x| / |y^H T'(s) x| of its error.  True (s set, e.x improved by that step)
+// when |Im s - w| exceeds 10 times that bound plus `margin`: the sign of the residual is then
+// decided without a factorization.
+bool decisive_estimate(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e,
                        double w, double margin, cdouble& s) {
     if (!e.shift) return false;
     const ShiftLU& c = *e.shift;
@@ -505,8 +505,13 @@ bool decisive_estimate(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const
     s = std::abs(r1 - e.s) <= std::abs(r2 - e.s) ? r1 : r2;
     const double den = std::abs(c.y.dot(2.0 * s * mx + cx));
     if (!(den > 0) || !std::isfinite(s.real()) || !std::isfinite(s.imag())) return false;
-    const double bound = c.y.norm() * (s * s * mx + s * cx + kx).norm() / (den * e.x.norm());
-    return std::isfinite(bound) && std::abs(s.imag() - w) > 10.0 * bound + margin;
+    const Eigen::VectorXcd res = s * s * mx + s * cx + kx;
+    const double bound = c.y.norm() * res.norm() / (den * e.x.norm());
+    if (!(std::isfinite(bound) && std::abs(s.imag() - w) > 10.0 * bound + margin)) return false;
+    // decided: the vector takes one residual inverse iteration step (O((N P)^2)) when it is small
+    const Eigen::VectorXcd d = c.lu.solve(res);
+    if (d.allFinite() && d.norm() < 0.5 * e.x.norm()) e.x = detail::normalise(e.x - d);
+    return true;
 }
 
 // energy fraction of the blade-major vector v (N P) per travelling wave n (sigma_n = 2 pi n / N):
