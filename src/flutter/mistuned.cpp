@@ -78,6 +78,11 @@ public:
     RotorAero(const std::vector<Strip>& strips, int nb, int p, const AeroProvider& aero, bool linsub_default,
               std::vector<std::pair<double, double>> intervals, int threads)
         : strips_(strips), nb_(nb), p_(p), aero_(aero), sigma_(wave_ibpas(nb)) {
+        // span u_i^T u_j per strip (rows i, j of the 2 x P mode shape): A_n = sum_m sum_ij q_ij G_ij
+        for (const Strip& s : strips_)
+            for (int i = 0; i < 2; ++i)
+                for (int j = 0; j < 2; ++j)
+                    outer_.push_back(s.span * s.mode_shape.row(i).transpose() * s.mode_shape.row(j));
         // merge overlapping intervals
         std::sort(intervals.begin(), intervals.end());
         for (const auto& iv : intervals) {
@@ -185,8 +190,7 @@ public:
         for (size_t m = 0; m < strips_.size(); ++m) {
             const Strip& s = strips_[m];
             const double lambda = w * s.chord / s.velocity;
-            const Eigen::MatrixXd& u = s.mode_shape;
-            Eigen::MatrixXcd qu(2, p_);
+            const Eigen::MatrixXd* g = &outer_[4 * m];
             for (size_t n = 0; n < nw; ++n) {
                 const char ex = x ? x->exact[m * nw + n] : 2;
                 const bool table = ex == 0 || (ex == 1 && content && (*content)(static_cast<Eigen::Index>(n)) < kContentCut);
@@ -197,8 +201,11 @@ public:
                     throw std::runtime_error("aerodynamic provider returned non-finite coefficients for strip " +
                                              std::to_string(m) + " at lambda = " + to_string_prec(lambda));
                 const Eigen::Matrix2cd q = strip_force_matrix(s, cb, lambda);
-                qu.noalias() = q * u;
-                f.middleRows(static_cast<Eigen::Index>(n) * p_, p_).noalias() += s.span * (u.transpose() * qu);
+                const Eigen::Index r0 = static_cast<Eigen::Index>(n) * p_;
+                for (Eigen::Index c = 0; c < p_; ++c)
+                    for (Eigen::Index r = 0; r < p_; ++r)
+                        f(r0 + r, c) += q(0, 0) * g[0](r, c) + q(0, 1) * g[1](r, c) + q(1, 0) * g[2](r, c) +
+                                        q(1, 1) * g[3](r, c);
             }
         }
         return f;
@@ -321,6 +328,7 @@ private:
     }
 
     std::vector<Strip> strips_;
+    std::vector<Eigen::MatrixXd> outer_;  // (4 m + 2 i + j): span u_i^T u_j of strip m (P x P)
     int nb_, p_;
     AeroProvider aero_;
     std::vector<double> sigma_;
@@ -446,42 +454,79 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
 
 // The eigenpair of T(s) = s^2 M + s C_w + K_w next to `e` (tolerance as follow, on s): Neumaier's
 // residual inverse iteration with e.shift (s from y^H T(s) x = 0, x <- x - T(sigma)^-1 T(s) x,
-// O((N P)^2) a step) while |ds| shrinks by at least 2 a step, within 8 steps; otherwise Newton
-// (follow), which renews e.shift.
+// O((N P)^2) a step) while |ds| shrinks by at least 2 a step, within 8 steps; then once more with
+// a new factorization at its last iterate (which becomes e.shift); otherwise Newton (follow),
+// which renews e.shift.
+namespace {
+// residual inverse iteration with `c` from (s, x) (see follow_cached); true when |ds| <= tol |s|;
+// s and x hold the last iterate either way
+bool residual_iteration(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw,
+                        const ShiftLU& c, cdouble& s, Eigen::VectorXcd& x, double tol) {
+    const cdouble vx = c.v.dot(x);
+    if (!(std::abs(vx) > 0.5 * x.norm())) return false;
+    x /= vx;  // v^H x = 1
+    double prev = INFINITY;
+    for (int it = 0; it < 8; ++it) {
+        const Eigen::VectorXcd mx = r.m * x, cx = cw * x, kx = kw * x;
+        const cdouble a = c.y.dot(mx), b = c.y.dot(cx), q0 = c.y.dot(kx);
+        // the root of a s^2 + b s + q0 nearest s (the stable pair of formulas)
+        const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
+        const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
+        if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) return false;
+        const cdouble r1 = qp / a, r2 = q0 / qp;
+        const cdouble sn = std::abs(r1 - s) <= std::abs(r2 - s) ? r1 : r2;
+        const Eigen::VectorXcd d = c.lu.solve(sn * sn * mx + sn * cx + kx);
+        if (!d.allFinite() || !std::isfinite(sn.real()) || !std::isfinite(sn.imag())) return false;
+        const Eigen::VectorXcd xn = x - d;
+        const cdouble nx = c.v.dot(xn);
+        if (!(std::abs(nx) > 0)) return false;
+        x = xn / nx;
+        const double ds = std::abs(sn - s);
+        s = sn;
+        if (ds <= tol * std::abs(s)) return true;
+        if (it > 0 && ds > 0.5 * prev) return false;  // contracting too slowly
+        prev = ds;
+    }
+    return false;
+}
+
+// the factorization of T(sigma) with v = x / |x| and y = T(sigma)^-H v; null if not finite
+std::shared_ptr<const ShiftLU> shift_at(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw,
+                                        cdouble sigma, const Eigen::VectorXcd& x) {
+    Eigen::MatrixXcd t = kw + sigma * cw;
+    const cdouble s2 = sigma * sigma;
+    t.real() += s2.real() * r.m;
+    t.imag() += s2.imag() * r.m;
+    auto c = std::make_shared<ShiftLU>();
+    c->lu.compute(t);
+    c->v = x / x.norm();
+    c->y = c->lu.adjoint().solve(c->v);
+    if (!c->y.allFinite()) return nullptr;
+    return c;
+}
+}  // namespace
+
 bool follow_cached(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw, Pair& e,
                    double tol) {
     if (e.shift) {
-        const ShiftLU& c = *e.shift;
-        const cdouble vx = c.v.dot(e.x);
-        if (std::abs(vx) > 0.5 * e.x.norm()) {
-            Eigen::VectorXcd x = e.x / vx;  // v^H x = 1
-            cdouble s = e.s;
-            double prev = INFINITY;
-            for (int it = 0; it < 8; ++it) {
-                const Eigen::VectorXcd mx = r.m * x, cx = cw * x, kx = kw * x;
-                const cdouble a = c.y.dot(mx), b = c.y.dot(cx), q0 = c.y.dot(kx);
-                // the root of a s^2 + b s + q0 nearest s (the stable pair of formulas)
-                const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
-                const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
-                if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) break;
-                const cdouble r1 = qp / a, r2 = q0 / qp;
-                const cdouble sn = std::abs(r1 - s) <= std::abs(r2 - s) ? r1 : r2;
-                const Eigen::VectorXcd d = c.lu.solve(sn * sn * mx + sn * cx + kx);
-                if (!d.allFinite() || !std::isfinite(sn.real()) || !std::isfinite(sn.imag())) break;
-                x -= d;
-                const cdouble nx = c.v.dot(x);
-                if (!(std::abs(nx) > 0)) break;
-                x /= nx;
-                const double ds = std::abs(sn - s);
-                s = sn;
-                if (ds <= tol * std::abs(s)) {
-                    e.s = s;
-                    e.x = detail::normalise(x);
-                    return true;
+        cdouble s = e.s;
+        Eigen::VectorXcd x = e.x;
+        bool ok = residual_iteration(r, kw, cw, *e.shift, s, x, tol);
+        if (!ok && x.allFinite() && std::isfinite(s.real()) && std::isfinite(s.imag())) {
+            // one new factorization at the last iterate (a shift near the root: fast contraction)
+            if (auto c = shift_at(r, kw, cw, s, x)) {
+                cdouble s2 = s;
+                Eigen::VectorXcd x2 = x;
+                if (residual_iteration(r, kw, cw, *c, s2, x2, tol)) {
+                    e.shift = std::move(c);
+                    s = s2, x = x2, ok = true;
                 }
-                if (it > 0 && ds > 0.5 * prev) break;  // contracting too slowly: refactorize
-                prev = ds;
             }
+        }
+        if (ok) {
+            e.s = s;
+            e.x = detail::normalise(x);
+            return true;
         }
     }
     return follow(r, kw, cw, e, tol);
