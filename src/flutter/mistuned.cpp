@@ -625,8 +625,11 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
     Eigen::MatrixXcd kw, cw;
     const int nb = static_cast<int>(aero.ibpa().size()), p = static_cast<int>(e.x.size()) / nb;
     std::string failure;
-    // the branch's eigenpair at frozen wq from x: 0 found, 1 aerodynamics failed, 2 lost
+    bool polish = false;  // the eigenpair to 1e-13 (Newton), as the converged root is reported
+    // the branch's eigenpair at frozen wq from x: 0 found, 1 aerodynamics failed, 2 lost (1e-10 of
+    // |s| by the kept factorization while iterating)
     auto at = [&](double wq, Pair& x) {
+        if (polish) x.shift = nullptr;
         try {
             const Eigen::VectorXd content = wave_content(x.x, nb, p);
             frozen_matrices(r, aero, wq, kw, cw, &content);
@@ -634,7 +637,7 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
             failure = ex.what();
             return 1;
         }
-        return follow(r, kw, cw, x, 1e-13) && x.s.imag() > 0 ? 0 : 2;
+        return follow_cached(r, kw, cw, x, polish ? 1e-13 : 1e-10) && x.s.imag() > 0 ? 0 : 2;
     };
     double w_prev = w;
     for (int it = 1; it <= max_iter; ++it) {
@@ -670,6 +673,12 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
             }
         e = std::move(trial);
         w_prev = w;
+        if (std::abs(e.s.imag() - w) <= options.tol * w && !polish) {
+            // converged at 1e-10: the eigenpair at this w again by Newton before it is reported
+            polish = true;
+            Pair q = e;
+            if (at(w, q) == 0) e = std::move(q);
+        }
         const double g = e.s.imag(), res_w = g - w;
         root.eigenvalue = e.s;
         root.damping_ratio = -e.s.real() / std::abs(e.s);
