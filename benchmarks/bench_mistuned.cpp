@@ -124,6 +124,9 @@ void run(const char* name, const tf::BladeModel& blade, int nb, int reps, int sa
     if (samples > 0)
         std::printf("  mistuned_monte_carlo, %d samples:     %8.3f s  = %5.2f x tuned per sample (%d converged)\n",
                     samples, t_mc, t_mc / samples / t_tuned, mc_conv);
+    for (size_t i = 0; i < mr.converged.size(); ++i)
+        if (!mr.converged[i]) std::printf("    sample %zu: %s\n", i, mr.messages[i].c_str());
+    if (!mm.converged) std::printf("    mistuned_pk: %s\n", mm.message.c_str());
     std::printf("  target: mistuned_pk <= 10 x tuned: %s\n", std::max(t_mt, t_mm) <= 10 * t_tuned ? "met" : "missed");
 }
 

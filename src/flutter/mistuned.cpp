@@ -625,11 +625,10 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
     Eigen::MatrixXcd kw, cw;
     const int nb = static_cast<int>(aero.ibpa().size()), p = static_cast<int>(e.x.size()) / nb;
     std::string failure;
-    bool polish = false;  // the eigenpair to 1e-13 (Newton), as the converged root is reported
-    // the branch's eigenpair at frozen wq from x: 0 found, 1 aerodynamics failed, 2 lost (1e-10 of
-    // |s| by the kept factorization while iterating)
+    // the branch's eigenpair at frozen wq from x by Newton (the residual iteration on a kept
+    // factorization can slide to a neighbouring root where close roots veer): 0 found,
+    // 1 aerodynamics failed, 2 lost
     auto at = [&](double wq, Pair& x) {
-        if (polish) x.shift = nullptr;
         try {
             const Eigen::VectorXd content = wave_content(x.x, nb, p);
             frozen_matrices(r, aero, wq, kw, cw, &content);
@@ -637,7 +636,7 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
             failure = ex.what();
             return 1;
         }
-        return follow_cached(r, kw, cw, x, polish ? 1e-13 : 1e-10) && x.s.imag() > 0 ? 0 : 2;
+        return follow(r, kw, cw, x, 1e-13) && x.s.imag() > 0 ? 0 : 2;
     };
     double w_prev = w;
     for (int it = 1; it <= max_iter; ++it) {
@@ -673,12 +672,6 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
             }
         e = std::move(trial);
         w_prev = w;
-        if (std::abs(e.s.imag() - w) <= options.tol * w && !polish) {
-            // converged at 1e-10: the eigenpair at this w again by Newton before it is reported
-            polish = true;
-            Pair q = e;
-            if (at(w, q) == 0) e = std::move(q);
-        }
         const double g = e.s.imag(), res_w = g - w;
         root.eigenvalue = e.s;
         root.damping_ratio = -e.s.real() / std::abs(e.s);
@@ -858,6 +851,17 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, w_start, e_start, p);
     MistunedPkResult res;
     res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref, e_start);
+    // a mistuned rotor's branches still lost or sharing a root: all again from the tuned starts
+    // (and their restarts), kept if that leaves fewer problems
+    if (n_problems(br) > 0 && !is_tuned(rotor)) {
+        std::vector<Branch> h = run_branches(mats, aero, rotor.strips, options, threads, ref.w0, e0, p);
+        const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref, e0);
+        if (n_problems(h) < n_problems(br)) {
+            for (size_t b = 0; b < h.size(); ++b) h[b].root.iterations += br[b].root.iterations;
+            br = std::move(h);
+            res.collisions += c;
+        }
+    }
     // still a branch lost or two on one root: continuation in the mistuning, M, K, C = R0 + t (R - R0)
     // from the tuned reference R0 (t = 0) to the rotor (t = 1) in 4 equal steps, each step's roots the
     // next step's starts, then the restarts again; kept if it leaves fewer problems (docs/flutter.md, "Mistuned rotors")
