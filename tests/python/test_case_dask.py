@@ -59,6 +59,18 @@ def test_monte_carlo_and_boundary_on_dask_equal_local(client):
     assert all("<= -100 %" in m for m in ds.message.values[ds.status.values == "failed"])
 
 
+def test_the_same_case_run_again_on_one_client_equals_the_local_run(client):
+    # each run scatters the case under a key of its own: the release of one run's copy (its future
+    # collected) cannot take the data from under the next run's tasks
+    case = tf.case.loads(BOUNDARY)
+    ref = case.run(progress=False)
+    for _ in range(3):
+        ds = case.run(client=client, progress=False)
+        assert (ds.status.values == "ok").all()
+        _equal(ds, ref)
+        del ds
+
+
 def _kill_a_busy_worker(client, killed):
     """SIGKILL the process of the first worker seen running one of the run's tasks."""
     pids = client.run(os.getpid)

@@ -58,7 +58,8 @@ def run(case, client, threads: int = 1, progress=None, samples_per_chunk: int = 
     from . import _boundary
 
     tasks = _run.chunks(case, samples_per_chunk=samples_per_chunk)
-    remote_case = client.scatter(case, broadcast=True)
+    remote_case = client.scatter(case, broadcast=True, hash=False)  # a key of its own: a second run of
+    # the same case on this client must not share (and release) the first run's data
     prefix = f"turboflutter-{case.sha256[:12]}-{uuid.uuid4().hex[:8]}"
     kind = case.spec.analysis["type"]
     prep = _boundary.prepare(case, tasks) if kind == "boundary" else None
