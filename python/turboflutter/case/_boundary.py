@@ -63,6 +63,33 @@ def _builder(spec, group) -> Callable[[float], object]:
     return lambda v: model(v)._c
 
 
+def chain_cost(spec, group, values: Sequence[float]) -> float:
+    """An estimate of a chain task's cost, to submit the costly chains first: the summed LINSUB
+    cost estimates (``linsub_cost_estimate``) of the strips at the blade's structural frequencies,
+    at the chain's first and last values.  0 where a model cannot be built."""
+    build = _builder(spec, group)
+    total = 0.0
+    for v in {values[0], values[-1]}:
+        try:
+            m = build(v)
+            st = m.structure
+            lam = np.linalg.eigvals(np.linalg.solve(np.asarray(st.mass), np.asarray(st.stiffness)))
+            omega = np.sqrt(np.abs(lam.real))
+            for s in m.strips:
+                for w in omega:
+                    total += _strip_cost(s, float(w))
+        except (ValueError, RuntimeError, ArithmeticError, np.linalg.LinAlgError):
+            continue
+    return total
+
+
+def _strip_cost(strip, omega: float) -> float:
+    from .. import cascade
+
+    return cascade.linsub_cost_estimate(strip.gap_chord, math.degrees(strip.stagger), strip.mach,
+                                        max(omega * strip.chord / strip.velocity, 1e-6))
+
+
 def _ibpa(spec, ibpa_index) -> List[float]:
     from ..flutter import _ibpa_rad
 
@@ -327,13 +354,15 @@ def run(case, chunks, mapper: Mapper, threads: int = 1, prep=None) -> List[dict]
     ``prep``: :func:`prepare`'s result, if the caller has it."""
     spec = case.spec
     prep = prepare(case, chunks) if prep is None else prep
-    chain_args = []
+    chain_args, costs = [], []
     for g, c in enumerate(chunks):
         errors, ok = prep[g]
         if len(ok) >= 2:
             for ch in chain_layout(len(ok)):
                 chain_args.append((g, (c.group, c.index, tuple(ok), tuple(ch), threads)))
-    done = mapper(chain, [a for _, a in chain_args]) if chain_args else []
+                costs.append(chain_cost(spec, c.group, [float(spec.values[ok[j]]) for j in ch]))
+    # the costliest chains first (the results are assembled by position, whatever the order)
+    done = mapper(chain, [a for _, a in chain_args], costs) if chain_args else []
     sweeps = [dict() for _ in chunks]
     errs: List[Optional[str]] = [None] * len(chunks)
     for (g, _), res in zip(chain_args, done):

@@ -24,14 +24,20 @@ def _distributed():
 
 
 def _mapper(client, remote_case, prefix: str, bar):
-    """``mapper(fn, [args, ...])``: one task ``fn(case, *args)`` per entry, the results in order;
-    Ctrl-C cancels the submitted tasks."""
+    """``mapper(fn, [args, ...], costs=None)``: one task ``fn(case, *args)`` per entry, the results in
+    order, the entries of larger estimated ``costs`` submitted at a higher priority; Ctrl-C cancels
+    the submitted tasks."""
     dd = _distributed()
     calls = [0]
 
-    def mapper(fn, args_list):
+    def mapper(fn, args_list, costs=None):
         calls[0] += 1
-        futures = [client.submit(fn, remote_case, *a, key=f"{prefix}-{calls[0]}-{i}", pure=False)
+        # Dask runs the higher priorities first: the rank of the estimated cost, if given
+        rank = [0] * len(args_list)
+        if costs is not None:
+            for r, i in enumerate(sorted(range(len(costs)), key=lambda i: costs[i])):
+                rank[i] = r
+        futures = [client.submit(fn, remote_case, *a, key=f"{prefix}-{calls[0]}-{i}", pure=False, priority=rank[i])
                    for i, a in enumerate(args_list)]
         index = {f.key: i for i, f in enumerate(futures)}
         out = [None] * len(futures)
