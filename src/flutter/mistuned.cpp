@@ -458,6 +458,19 @@ bool follow(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::Mat
 // a new factorization at its last iterate (which becomes e.shift); otherwise Newton (follow),
 // which renews e.shift.
 namespace {
+// the root s of y^H (s^2 M + s C + K) x = 0 nearest `near` from mx = M x, cx = C x, kx = K x (the
+// stable pair of formulas for the quadratic); false when it degenerates
+bool functional_root(const Eigen::VectorXcd& y, const Eigen::VectorXcd& mx, const Eigen::VectorXcd& cx,
+                     const Eigen::VectorXcd& kx, cdouble near, cdouble& s) {
+    const cdouble a = y.dot(mx), b = y.dot(cx), q0 = y.dot(kx);
+    const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
+    const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
+    if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) return false;
+    const cdouble r1 = qp / a, r2 = q0 / qp;
+    s = std::abs(r1 - near) <= std::abs(r2 - near) ? r1 : r2;
+    return std::isfinite(s.real()) && std::isfinite(s.imag());
+}
+
 // residual inverse iteration with `c` from (s, x) (see follow_cached); true when |ds| <= tol |s|;
 // s and x hold the last iterate either way
 bool residual_iteration(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const Eigen::MatrixXcd& cw,
@@ -468,13 +481,8 @@ bool residual_iteration(const RotorMatrices& r, const Eigen::MatrixXcd& kw, cons
     double prev = INFINITY;
     for (int it = 0; it < 8; ++it) {
         const Eigen::VectorXcd mx = r.m * x, cx = cw * x, kx = kw * x;
-        const cdouble a = c.y.dot(mx), b = c.y.dot(cx), q0 = c.y.dot(kx);
-        // the root of a s^2 + b s + q0 nearest s (the stable pair of formulas)
-        const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
-        const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
-        if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) return false;
-        const cdouble r1 = qp / a, r2 = q0 / qp;
-        const cdouble sn = std::abs(r1 - s) <= std::abs(r2 - s) ? r1 : r2;
+        cdouble sn;
+        if (!functional_root(c.y, mx, cx, kx, s, sn)) return false;
         const Eigen::VectorXcd d = c.lu.solve(sn * sn * mx + sn * cx + kx);
         if (!d.allFinite() || !std::isfinite(sn.real()) || !std::isfinite(sn.imag())) return false;
         const Eigen::VectorXcd xn = x - d;
@@ -542,12 +550,7 @@ bool decisive_estimate(const RotorMatrices& r, const Eigen::MatrixXcd& kw, const
     if (!e.shift) return false;
     const ShiftLU& c = *e.shift;
     const Eigen::VectorXcd mx = r.m * e.x, cx = cw * e.x, kx = kw * e.x;
-    const cdouble a = c.y.dot(mx), b = c.y.dot(cx), q0 = c.y.dot(kx);
-    const cdouble disc = std::sqrt(b * b - 4.0 * a * q0);
-    const cdouble qp = -0.5 * (b + (std::real(std::conj(b) * disc) >= 0 ? disc : -disc));
-    if (!(std::abs(a) > 0) || !(std::abs(qp) > 0)) return false;
-    const cdouble r1 = qp / a, r2 = q0 / qp;
-    s = std::abs(r1 - e.s) <= std::abs(r2 - e.s) ? r1 : r2;
+    if (!functional_root(c.y, mx, cx, kx, e.s, s)) return false;
     const double den = std::abs(c.y.dot(2.0 * s * mx + cx));
     if (!(den > 0) || !std::isfinite(s.real()) || !std::isfinite(s.imag())) return false;
     const Eigen::VectorXcd res = s * s * mx + s * cx + kx;
