@@ -361,8 +361,13 @@ def run(case, chunks, mapper: Mapper, threads: int = 1, prep=None) -> List[dict]
             for ch in chain_layout(len(ok)):
                 chain_args.append((g, (c.group, c.index, tuple(ok), tuple(ch), threads)))
                 costs.append(chain_cost(spec, c.group, [float(spec.values[ok[j]]) for j in ch]))
-    # the costliest chains first (the results are assembled by position, whatever the order)
-    done = mapper(chain, [a for _, a in chain_args], costs) if chain_args else []
+    # handed to the mapper costliest first (an executor starts them in that order; the results
+    # are put back by position, so the order changes nothing in them)
+    order = sorted(range(len(chain_args)), key=lambda i: -costs[i])
+    done: List[dict] = [dict()] * len(chain_args)
+    if chain_args:
+        for i, res in zip(order, mapper(chain, [chain_args[i][1] for i in order])):
+            done[i] = res
     sweeps = [dict() for _ in chunks]
     errs: List[Optional[str]] = [None] * len(chunks)
     for (g, _), res in zip(chain_args, done):

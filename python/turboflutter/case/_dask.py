@@ -24,21 +24,15 @@ def _distributed():
 
 
 def _mapper(client, remote_case, prefix: str, bar):
-    """``mapper(fn, [args, ...], costs=None)``: one task ``fn(case, *args)`` per entry, the results in
-    order, the entries of larger estimated ``costs`` submitted at a higher priority; Ctrl-C cancels
-    the submitted tasks."""
+    """``mapper(fn, [args, ...])``: one task ``fn(case, *args)`` per entry, the results in order;
+    Ctrl-C cancels the submitted tasks."""
     dd = _distributed()
     calls = [0]
 
-    def mapper(fn, args_list, costs=None):
+    def mapper(fn, args_list):
         calls[0] += 1
-        # Dask runs the higher priorities first: the rank of the estimated cost, if given
-        rank = [0] * len(args_list)
-        if costs is not None:
-            for r, i in enumerate(sorted(range(len(costs)), key=lambda i: costs[i])):
-                rank[i] = r
-        futures = [client.submit(fn, remote_case, *a, key=f"{prefix}-{calls[0]}-{i}", pure=False, priority=rank[i])
-                   for i, a in enumerate(args_list)]
+        futures = [client.submit(fn, remote_case, *a, key=f"{prefix}-{calls[0]}-{i}", pure=False)
+                   for i, a in enumerate(args_list)]  # Dask starts them in this order (FIFO)
         index = {f.key: i for i, f in enumerate(futures)}
         out = [None] * len(futures)
         if bar is not None and calls[0] > 1:  # a later step: its tasks join the bar
