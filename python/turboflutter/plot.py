@@ -640,11 +640,13 @@ def damping_ratio_vs_ibpa(result, ax=None, path: Optional[str] = None, mode_labe
             _mark_failed(ax, x[~ok], col, f"{labels[k]}: failed ({int((~ok).sum())})")
         if spline and good.sum() >= 4:
             xs, ys = x[good], zeta[good, k]
-            if np.all(np.diff(xs) > 0):
-                period = 360.0 if axis.xaxis == "ibpa" else float(axis.n_blades)
+            period = 360.0 if axis.xaxis == "ibpa" else float(axis.n_blades)
+            if np.all(np.diff(xs) > 0) and xs[-1] - xs[0] < period:
                 lo, hi = axis.limits(x)
                 grid = np.linspace(lo, hi, 400)
                 ax.plot(grid, 100.0 * _periodic_spline(xs, ys, period, grid), "-", color=col, lw=1)
+            else:  # points spanning a period or more (or repeated): straight segments
+                ax.plot(xs, 100.0 * ys, "-", color=col, lw=1)
         if res_by_mode is not None:
             _mark_resonances(ax, axis, res_by_mode[k], x, color=col, lw=0.8, alpha=0.6,
                              label=f"{labels[k]}: acoustic resonances of the strips")

@@ -657,7 +657,8 @@ Branch iterate_branch(const RotorMatrices& r, const RotorAero& aero, const std::
             return b;
         }
         // a jump to a neighbouring root of a cluster (the vector changed, MAC < kJumpMac): the step
-        // from w_prev to w again in 2, 4, 8 substeps, each keeping MAC >= kJumpMac
+        // from w_prev to w again in 2, 4, 8 substeps, each keeping MAC >= kJumpMac; if none does,
+        // the jumped pair is kept (a collision it causes is handled by the restarts)
         if (w != w_prev && mac(trial.x, e.x) < kJumpMac)
             for (int d = 1; d <= 3; ++d) {
                 const int m = 1 << d;
@@ -924,9 +925,9 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
                 } catch (const std::exception&) {
                     return false;
                 }
-                // far from a fixed point the sign of Im s - w is decided by the estimate (e keeps its
-                // vector); else the residual iteration, whose s is good to about 1e-8 of |s| in a
-                // cluster of roots; Newton near a fixed point
+                // far from a fixed point the sign of Im s - w is decided by the estimate (which
+                // improves e's vector by one step); else the residual iteration, whose s is good to
+                // about 1e-8 of |s| in a cluster of roots; Newton near a fixed point
                 cdouble se;
                 if (decisive_estimate(mats, kw, cw, e, w, 1e2 * options.tol * w, se) && se.imag() > 0) {
                     e.s = se;

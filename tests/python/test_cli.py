@@ -148,6 +148,30 @@ def test_plotting_process_draws_the_in_process_plots_and_reports_their_errors(tm
     assert not proc.is_alive() and time.perf_counter() - t0 < 5.0
 
 
+@pytest.mark.skipif(not os.path.isdir("/proc"), reason="needs /proc to follow the plotting process")
+def test_plotting_process_ends_when_the_main_process_dies(tmp_path):
+    # a main process killed without closing its end of the pipe (os._exit) leaves no orphan
+    import time
+
+    code = ("import os, sys\nfrom turboflutter.case._plotter import Plotter\npl = Plotter()\n"
+            "print(pl._proc.pid if pl.active else -1, flush=True)\nos._exit(0)\n")
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    pid = int(r.stdout.split()[0])
+    if pid < 0:
+        pytest.skip("no plotting process on this platform (one CPU or not Linux)")
+    def running():
+        try:
+            with open(f"/proc/{pid}/stat") as f:  # a zombie (reaped by init later) has ended too
+                return not f.read().split(") ")[-1].startswith("Z")
+        except FileNotFoundError:
+            return False
+
+    deadline = time.monotonic() + 30
+    while running() and time.monotonic() < deadline:
+        time.sleep(0.2)
+    assert not running()
+
+
 def test_boundary_run_writes_results_equal_to_flutter_boundary(tmp_path):
     import xarray as xr
 

@@ -177,9 +177,15 @@ def test_periodic_spline_interpolates_and_converges_at_fourth_order():
         assert np.allclose(got, f(x), rtol=0, atol=1e-12)
         errs.append(np.abs(_periodic_spline(x, f(x), 360.0, t) - f(t)).max())
     assert 12 < errs[0] / errs[1] < 20 and 12 < errs[1] / errs[2] < 20
-    # periodic: the value and slope at the end of the period are those at its start
-    x = np.arange(10) * 36.0
-    y = np.cos(np.radians(x))
-    e = 1e-6
-    v = _periodic_spline(x, y, 360.0, np.array([-e, 0.0, e, 360.0 - e, 360.0, 360.0 + e]))
-    assert np.allclose(v[:3], v[3:], atol=1e-12)
+    # periodic: across the first node (where the last interval wraps onto the first) the slope and
+    # the second difference are continuous, as at an interior node
+    x = np.arange(10) * 36.0 + 5.0 * np.sin(np.arange(10))
+    y = np.cos(np.radians(x)) + 0.2 * np.sin(np.radians(3 * x))
+    e = 1e-4
+    for knot in (x[0], x[4]):
+        left, mid, right = _periodic_spline(x, y, 360.0, np.array([knot - e, knot, knot + e]))
+        assert abs((mid - left) / e - (right - mid) / e) < 1e-6  # slopes of the two sides agree
+    # the check detects a slope jump: a piecewise-linear interpolant of the same points fails it
+    lin = lambda t: np.interp(t, np.append(x, x[0] + 360.0), np.append(y, y[0]), period=360.0)
+    left, mid, right = lin(np.array([x[0] - e, x[0], x[0] + e]))
+    assert abs((mid - left) / e - (right - mid) / e) > 1e-3
