@@ -174,8 +174,6 @@ public:
                 x.exact[pair] = 3;
             }
         });
-        for (const Interval& x : iv_)
-            for (char e : x.exact) n_exact_ += e == 1 || e == 2;
         for (auto& r : wave_res_) std::sort(r.begin(), r.end());
     }
 
@@ -213,7 +211,6 @@ public:
 
     // resonance frequencies [rad/s] of wave n's strips inside the tables, sorted
     const std::vector<double>& resonances(size_t n) const { return wave_res_[n]; }
-    int exact_pairs() const { return n_exact_; }
     const std::vector<double>& ibpa() const { return sigma_; }
 
 private:
@@ -334,7 +331,6 @@ private:
     std::vector<double> sigma_;
     std::vector<Interval> iv_;
     std::vector<std::vector<double>> wave_res_;
-    int n_exact_ = 0;
 };
 
 // the tuned reference shared by mistuned_pk and the Monte Carlo: pk of the mean blade at the N
@@ -851,13 +847,14 @@ MistunedPkResult solve(const MistunedRotor& rotor, const Reference& ref, const P
     for (size_t b = 0; b < e0.size(); ++b) e0[b] = Pair{ref.s0[b], ref.x0[b], nullptr};
     std::vector<double> w_start = ref.w0;
     std::vector<Pair> e_start = e0;
-    if (!is_tuned(rotor)) dense_starts(mats, aero, ref, nb, p, w_start, e_start);
+    const bool tuned = is_tuned(rotor);
+    if (!tuned) dense_starts(mats, aero, ref, nb, p, w_start, e_start);
     std::vector<Branch> br = run_branches(mats, aero, rotor.strips, options, threads, w_start, e_start, p);
     MistunedPkResult res;
     res.collisions = restart_collisions(br, mats, aero, rotor.strips, options, ref, e_start);
     // a mistuned rotor's branches still lost or sharing a root: all again from the tuned starts
     // (and their restarts), kept if that leaves fewer problems
-    if (n_problems(br) > 0 && !is_tuned(rotor)) {
+    if (n_problems(br) > 0 && !tuned) {
         std::vector<Branch> h = run_branches(mats, aero, rotor.strips, options, threads, ref.w0, e0, p);
         const int c = restart_collisions(h, mats, aero, rotor.strips, options, ref, e0);
         if (n_problems(h) < n_problems(br)) {
