@@ -345,13 +345,19 @@ def test_mistuned_tuned_equals_per_ibpa():
         fl.mistuned_pk(m, n_blades=3, stiffness_mistuning=[0.1])
 
 
-def test_rotor_blade_follows_rpm_and_boundary_callback(flutter_point):
+def rotor_blade_with_table():
+    """A two-strip RotorBlade whose structure is a table over 10000-20000 rpm with stiffness
+    K0 + rpm^2 K1; returns (blade, K0, K1, the rotor_strips arguments at 15000 rpm)."""
     rpm = [10000.0, 20000.0]
     K0, K1 = np.diag([1e3, 8e3]), np.diag([1e-5, 2e-5])
     table = fl.StructuralTable(rpm=rpm, mass=np.diag([0.01, 0.001]), stiffness=[K0 + r * r * K1 for r in rpm])
     kw = dict(radius=[0.1, 0.12], span=[0.02, 0.02], chord=0.03, stagger_deg=45.0, n_blades=20, inflow_mach=0.4,
               temperature=290.0, density=1.2, rpm=15000.0, mode_shapes=np.tile(np.eye(2), (2, 1, 1)))
-    blade = fl.RotorBlade(structure=table, **kw)
+    return fl.RotorBlade(structure=table, **kw), K0, K1, kw
+
+
+def test_rotor_blade_follows_rpm_and_boundary_callback(flutter_point):
+    blade, K0, K1, kw = rotor_blade_with_table()
     m = blade.model(rpm=17000.0)
     np.testing.assert_allclose(m.stiffness, K0 + 17000.0 ** 2 * K1, rtol=1e-12)
     ref = fl.rotor_strips(**{**kw, "rpm": 17000.0})

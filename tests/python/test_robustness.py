@@ -15,6 +15,9 @@ import pytest
 
 import turboflutter.flutter as fl
 import turboflutter.rotor as rot
+
+from test_flutter import rotor_blade_with_table
+from test_validation import blade
 import turboflutter.statespace as ss
 
 HEADER = textwrap.dedent("""
@@ -25,14 +28,6 @@ HEADER = textwrap.dedent("""
         m = np.diag([0.5, 2e-4]); k = np.diag(m.diagonal() * (2*np.pi*np.array([80.0, 250.0]))**2)
         return fl.BladeModel(mass=m, stiffness=k, strips=[s]*n)
 """)
-
-
-def blade(rho=1.2, n=1):
-    s = fl.Strip(chord=0.1, span=0.05, stagger_deg=40.0, mach=0.5, velocity=170.0, density=rho,
-                 mode_shape=np.eye(2), gap_chord=0.9, pitch_axis=0.5)
-    m = np.diag([0.5, 2e-4])
-    k = np.diag(m.diagonal() * (2 * np.pi * np.array([80.0, 250.0])) ** 2)
-    return fl.BladeModel(mass=m, stiffness=k, strips=[s] * n)
 
 
 def run_script(body, timeout=120):
@@ -193,12 +188,7 @@ def test_unconverged_pk_roots_are_nan_and_flagged():
 # ---- issue 15: a boundary sweep keeps going -------------------------------------------------------
 
 def test_boundary_point_outside_the_structural_table_is_flagged_others_computed():
-    rpm = [10000.0, 20000.0]
-    K0, K1 = np.diag([1e3, 8e3]), np.diag([1e-5, 2e-5])
-    table = fl.StructuralTable(rpm=rpm, mass=np.diag([0.01, 0.001]), stiffness=[K0 + r * r * K1 for r in rpm])
-    kw = dict(radius=[0.1, 0.12], span=[0.02, 0.02], chord=0.03, stagger_deg=45.0, n_blades=20, inflow_mach=0.4,
-              temperature=290.0, density=1.2, rpm=15000.0, mode_shapes=np.tile(np.eye(2), (2, 1, 1)))
-    blade_r = fl.RotorBlade(structure=table, **kw)
+    blade_r = rotor_blade_with_table()[0]  # structural table over 10000-20000 rpm
     values = [11000.0, 15000.0, 19000.0, 21000.0]  # 21000 rpm is outside the table
     b = fl.flutter_boundary(blade_r, values, ibpa_deg=[0.0, 90.0], parameter="rpm", aero="theodorsen")
     assert b.point_failed.tolist() == [False, False, False, True]
